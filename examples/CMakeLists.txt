@@ -1,0 +1,1 @@
+# programs are added by the core issue
