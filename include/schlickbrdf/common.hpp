@@ -22,15 +22,90 @@ SBRDF_FUNC void check_floating() {
   static_assert(std::is_floating_point<T>::value, "schlickbrdf: T must be a floating-point type");
 }
 
-// Clamp written as selects (not std::fmax/std::fmin): compilers turn these into blend
-// instructions, so loops over the lobes vectorize, and NaN-free inputs give the same result
-// as a clamp. A NaN input compares false and yields `lo` for saturate: see README "Behaviour at
-// the edges".
+// Clamp to [0, 1] written as selects (not std::fmax/std::fmin): compilers turn these into
+// blend instructions, so loops over the lobes vectorize. The lower select comes first so that
+// NaN (every comparison false) maps to 0, i.e. "below the horizon", never to the lobe peak.
 template <class T>
 SBRDF_FUNC T saturate(T x) {
   check_floating<T>();
-  T y = x < T(1) ? x : T(1);
-  return y > T(0) ? y : T(0);
+  T y = x > T(0) ? x : T(0);
+  return y < T(1) ? y : T(1);
+}
+
+// max(x, 0) as a select; NaN maps to 0. Used for the specularity n inside evaluation, so a
+// negative or NaN n behaves like n = 0 (documented per lobe) instead of producing NaN.
+template <class T>
+SBRDF_FUNC T nonnegative(T x) {
+  check_floating<T>();
+  return x > T(0) ? x : T(0);
+}
+
+// Domain of the specularity n in which every normalization is accurate and finite in float
+// and double. The closed forms are stated and tested on [1e-3, 1e8]; the wider domain keeps
+// their intermediate powers finite in float (x^3 with x = w / (C - n), b^2 with b ~ n).
+// Validation (validate.hpp) rejects n outside it; evaluation clamps into it.
+template <class T>
+constexpr T specularity_min = T(1e-6);
+template <class T>
+constexpr T specularity_max = T(1e10);
+
+// Clamps n into [specularity_min, specularity_max] with selects; NaN maps to the minimum.
+template <class T>
+SBRDF_FUNC T clamp_specularity(T n) {
+  check_floating<T>();
+  T m = n > specularity_min<T> ? n : specularity_min<T>;
+  return m < specularity_max<T> ? m : specularity_max<T>;
+}
+
+// 1/sqrt(2): the lower end of u = N.H at normal incidence (theta_v = pi/2 gives H at pi/4).
+template <class T>
+constexpr T inv_sqrt2_v = T(0.707106781186547524401);
+
+// Floors a positive denominator at the smallest normal number: lobes divide by it, and the
+// floor keeps every quotient of a numerator in [0, 2] finite (2 / FLT_MIN = 1.7e38 < FLT_MAX)
+// where the true value would overflow (n -> 0 with u -> 0). Values above the floor are untouched.
+template <class T>
+SBRDF_FUNC T floor_denominator(T x) {
+  check_floating<T>();
+  T lo = std::numeric_limits<T>::min();
+  return x > lo ? x : lo;
+}
+
+// Inverse cosine on [-1, 1] from + - * / sqrt only, Abramowitz & Stegun 1964, "Handbook of
+// Mathematical Functions", eq. 4.4.46: acos(x) = sqrt(1-x) * (a0 + a1 x + ... + a7 x^7) on
+// [0, 1], |error| <= 2e-8 absolute (1.5e-8 relative near x = 1), and acos(-x) = pi - acos(x).
+// Why: lavapipe's GLSL acos is off by 1.6e-4 (GPU.md), so the float twins both use this;
+// double and wider use std::acos, which is the accuracy reference. Input is clamped to [-1, 1].
+template <class T>
+SBRDF_FUNC T acos_poly(T x) {
+  check_floating<T>();
+  T xc = x < T(1) ? x : T(1);
+  xc = xc > T(-1) ? xc : T(-1);
+  T ax = xc < T(0) ? -xc : xc;
+  T p = T(-0.0012624911);
+  p = p * ax + T(0.0066700901);
+  p = p * ax + T(-0.0170881256);
+  p = p * ax + T(0.0308918810);
+  p = p * ax + T(-0.0501743046);
+  p = p * ax + T(0.0889789874);
+  p = p * ax + T(-0.2145988016);
+  p = p * ax + T(1.5707963050);
+  T r = std::sqrt(T(1) - ax) * p;
+  return xc < T(0) ? pi_v<T> - r : r;
+}
+
+// The inverse cosine the core uses for type T: acos_poly for float (the GLSL twin's precision),
+// std::acos for double and long double (the reference).
+template <class T>
+SBRDF_FUNC T lobe_acos(T x) {
+  check_floating<T>();
+  if constexpr (std::is_same<T, float>::value) {
+    return acos_poly(x);
+  } else {
+    T xc = x < T(1) ? x : T(1);
+    xc = xc > T(-1) ? xc : T(-1);
+    return std::acos(xc);
+  }
 }
 
 // Lobe cosine of the reflection parametrization: u = R.V with R = 2(N.L)N - L the mirror of L
@@ -44,15 +119,12 @@ SBRDF_FUNC T reflect_cosine(T NoL, T NoV, T LoV) {
 
 // Lobe cosine of the half-vector parametrization: u = N.H with H = (L+V)/|L+V|;
 // |L+V| = sqrt(2 + 2 L.V) for unit L and V. Blinn 1977 uses this one.
-// The denominator is floored at the smallest normal number: L = -V gives |L+V| = 0, and then
+// The squared length is floored (floor_denominator): L = -V gives |L+V| = 0, and then
 // N.L + N.V = 0 too, so the floor turns 0/0 into 0 instead of NaN.
 template <class T>
 SBRDF_FUNC T half_cosine(T NoL, T NoV, T LoV) {
   check_floating<T>();
-  T len2 = T(2) + T(2) * LoV;
-  T floor_len2 = std::numeric_limits<T>::min();
-  len2 = len2 > floor_len2 ? len2 : floor_len2;
-  return (NoL + NoV) / std::sqrt(len2);
+  return (NoL + NoV) / std::sqrt(floor_denominator(T(2) + T(2) * LoV));
 }
 
 // True when both directions are strictly above the horizon; a BRDF is 0 otherwise.

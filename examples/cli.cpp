@@ -1,0 +1,199 @@
+// The `schlickbrdf` command line (CLI11): models, coef, albedo, report.
+#include "cli.hpp"
+
+#include <CLI/CLI.hpp>
+#include <nlohmann/json.hpp>
+
+#include <cerrno>
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+#include <sstream>
+
+#include <schlickbrdf/schlickbrdf.hpp>
+
+#include "report.hpp"
+
+namespace schlickbrdf_cli {
+namespace sb = schlickbrdf;
+
+namespace {
+
+// Error thrown by our own checks after CLI11 has parsed: carries the one-line message.
+struct bad_input {
+  std::string message;
+};
+
+std::string one_line(std::string s) {
+  for (char& ch : s)
+    if (ch == '\n' || ch == '\r') ch = ' ';
+  while (!s.empty() && s.back() == ' ') s.pop_back();
+  return s;
+}
+
+std::string format17(double x) {
+  char buf[64];
+  std::snprintf(buf, sizeof buf, "%.17g", x);
+  return buf;
+}
+
+sb::model require_model(const std::string& name) {
+  auto m = sb::find_model(name);
+  if (!m) throw bad_input{"unknown model '" + name + "' (known: " + sb::model_names() + ")"};
+  return *m;
+}
+
+sb::norm_method require_method(sb::model m, const std::string& name) {
+  if (name.empty()) return sb::info(m).default_method;
+  auto meth = sb::find_method(name);
+  if (!meth) throw bad_input{"unknown method '" + name + "' (known: exact, series, paper, blinn8, numeric)"};
+  std::string why = sb::check_method(m, *meth);
+  if (!why.empty()) throw bad_input{why};
+  return *meth;
+}
+
+double require_specularity(const std::string& text) {
+  double n = 0;
+  std::string why = parse_number(text, "--n", n);
+  if (!why.empty()) throw bad_input{why};
+  why = sb::check_specularity(n);
+  if (!why.empty()) throw bad_input{why};
+  return n;
+}
+
+double require_theta(const std::string& text) {
+  double t = 0;
+  std::string why = parse_number(text, "--theta-deg", t);
+  if (!why.empty()) throw bad_input{why};
+  why = sb::check_incidence_deg(t);
+  if (!why.empty()) throw bad_input{why};
+  return t;
+}
+
+// Coefficient by method, in long double for the quadrature (numeric) path.
+long double coefficient(sb::model m, sb::norm_method method, double n) {
+  if (method == sb::norm_method::numeric) return sb::normalization<long double>(m, method, n);
+  return sb::normalization<double>(m, method, n);
+}
+
+bool is_command(const CLI::App& app, const std::string& name) {
+  for (const CLI::App* sub : app.get_subcommands([](const CLI::App*) { return true; }))
+    if (sub->check_name(name)) return true;
+  return false;
+}
+
+}  // namespace
+
+std::string parse_number(const std::string& text, const std::string& what, double& value) {
+  if (text.empty()) return what + " needs a number";
+  const char* begin = text.c_str();
+  char* end = nullptr;
+  errno = 0;
+  double v = std::strtod(begin, &end);
+  if (end == begin || *end != '\0') return what + " '" + text + "' is not a number";
+  if (std::isnan(v)) return what + " is NaN; it must be a finite number";
+  if (std::isinf(v) || errno == ERANGE) {
+    if (std::isinf(v) || std::fabs(v) > 1) return what + " '" + text + "' is infinite or out of range";
+  }
+  value = v;
+  return {};
+}
+
+int run(const std::vector<std::string>& args, std::ostream& out, std::ostream& err) {
+  CLI::App app{"schlickbrdf: normalized modified Schlick and reference BRDF lobes"};
+  app.name("schlickbrdf");
+  app.require_subcommand(1);
+
+  CLI::App* models_cmd = app.add_subcommand("models", "List the models: name, lobe, parametrization, methods");
+
+  std::string model_name, n_text, method_name, theta_text;
+  CLI::App* coef_cmd = app.add_subcommand("coef", "Print the normalization coefficient coef(n)");
+  coef_cmd->add_option("--model", model_name, "Model name (see `models`)")->required();
+  coef_cmd->add_option("--n", n_text, "Specularity n > 0")->required();
+  coef_cmd->add_option("--method", method_name, "exact|series|paper|blinn8|numeric (default: the accurate one)");
+
+  bool json = false;
+  CLI::App* albedo_cmd = app.add_subcommand("albedo", "Print the directional albedo rho(theta_i)");
+  albedo_cmd->add_option("--model", model_name, "Model name (see `models`)")->required();
+  albedo_cmd->add_option("--n", n_text, "Specularity n > 0")->required();
+  albedo_cmd->add_option("--theta-deg", theta_text, "Incidence angle in degrees, [0, 90)")->required();
+  albedo_cmd->add_option("--method", method_name, "Normalization method (default: the accurate one)");
+  albedo_cmd->add_flag("--json", json, "Print {\"albedo\", \"error_estimate\", \"evaluations\"} as JSON");
+
+  report_options ropt;
+  bool no_plots = false;
+  CLI::App* report_cmd = app.add_subcommand("report", "Reproduce the paper and measure every model (the main job)");
+  report_cmd->add_option("--out", ropt.out_dir, "Output directory (default: out)");
+  report_cmd->add_flag("--no-plots", no_plots, "Skip the gnuplot PNGs");
+
+  // CLI11 would report an unknown command as "A subcommand is required"; name it instead.
+  if (args.size() > 1 && !args[1].empty() && args[1][0] != '-' && !is_command(app, args[1])) {
+    err << app.get_name() << ": unknown command '" << args[1] << "' (known: models, coef, albedo, report)\n";
+    return exit_bad_input;
+  }
+  std::vector<std::string> rev(args.rbegin(), args.rend() - (args.empty() ? 0 : 1));
+  try {
+    app.parse(rev);
+  } catch (const CLI::Success& e) {
+    // --help: the help text is the requested output.
+    std::ostringstream help_err;
+    app.exit(e, out, help_err);
+    return 0;
+  } catch (const CLI::ParseError& e) {
+    err << app.get_name() << ": " << one_line(e.what()) << "\n";
+    return exit_bad_input;
+  }
+
+  try {
+    if (models_cmd->parsed()) {
+      for (const sb::model_info& mi : sb::model_table)
+        out << mi.name << "  lobe=" << sb::lobe_name(mi.lobe)
+            << "  parametrization=" << sb::parametrization_name(mi.param)
+            << "  methods=" << sb::method_names(mi.id) << "  default=" << sb::norm_method_name(mi.default_method)
+            << "\n";
+      return 0;
+    }
+    if (coef_cmd->parsed()) {
+      sb::model m = require_model(model_name);
+      double n = require_specularity(n_text);
+      sb::norm_method method = require_method(m, method_name);
+      out << format17(static_cast<double>(coefficient(m, method, n))) << "\n";
+      return 0;
+    }
+    if (albedo_cmd->parsed()) {
+      sb::model m = require_model(model_name);
+      double n = require_specularity(n_text);
+      double theta = require_theta(theta_text);
+      sb::norm_method method = require_method(m, method_name);
+      long double coef = coefficient(m, method, n);
+      // long double: 1 - u near a peak of width 1/n keeps 1e-10 relative up to n = 1e8.
+      auto r = sb::directional_albedo<long double>(m, n, coef, theta * sb::pi_v<long double> / 180,
+                                                   1e-12L);
+      if (!r.converged)
+        err << app.get_name() << ": warning: the albedo integral did not reach its tolerance (error estimate "
+            << format17(static_cast<double>(r.error)) << ")\n";
+      if (json) {
+        nlohmann::json j;
+        j["albedo"] = static_cast<double>(r.value);
+        j["error_estimate"] = static_cast<double>(r.error);
+        j["evaluations"] = r.evaluations;
+        out << j.dump() << "\n";
+      } else {
+        out << format17(static_cast<double>(r.value)) << "\n";
+      }
+      return 0;
+    }
+    if (report_cmd->parsed()) {
+      if (ropt.out_dir.empty()) throw bad_input{"--out needs a directory"};
+      ropt.plots = !no_plots;
+      return write_report(ropt, out, err, err);
+    }
+  } catch (const bad_input& e) {
+    err << app.get_name() << ": " << e.message << "\n";
+    return exit_bad_input;
+  }
+  err << app.get_name() << ": no command given\n";
+  return exit_bad_input;
+}
+
+}  // namespace schlickbrdf_cli

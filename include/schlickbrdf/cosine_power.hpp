@@ -1,0 +1,73 @@
+#pragma once
+// Cosine-power lobe: Phong (around the mirror direction) and Blinn-Phong (around the normal, in
+// the half vector).
+//
+//     lobe(u, n) = u^n
+//     phong:       u = R.V, coef = (n + 2) / (2 pi)                         (exact)
+//     blinn_phong: u = N.H, coef = (n + 2)(n + 4) / (8 pi (2^(-n/2) + n))   (exact)
+//                  common alternative (n + 8) / (8 pi) ("blinn8"), above the exact factor for
+//                  every n > 0 (+7.5% near n = 8.8), so it does not conserve energy.
+//
+// Citations: Phong 1975, "Illumination for Computer Generated Pictures"; Blinn 1977, "Models of
+// Light Reflection for Computer Synthesized Pictures"; normalizations: Lewis 1994, "Making
+// Shaders More Physically Plausible" (Phong), Giesen 2009, "The Blinn-Phong Normalization
+// Zoo" (exact Blinn-Phong), Akenine-Moller, Haines, Hoffman 2008, "Real-Time Rendering" (blinn8).
+// GLSL twin: shaders/schlickbrdf/cosine_power.glsl
+//
+// Parameters: u in [0, 1]; n >= 0 (n = 0 is Lambert's lobe), stated accuracy on [1e-3, 1e8].
+// Edges: u <= 0 (or NaN) gives 0 (also for n = 0, where pow(0, 0) would be 1); u > 1 is
+// treated as 1; n < 0 or NaN behaves like n = 0. n -> infinity: a delta at u = 1.
+
+#include <cmath>
+
+#include "common.hpp"
+
+namespace schlickbrdf {
+
+template <class T>
+SBRDF_FUNC T cosine_power_lobe(T u, T n) {
+  check_floating<T>();
+  T uc = saturate(u);
+  T value = std::pow(uc, nonnegative(n));
+  return uc > T(0) ? value : T(0);
+}
+
+// Exact normalization of `phong`: E = 2 pi / (n + 2).
+template <class T>
+SBRDF_FUNC T phong_norm(T n) {
+  check_floating<T>();
+  return (clamp_specularity(n) + T(2)) / (T(2) * pi_v<T>);
+}
+
+// Exact normalization of `blinn_phong`: E = 8 pi (n + 2^(-n/2)) / ((n + 2)(n + 4)).
+template <class T>
+SBRDF_FUNC T blinn_phong_norm(T n) {
+  check_floating<T>();
+  T nc = clamp_specularity(n);
+  return (nc + T(2)) * (nc + T(4)) / (T(8) * pi_v<T> * (std::exp2(-T(0.5) * nc) + nc));
+}
+
+// The common Blinn-Phong normalization (n + 8) / (8 pi); kept for comparison only.
+template <class T>
+SBRDF_FUNC T blinn_phong_norm_blinn8(T n) {
+  check_floating<T>();
+  return (clamp_specularity(n) + T(8)) / (T(8) * pi_v<T>);
+}
+
+// BRDF of `phong`: coef * (R.V)^n; 0 below the horizon.
+template <class T>
+SBRDF_FUNC T phong_brdf(T NoL, T NoV, T LoV, T n, T coef) {
+  check_floating<T>();
+  T f = coef * cosine_power_lobe(reflect_cosine(NoL, NoV, LoV), n);
+  return above_horizon(NoL, NoV) ? f : T(0);
+}
+
+// BRDF of `blinn_phong`: coef * (N.H)^n; 0 below the horizon.
+template <class T>
+SBRDF_FUNC T blinn_phong_brdf(T NoL, T NoV, T LoV, T n, T coef) {
+  check_floating<T>();
+  T f = coef * cosine_power_lobe(half_cosine(NoL, NoV, LoV), n);
+  return above_horizon(NoL, NoV) ? f : T(0);
+}
+
+}  // namespace schlickbrdf

@@ -1,0 +1,134 @@
+#pragma once
+// Gaussian lobe in the lobe angle.
+//
+//     lobe(u, n) = exp(-n alpha^2),   alpha = acos(u)
+//     BRDF       = coef(n) lobe(u, n),   coef(n) E(n) = 1 at normal incidence
+//
+// Citation: Ward 1992, "Measuring and Modeling Anisotropic Reflection" (isotropic Gaussian lobe
+// exp(-tan^2 / m^2)); the form in the lobe angle is the one the paper compares against.
+// GLSL twin: shaders/schlickbrdf/gaussian.glsl
+//
+// Parameters: u in [0, 1]; n > 0 (n ~ 1/m^2 for a slope width m), stated accuracy on [1e-3, 1e8].
+// Edges: u <= 0 (or NaN) gives 0; u > 1 is treated as 1; n < 0 or NaN behaves like n = 0
+// (lobe 1 for u > 0). The float twin uses acos_poly (error 2e-8 absolute, see common.hpp), so
+// float lobes differ from double by up to 2 n alpha * 2e-8 relative.
+// Normalization: no elementary closed form. With alpha the lobe angle,
+//     reflect: E(n) = pi integral_0^{pi/2} exp(-n a^2) sin(2a) da
+//     half:    E(n) = 2 pi integral_0^{pi/4} exp(-n b^2) sin(4b) db   (u = cos b = N.H, L = N)
+// For large n the range can be extended to infinity (error exp(-n pi^2/4), exp(-n pi^2/16)),
+// where the integral is the convergent series of Dawson's function:
+//     reflect: E = (pi/n) sum_k t_k, t_0 = 1, t_{k+1} = t_k * (-2 / ((2k + 3) n))
+//     half:    E = (4 pi/n) sum_k t_k, t_0 = 1, t_{k+1} = t_k * (-8 / ((2k + 3) n))
+// Below the thresholds a fixed composite 15-point Kronrod rule integrates the smooth integrand
+// (no adaptivity, so the GLSL twin can do the same). Both branches are checked against mpmath
+// to 1e-14 relative in double (tests/test_known_values.cpp).
+
+#include <cmath>
+#include <limits>
+
+#include "common.hpp"
+#include "quadrature.hpp"
+
+namespace schlickbrdf {
+
+template <class T>
+SBRDF_FUNC T gaussian_lobe(T u, T n) {
+  check_floating<T>();
+  T uc = saturate(u);
+  T alpha = lobe_acos(uc);
+  T value = std::exp(-nonnegative(n) * alpha * alpha);
+  return uc > T(0) ? value : T(0);
+}
+
+namespace detail {
+
+// Series thresholds: the horizon truncation exp(-n pi^2/4) at n = 16 is 6e-18 and
+// exp(-n pi^2/16) at n = 64 is 7e-18, below double rounding of E.
+template <class T>
+constexpr T gaussian_series_min_n = T(16);
+template <class T>
+constexpr T gaussian_half_series_min_n = T(64);
+// Panels of the composite rule below the thresholds: the integrand's width is 1/sqrt(2n) >= 0.18
+// (reflect) and >= 0.09 (half); panels of 0.39 and 0.098 resolve it to double rounding.
+constexpr int gaussian_panels = 4;
+constexpr int gaussian_half_panels = 8;
+// Series terms: the ratio is at most 2/(3n) <= 1/24 (reflect) and 8/(3n) <= 1/24 (half), so
+// 14 terms reach 1e-19; 32 is a safe cap.
+constexpr int gaussian_series_max_terms = 32;
+
+template <class T>
+SBRDF_FUNC T gaussian_dawson_series(T n, T ratio_numerator) {
+  T sum = T(1);
+  T term = T(1);
+  for (int k = 0; k < gaussian_series_max_terms; ++k) {
+    term *= -ratio_numerator / (T(2 * k + 3) * n);
+    sum += term;
+    if (std::abs(term) < std::numeric_limits<T>::epsilon() * T(0.125)) break;
+  }
+  return sum;
+}
+
+// integral_0^{upper} exp(-n a^2) sin(freq a) da by `panels` fixed 15-point Kronrod panels.
+template <class T>
+SBRDF_FUNC T gaussian_panel_integral(T n, T freq, T upper, int panels) {
+  auto f = [n, freq](T a) { return std::exp(-n * a * a) * std::sin(freq * a); };
+  T h = upper / T(panels);
+  T sum = T(0);
+  for (int i = 0; i < panels; ++i) sum += gauss_kronrod15(f, h * T(i), h * T(i + 1)).value;
+  return sum;
+}
+
+}  // namespace detail
+
+// Normal-incidence energy of `gaussian` (coef = 1).
+template <class T>
+SBRDF_FUNC T gaussian_energy(T n) {
+  check_floating<T>();
+  T nc = clamp_specularity(n);
+  if (nc >= detail::gaussian_series_min_n<T>)
+    return pi_v<T> / nc * detail::gaussian_dawson_series(nc, T(2));
+  return pi_v<T> * detail::gaussian_panel_integral(nc, T(2), T(0.5) * pi_v<T>, detail::gaussian_panels);
+}
+
+// Normal-incidence energy of `gaussian_half` (coef = 1).
+template <class T>
+SBRDF_FUNC T gaussian_half_energy(T n) {
+  check_floating<T>();
+  T nc = clamp_specularity(n);
+  if (nc >= detail::gaussian_half_series_min_n<T>)
+    return T(4) * pi_v<T> / nc * detail::gaussian_dawson_series(nc, T(8));
+  return T(2) * pi_v<T> *
+         detail::gaussian_panel_integral(nc, T(4), T(0.25) * pi_v<T>, detail::gaussian_half_panels);
+}
+
+// Normalization of `gaussian`: 1 / E(n), series for n >= 16, composite Kronrod below.
+template <class T>
+SBRDF_FUNC T gaussian_norm(T n) {
+  check_floating<T>();
+  return T(1) / gaussian_energy(n);
+}
+
+// Normalization of `gaussian_half`: 1 / E(n), series for n >= 64, composite Kronrod below.
+template <class T>
+SBRDF_FUNC T gaussian_half_norm(T n) {
+  check_floating<T>();
+  return T(1) / gaussian_half_energy(n);
+}
+
+// BRDF of `gaussian`: coef * exp(-n acos(R.V)^2); 0 below the horizon.
+template <class T>
+SBRDF_FUNC T gaussian_brdf(T NoL, T NoV, T LoV, T n, T coef) {
+  check_floating<T>();
+  T f = coef * gaussian_lobe(reflect_cosine(NoL, NoV, LoV), n);
+  return above_horizon(NoL, NoV) ? f : T(0);
+}
+
+// BRDF of `gaussian_half`: coef * exp(-n acos(N.H)^2); 0 below the horizon.
+template <class T>
+SBRDF_FUNC T gaussian_half_brdf(T NoL, T NoV, T LoV, T n, T coef) {
+  check_floating<T>();
+  T f = coef * gaussian_lobe(half_cosine(NoL, NoV, LoV), n);
+  return above_horizon(NoL, NoV) ? f : T(0);
+}
+
+}  // namespace schlickbrdf

@@ -1,0 +1,109 @@
+#pragma once
+// Modified Schlick specular lobe: the paper's model.
+//
+//     lobe(u, n) = 2u / (c (n (1 - u) + c u)^2),   c = 1.25 (written 1 + 1/4 in the paper)
+//     BRDF       = coef(n) lobe(u, n),   coef(n) E(n) = 1 at normal incidence
+//
+// Citation: the paper on "the development of physically correct light reflectance model which is
+// based on the modified Schlick model" (Ukrainian journal article; title and authors lost in the
+// OCR, see docs/paper.md), built on Schlick 1994, "A Fast Alternative to Phong's Specular Model".
+// GLSL twin: shaders/schlickbrdf/modified_schlick.glsl
+//
+// Parameters: u = lobe cosine (R.V for `modified_schlick`, N.H for `modified_schlick_half`),
+// meaningful in [0, 1]; n = specularity, n > 0, stated accuracy on [1e-3, 1e8].
+// Edges: u <= 0 (or NaN) gives 0; u > 1 is treated as 1 (rounding of unit vectors); n <= 0 or
+// NaN behaves like n = 0 in the lobe, which then is 2/(c^3 u), finite for every u > 0 thanks to
+// floor_denominator. Peak lobe(1, n) = 2/c^3 = 1.024 for every n. n -> infinity: a delta at u = 1
+// with coef ~ (n - 3.75 + 2.5 ln(0.8 n)) / (2.56 pi).
+// Normalizations: exact (closed form with a series around the removable singularity n = c),
+// paper (the paper's fitted formula, kept to reproduce it; it does not conserve energy).
+
+#include "common.hpp"
+#include "detail/rational_moment.hpp"
+
+namespace schlickbrdf {
+
+// c = 1 + 1/4: the paper's constant; makes lobe(1) = 2/c^3 and puts the removable singularity
+// of the closed form at n = c.
+template <class T>
+constexpr T modified_schlick_c = T(1.25);
+
+template <class T>
+SBRDF_FUNC T modified_schlick_lobe(T u, T n) {
+  check_floating<T>();
+  const T c = modified_schlick_c<T>;
+  T uc = saturate(u);
+  T nc = nonnegative(n);
+  // n (1 - u) + c u, not n - n u + c u: the latter loses 1e-8 relative at n = 1e8 near u = 1.
+  T d = nc * (T(1) - uc) + c * uc;
+  T value = T(2) * uc / floor_denominator(c * d * d);
+  return uc > T(0) ? value : T(0);
+}
+
+// Int(n) = integral_0^1 lobe(u, n) u du  (normal incidence, reflection parametrization).
+// Closed form (docs/normalization.md): with b = c - n,
+//     Int(n) = (2/c) [b (1 + n/c) - 2 n ln(c/n)] / b^3,   Int(c) = 1.024 / 3,
+// evaluated through detail::rational_moment with P(u) = 2u^2/c, k = 2.
+template <class T>
+SBRDF_FUNC T modified_schlick_moment(T n) {
+  check_floating<T>();
+  const T c = modified_schlick_c<T>;
+  const T p[3] = {T(0), T(0), T(2) / c};
+  return detail::rational_moment<T, 2>(p, clamp_specularity(n), c, 2, T(0));
+}
+
+// Exact normalization of `modified_schlick`: coef(n) = 1 / (2 pi Int(n)).
+// Relative error <= 1.3e-15 in double on [1e-3, 1e8] (tests/test_known_values.cpp).
+template <class T>
+SBRDF_FUNC T modified_schlick_norm(T n) {
+  check_floating<T>();
+  return T(1) / (T(2) * pi_v<T> * modified_schlick_moment(n));
+}
+
+// The paper's fitted normalization (its Fig. 5, size-12 candidate, rounded):
+//     coef(n) ~ 0.125 n - 45.76 / (n + 46.578) + 1.317
+// Energy error up to 4.2e-2 on [2, 1000] (at n = 2), 0.147 at n = 1; it overshoots where the
+// error is positive, so it does not conserve energy. Kept only to reproduce the paper.
+template <class T>
+SBRDF_FUNC T modified_schlick_norm_paper(T n) {
+  check_floating<T>();
+  T nc = clamp_specularity(n);
+  return T(0.125) * nc - T(45.76) / (nc + T(46.578)) + T(1.317);
+}
+
+// Normal-incidence energy of the half-vector variant (u = N.H, L = N, so u = cos(theta_v / 2)):
+//     E(n) = 8 pi integral_{1/sqrt2}^1 lobe(s) s (2 s^2 - 1) ds,
+// i.e. rational_moment with P(s) = (4 s^4 - 2 s^2) / c, k = 2, s0 = 1/sqrt(2).
+template <class T>
+SBRDF_FUNC T modified_schlick_half_moment(T n) {
+  check_floating<T>();
+  const T c = modified_schlick_c<T>;
+  const T p[5] = {T(0), T(0), T(-2) / c, T(0), T(4) / c};
+  return detail::rational_moment<T, 4>(p, clamp_specularity(n), c, 2, inv_sqrt2_v<T>);
+}
+
+// Exact normalization of `modified_schlick_half`: coef(n) = 1 / (8 pi moment(n)).
+template <class T>
+SBRDF_FUNC T modified_schlick_half_norm(T n) {
+  check_floating<T>();
+  return T(1) / (T(8) * pi_v<T> * modified_schlick_half_moment(n));
+}
+
+// BRDF of `modified_schlick` from the three cosines (N.L, N.V, L.V of unit vectors pointing
+// away from the surface): coef * lobe(R.V); 0 when L or V is not strictly above the horizon.
+template <class T>
+SBRDF_FUNC T modified_schlick_brdf(T NoL, T NoV, T LoV, T n, T coef) {
+  check_floating<T>();
+  T f = coef * modified_schlick_lobe(reflect_cosine(NoL, NoV, LoV), n);
+  return above_horizon(NoL, NoV) ? f : T(0);
+}
+
+// BRDF of `modified_schlick_half`: coef * lobe(N.H); 0 below the horizon.
+template <class T>
+SBRDF_FUNC T modified_schlick_half_brdf(T NoL, T NoV, T LoV, T n, T coef) {
+  check_floating<T>();
+  T f = coef * modified_schlick_lobe(half_cosine(NoL, NoV, LoV), n);
+  return above_horizon(NoL, NoV) ? f : T(0);
+}
+
+}  // namespace schlickbrdf

@@ -1,0 +1,82 @@
+#pragma once
+// Original Schlick rational lobe, the cheap stand-in for cos^n.
+//
+//     lobe(u, n) = u / (n (1 - u) + u)
+//     BRDF       = coef(n) lobe(u, n),   coef(n) E(n) = 1 at normal incidence
+//
+// Citation: Schlick 1994, "A Fast Alternative to Phong's Specular Model" (Graphics Gems IV).
+// GLSL twin: shaders/schlickbrdf/schlick.glsl
+//
+// Parameters: u = lobe cosine (R.V for `schlick`, N.H for `schlick_half`), meaningful in [0, 1];
+// n = specularity, n > 0, stated accuracy on [1e-3, 1e8].
+// Edges: u <= 0 (or NaN) gives 0; u > 1 is treated as 1; the lobe is in [0, 1] with lobe(1) = 1.
+// n <= 0 or NaN behaves like n = 0 (lobe 1 for u > 0). Its tail is heavy, ~ 1/(n (1 - u)), so
+// Phong's normalization over-brightens it by 1.6x at n = 10 and 7.7x at n = 1e4: it needs its own.
+// n -> infinity: coef ~ n / (2 pi (ln n - 3/2)) grows more slowly than Phong's (n + 2) / (2 pi).
+
+#include "common.hpp"
+#include "detail/rational_moment.hpp"
+
+namespace schlickbrdf {
+
+template <class T>
+SBRDF_FUNC T schlick_lobe(T u, T n) {
+  check_floating<T>();
+  T uc = saturate(u);
+  T nc = nonnegative(n);
+  // Same stable form as the modified lobe; d >= u, so the quotient is at most 1.
+  T d = nc * (T(1) - uc) + uc;
+  T value = uc / floor_denominator(d);
+  return uc > T(0) ? value : T(0);
+}
+
+// Int_s(n) = integral_0^1 lobe(u, n) u du. Closed form (docs/normalization.md):
+//     Int_s(n) = [(1 - n)(1 - 3n)/2 - n^2 ln n] / (1 - n)^3,   Int_s(1) = 1/3,
+// evaluated through detail::rational_moment with P(u) = u^2, C = 1, k = 1.
+template <class T>
+SBRDF_FUNC T schlick_moment(T n) {
+  check_floating<T>();
+  const T p[3] = {T(0), T(0), T(1)};
+  return detail::rational_moment<T, 2>(p, clamp_specularity(n), T(1), 1, T(0));
+}
+
+// Exact normalization of `schlick`: coef(n) = 1 / (2 pi Int_s(n)).
+template <class T>
+SBRDF_FUNC T schlick_norm(T n) {
+  check_floating<T>();
+  return T(1) / (T(2) * pi_v<T> * schlick_moment(n));
+}
+
+// Normal-incidence energy of the half-vector variant: E = 8 pi integral_{1/sqrt2}^1
+// lobe(s) s (2 s^2 - 1) ds, i.e. rational_moment with P(s) = 2 s^4 - s^2, C = 1, k = 1.
+template <class T>
+SBRDF_FUNC T schlick_half_moment(T n) {
+  check_floating<T>();
+  const T p[5] = {T(0), T(0), T(-1), T(0), T(2)};
+  return detail::rational_moment<T, 4>(p, clamp_specularity(n), T(1), 1, inv_sqrt2_v<T>);
+}
+
+// Exact normalization of `schlick_half`: coef(n) = 1 / (8 pi moment(n)).
+template <class T>
+SBRDF_FUNC T schlick_half_norm(T n) {
+  check_floating<T>();
+  return T(1) / (T(8) * pi_v<T> * schlick_half_moment(n));
+}
+
+// BRDF of `schlick`: coef * lobe(R.V); 0 below the horizon.
+template <class T>
+SBRDF_FUNC T schlick_brdf(T NoL, T NoV, T LoV, T n, T coef) {
+  check_floating<T>();
+  T f = coef * schlick_lobe(reflect_cosine(NoL, NoV, LoV), n);
+  return above_horizon(NoL, NoV) ? f : T(0);
+}
+
+// BRDF of `schlick_half`: coef * lobe(N.H); 0 below the horizon.
+template <class T>
+SBRDF_FUNC T schlick_half_brdf(T NoL, T NoV, T LoV, T n, T coef) {
+  check_floating<T>();
+  T f = coef * schlick_lobe(half_cosine(NoL, NoV, LoV), n);
+  return above_horizon(NoL, NoV) ? f : T(0);
+}
+
+}  // namespace schlickbrdf

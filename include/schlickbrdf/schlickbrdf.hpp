@@ -1,0 +1,15 @@
+#pragma once
+// Umbrella header of schlickbrdf: normalized modified Schlick and reference BRDF lobes,
+// exact normalizations, adaptive Gauss-Kronrod energy checks. GLSL twin: shaders/schlickbrdf.glsl
+
+#include "version.hpp"
+#include "common.hpp"
+#include "quadrature.hpp"
+#include "modified_schlick.hpp"
+#include "schlick.hpp"
+#include "cosine_power.hpp"
+#include "gaussian.hpp"
+#include "models.hpp"
+#include "energy.hpp"
+#include "validate.hpp"
+#include "vector.hpp"
