@@ -5,7 +5,7 @@ include(Catch)
 # test_quadrature.cpp, ...), so adding a property file needs no edit here.
 file(GLOB SCHLICKBRDF_TEST_SOURCES CONFIGURE_DEPENDS "${CMAKE_CURRENT_SOURCE_DIR}/test_*.cpp")
 add_executable(schlickbrdf_tests main.cpp ${SCHLICKBRDF_TEST_SOURCES})
-target_link_libraries(schlickbrdf_tests PRIVATE schlickbrdf::schlickbrdf schlickbrdf_warnings)
+target_link_libraries(schlickbrdf_tests PRIVATE schlickbrdf::schlickbrdf schlickbrdf_cli schlickbrdf_warnings)
 target_include_directories(schlickbrdf_tests PRIVATE "${CMAKE_CURRENT_SOURCE_DIR}")
 find_package(Boost 1.74 QUIET)
 if(Boost_FOUND)

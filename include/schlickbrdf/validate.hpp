@@ -18,15 +18,14 @@ inline std::string format_value(double x) {
   return buf;
 }
 
-// n must be finite and in [specularity_min, specularity_max] (the domain where every
+// n must be finite and in [specularity_min, specularity_max] = [1e-6, 1e10] (the domain where every
 // normalization is accurate and finite; evaluation clamps into it).
 inline std::string check_specularity(double n) {
   if (std::isnan(n)) return "specularity n is NaN; it must be a finite number > 0";
   if (std::isinf(n)) return "specularity n is infinite; it must be a finite number > 0";
   if (n <= 0) return "specularity n = " + format_value(n) + " must be > 0";
   if (n < specularity_min<double> || n > specularity_max<double>)
-    return "specularity n = " + format_value(n) + " is outside the supported range [" +
-           format_value(specularity_min<double>) + ", " + format_value(specularity_max<double>) + "]";
+    return "specularity n = " + format_value(n) + " is outside the supported range [1e-6, 1e10]";
   return {};
 }
 
