@@ -68,7 +68,8 @@ if(SCHLICKBRDF_INSTALL)
           DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/schlickbrdf)
   configure_package_config_file(cmake/schlickbrdfConfig.cmake.in
     "${CMAKE_CURRENT_BINARY_DIR}/schlickbrdfConfig.cmake"
-    INSTALL_DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/schlickbrdf)
+    INSTALL_DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/schlickbrdf
+    PATH_VARS CMAKE_INSTALL_DATADIR)
   # Header-only: any architecture may consume it.
   write_basic_package_version_file("${CMAKE_CURRENT_BINARY_DIR}/schlickbrdfConfigVersion.cmake"
     COMPATIBILITY SameMinorVersion ARCH_INDEPENDENT)

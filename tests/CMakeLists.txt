@@ -4,6 +4,9 @@ include(Catch)
 # One Catch2 executable for the CPU properties; files are named by property (test_energy.cpp,
 # test_quadrature.cpp, ...), so adding a property file needs no edit here.
 file(GLOB SCHLICKBRDF_TEST_SOURCES CONFIGURE_DEPENDS "${CMAKE_CURRENT_SOURCE_DIR}/test_*.cpp")
+if(NOT TARGET schlickbrdf_cli)
+  message(FATAL_ERROR "SCHLICKBRDF_BUILD_TESTS needs SCHLICKBRDF_BUILD_EXAMPLES (the CLI is under test)")
+endif()
 add_executable(schlickbrdf_tests main.cpp ${SCHLICKBRDF_TEST_SOURCES})
 target_link_libraries(schlickbrdf_tests PRIVATE schlickbrdf::schlickbrdf schlickbrdf_cli schlickbrdf_warnings)
 target_include_directories(schlickbrdf_tests PRIVATE "${CMAKE_CURRENT_SOURCE_DIR}")
@@ -18,6 +21,19 @@ catch_discover_tests(schlickbrdf_tests)
 if(EXISTS "${CMAKE_CURRENT_SOURCE_DIR}/vulkan/CMakeLists.txt")
   add_subdirectory(vulkan)
 endif()
-if(EXISTS "${CMAKE_CURRENT_SOURCE_DIR}/consumer/CMakeLists.txt")
-  add_subdirectory(consumer_tests)
-endif()
+# A user project built against the installed tree (find_package) and as a subdirectory.
+foreach(mode find_package subdirectory)
+  add_test(NAME consumer_${mode}
+           COMMAND "${CMAKE_COMMAND}" -DMODE=${mode} "-DSOURCE_DIR=${PROJECT_SOURCE_DIR}"
+                   "-DBUILD_DIR=${PROJECT_BINARY_DIR}" "-DWORK_DIR=${PROJECT_BINARY_DIR}/consumer_${mode}"
+                   "-DGENERATOR=${CMAKE_GENERATOR}" -P "${CMAKE_CURRENT_SOURCE_DIR}/consumer/run_consumer.cmake")
+endforeach()
+set_tests_properties(consumer_find_package consumer_subdirectory PROPERTIES LABELS consumer)
+
+# The installed binary's contract, through the real process: exit status 2, nothing on stdout.
+add_test(NAME cli_bad_input_exit_status
+         COMMAND "${CMAKE_COMMAND}" -DPROGRAM=$<TARGET_FILE:schlickbrdf_app>
+                 -P "${CMAKE_CURRENT_SOURCE_DIR}/cli_bad_input.cmake")
+add_test(NAME cli_report COMMAND $<TARGET_FILE:schlickbrdf_app> report --out "${PROJECT_BINARY_DIR}/test_report")
+set_tests_properties(cli_report PROPERTIES
+  PASS_REGULAR_EXPRESSION "paper table: 11/11 values reproduced[^\n]*\npaper fit: max energy error on .2,1000. 4[.]234e-02 at n = 2;")

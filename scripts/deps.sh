@@ -1,0 +1,28 @@
+# Sourced by demo.sh and test.sh: installs the Debian 12 packages schlickbrdf needs, only those
+# missing, with apt (as root, or through sudo).
+SCHLICKBRDF_PACKAGES=(
+  g++ cmake ninja-build pkg-config           # toolchain
+  libglm-dev libcli11-dev nlohmann-json3-dev # library and CLI
+  catch2 libboost-math-dev                   # tests (Boost.Math: quadrature oracle only)
+  gnuplot-nox                                # report plots
+  glslang-tools libvulkan-dev mesa-vulkan-drivers vulkan-validationlayers  # GLSL twins on lavapipe
+)
+
+schlickbrdf_install_packages() {
+  local missing=()
+  for p in "${SCHLICKBRDF_PACKAGES[@]}"; do
+    dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")
+  done
+  [ ${#missing[@]} -eq 0 ] && return 0
+  echo "installing: ${missing[*]}"
+  local sudo=""
+  [ "$(id -u)" -ne 0 ] && sudo="sudo"
+  $sudo apt-get update -qq
+  DEBIAN_FRONTEND=noninteractive $sudo apt-get install -y -qq --no-install-recommends "${missing[@]}" >/dev/null
+}
+
+# Configures and builds into build/ (Release, Ninja).
+schlickbrdf_build() {
+  cmake -S . -B build -G Ninja -DCMAKE_BUILD_TYPE=Release >/dev/null
+  cmake --build build -j"$(nproc)"
+}
