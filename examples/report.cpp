@@ -196,7 +196,8 @@ int write_report(const report_options& options, std::ostream& out, std::ostream&
   // 4. Directional albedo over incidence.
   stage("directional albedo over incidence");
   md << "## 4. Directional albedo rho(theta_i) of the normalized models\n\n";
-  const std::vector<double> albedo_n = {1, 10, 100, 1000};
+  // n = 0.1 shows the small-n energy gain of the modified Schlick lobes (section 5).
+  const std::vector<double> albedo_n = {0.1, 1, 10, 100, 1000};
   for (const sb::model_info& mi : sb::model_table) {
     md << "### " << mi.name << "\n\n| n |";
     for (double t : albedo_angles) md << " " << t << " deg |";
@@ -309,7 +310,7 @@ int write_report(const report_options& options, std::ostream& out, std::ostream&
       gp << "set terminal pngcairo size 900,560\nset output '" << (dir / "coef_error.png").string() << "'\n"
          << "set logscale xy\nset format y '10^{%L}'\nset xlabel 'n'\nset ylabel '|coef * E(n) - 1|'\n"
          << "set title 'Normal-incidence energy error of the modified Schlick normalization'\nset grid\n"
-         << "set key bottom right\n"
+         << "set key top right\n"
          << "plot '" << (dir / "coef_error.dat").string() << "' using 1:2 with lines lw 2 title 'paper fit', \\\n"
          << "     '' using 1:3 with points pt 7 ps 0.5 title 'exact closed form vs quadrature'\n";
     }
@@ -320,9 +321,9 @@ int write_report(const report_options& options, std::ostream& out, std::ostream&
       fs::path gpfile = dir / ("albedo_" + name + ".gp");
       std::ofstream gp(gpfile);
       gp << "set terminal pngcairo size 720,480\nset output '" << (dir / ("albedo_" + name + ".png")).string() << "'\n"
-         << "set xlabel 'theta_i (degrees)'\nset ylabel 'directional albedo'\nset xrange [0:90]\nset yrange [0:1.1]\n"
+         << "set xlabel 'theta_i (degrees)'\nset ylabel 'directional albedo'\nset xrange [0:90]\nset yrange [0:*]\n"
          << "set title '" << name << " (normalized at normal incidence)' noenhanced\nset grid\nset key bottom left\n"
-         << "plot for [k=2:5] '" << (dir / ("albedo_" + name + ".dat")).string()
+         << "plot for [k=2:" << albedo_n.size() + 1 << "] '" << (dir / ("albedo_" + name + ".dat")).string()
          << "' using 1:k with lines lw 2 title columnhead(k)\n";
       gp.close();
       why = run_gnuplot(gpfile);
