@@ -17,9 +17,20 @@ namespace schlickbrdf {
 template <class T>
 constexpr T pi_v = T(3.14159265358979323846);
 
+// The scalar types the core accepts: the floating-point types, plus test types that
+// specialize this trait (the GLSL parity suite instantiates the core on an interval type that
+// models the Vulkan precision rules).
+template <class T>
+struct is_scalar : std::is_floating_point<T> {};
+
+// True when T evaluates like the GLSL float twin (so it takes the float-only code paths, e.g.
+// acos_poly instead of std::acos). Test types that model a GPU float specialize it.
+template <class T>
+struct is_float_twin : std::is_same<T, float> {};
+
 template <class T>
 SBRDF_FUNC void check_floating() {
-  static_assert(std::is_floating_point<T>::value, "schlickbrdf: T must be a floating-point type");
+  static_assert(is_scalar<T>::value, "schlickbrdf: T must be a floating-point type");
 }
 
 // Clamp to [0, 1] written as selects (not std::fmax/std::fmin): compilers turn these into
@@ -99,7 +110,7 @@ SBRDF_FUNC T acos_poly(T x) {
 template <class T>
 SBRDF_FUNC T lobe_acos(T x) {
   check_floating<T>();
-  if constexpr (std::is_same<T, float>::value) {
+  if constexpr (is_float_twin<T>::value) {
     return acos_poly(x);
   } else {
     T xc = x < T(1) ? x : T(1);
