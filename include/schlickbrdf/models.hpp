@@ -155,7 +155,11 @@ struct model_traits {
   }
   template <class T>
   static SBRDF_FUNC T lobe(T u, T n) {
-    return schlickbrdf::lobe(info(M).lobe, u, n);
+    constexpr lobe_kind L = info(M).lobe;
+    if constexpr (L == lobe_kind::modified_schlick) return modified_schlick_lobe(u, n);
+    else if constexpr (L == lobe_kind::schlick) return schlick_lobe(u, n);
+    else if constexpr (L == lobe_kind::cosine_power) return cosine_power_lobe(u, n);
+    else return gaussian_lobe(u, n);
   }
   // The accurate normalization (info(M).default_method).
   template <class T>

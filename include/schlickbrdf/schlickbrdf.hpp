@@ -13,3 +13,4 @@
 #include "energy.hpp"
 #include "validate.hpp"
 #include "vector.hpp"
+#include "batch.hpp"
