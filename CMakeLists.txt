@@ -58,6 +58,10 @@ if(SCHLICKBRDF_BUILD_BENCH AND EXISTS "${CMAKE_CURRENT_SOURCE_DIR}/bench/CMakeLi
   add_subdirectory(bench)
 endif()
 
+# GLSL twins: the amalgamation schlickbrdf_all.glsl (installed with the shaders) and, with the
+# tests, their compile tests (shaders/CMakeLists.txt).
+add_subdirectory(shaders)
+
 if(SCHLICKBRDF_INSTALL)
   include(CMakePackageConfigHelpers)
   install(TARGETS schlickbrdf EXPORT schlickbrdfTargets)

@@ -1,0 +1,21 @@
+// Umbrella file of the schlickbrdf GLSL twins: normalized modified Schlick and reference BRDF
+// lobes, exact normalizations. GLSL twin of include/schlickbrdf/schlickbrdf.hpp
+// (the C++-only parts, the adaptive integrator, energy checks and validation, have no twin).
+//
+// Library file: no #version, no #extension. Vulkan/glslang:
+//     #extension GL_GOOGLE_include_directive : require
+//     #include "schlickbrdf.glsl"          // glslangValidator -I<prefix>/share/schlickbrdf/shaders
+// OpenGL without #include: paste schlickbrdf_all.glsl (the generated amalgamation, installed
+// next to this file) after your #version line.
+
+#ifndef SBRDF_SCHLICKBRDF_GLSL
+#define SBRDF_SCHLICKBRDF_GLSL
+
+#include "schlickbrdf/common.glsl"
+#include "schlickbrdf/modified_schlick.glsl"
+#include "schlickbrdf/schlick.glsl"
+#include "schlickbrdf/cosine_power.glsl"
+#include "schlickbrdf/gaussian.glsl"
+#include "schlickbrdf/models.glsl"
+
+#endif  // SBRDF_SCHLICKBRDF_GLSL

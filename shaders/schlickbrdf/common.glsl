@@ -1,0 +1,359 @@
+// Shared helpers of the schlickbrdf core: the precise qualifier, constants, the selects every
+// lobe uses, the two lobe-cosine parametrizations, and the one integral behind every closed-form
+// normalization of the rational lobes (detail::rational_moment).
+// GLSL twin of include/schlickbrdf/common.hpp and include/schlickbrdf/detail/rational_moment.hpp
+//
+// Library file: no #version, no #extension. Include it (or shaders/schlickbrdf.glsl) after your
+// #version line; with glslang, `#extension GL_GOOGLE_include_directive : require` and
+// -I<share/schlickbrdf/shaders>. OpenGL without include support: use schlickbrdf_all.glsl.
+//
+// How the twins stay comparable (GPU.md): every function is the C++ float instantiation written
+// with the same operation order and the same decimal constants (C++ `T(1.25)` <-> GLSL `1.25`,
+// both rounded decimal -> double -> float), and every arithmetic intermediate is SBRDF_PRECISE,
+// so the driver may neither fuse a*b+c nor re-associate (lavapipe otherwise does both). The C++
+// side must be built with -ffp-contract=off to match. Selects are written `cond ? a : b` as in C++.
+// Constants folded by glslang (both operands constant) are only ever exact: products with powers
+// of two, and 2/1.25 = 1.6, -2/1.25, 4/1.25, whose double-then-float rounding equals float division.
+
+#ifndef SBRDF_COMMON_GLSL
+#define SBRDF_COMMON_GLSL
+
+// `precise` (SPIR-V NoContraction) exists in GLSL >= 4.00 and GLSL ES >= 3.20; OpenGL GLSL 3.30
+// has no such keyword (nor does Vulkan GLSL below 4.00 in glslang), so it expands to nothing
+// there and the driver may contract. Define SBRDF_PRECISE yourself before the include to override.
+#ifndef SBRDF_PRECISE
+#if __VERSION__ >= 400 || (defined(GL_ES) && __VERSION__ >= 320)
+#define SBRDF_PRECISE precise
+#else
+#define SBRDF_PRECISE
+#endif
+#endif
+
+// pi to 21 significant digits; the literal rounds decimal -> double -> float exactly as C++
+// T(...) does, so both twins see the same constant (no f-suffixed literals here).
+const float sbrdf_pi_v = 3.14159265358979323846;
+
+// std::numeric_limits<float>::min() = FLT_MIN = 2^-126, the smallest normal float. GLSL has no
+// numeric_limits and no hex floats; 9 significant digits round-trip every float, so this literal
+// is exactly 2^-126.
+const float sbrdf_float_min = 1.17549435e-38;
+// std::numeric_limits<float>::epsilon() = FLT_EPSILON = 2^-23, written with enough digits to
+// round to exactly 2^-23.
+const float sbrdf_float_epsilon = 1.1920929e-07;
+
+// Clamp to [0, 1] written as selects (not max/min): compilers turn these into blend
+// instructions, so loops over the lobes vectorize. The lower select comes first so that NaN
+// (every comparison false) maps to 0, i.e. "below the horizon", never to the lobe peak.
+float sbrdf_saturate(float x) {
+  float y = x > 0.0 ? x : 0.0;
+  return y < 1.0 ? y : 1.0;
+}
+
+// max(x, 0) as a select; NaN maps to 0. Used for the specularity n inside evaluation, so a
+// negative or NaN n behaves like n = 0 (documented per lobe) instead of producing NaN.
+float sbrdf_nonnegative(float x) {
+  return x > 0.0 ? x : 0.0;
+}
+
+// Domain of the specularity n in which every normalization is accurate and finite in float
+// and double. The closed forms are stated and tested on [1e-3, 1e8]; the wider domain keeps
+// their intermediate powers finite in float (x^3 with x = w / (C - n), b^2 with b ~ n).
+// Validation (C++ validate.hpp) rejects n outside it; evaluation clamps into it.
+const float sbrdf_specularity_min = 1e-6;
+const float sbrdf_specularity_max = 1e10;
+
+// Clamps n into [specularity_min, specularity_max] with selects; NaN maps to the minimum.
+float sbrdf_clamp_specularity(float n) {
+  float m = n > sbrdf_specularity_min ? n : sbrdf_specularity_min;
+  return m < sbrdf_specularity_max ? m : sbrdf_specularity_max;
+}
+
+// 1/sqrt(2): the lower end of u = N.H at normal incidence (theta_v = pi/2 gives H at pi/4).
+const float sbrdf_inv_sqrt2_v = 0.707106781186547524401;
+
+// Floors a positive denominator at the smallest normal number: lobes divide by it, and the
+// floor keeps every quotient of a numerator in [0, 2] finite (2 / FLT_MIN = 1.7e38 < FLT_MAX)
+// where the true value would overflow (n -> 0 with u -> 0). Values above the floor are untouched.
+float sbrdf_floor_denominator(float x) {
+  float lo = sbrdf_float_min;
+  return x > lo ? x : lo;
+}
+
+// Inverse cosine on [-1, 1] from + - * / sqrt only, Abramowitz & Stegun 1964, "Handbook of
+// Mathematical Functions", eq. 4.4.46: acos(x) = sqrt(1-x) * (a0 + a1 x + ... + a7 x^7) on
+// [0, 1], |error| <= 2e-8 absolute (1.5e-8 relative near x = 1), and acos(-x) = pi - acos(x).
+// Why: lavapipe's GLSL acos is off by 1.6e-4 (GPU.md), so the float twins both use this.
+// Cost: 7 multiply-adds of the Horner chain plus one multiply (8 FMA-shaped operations, kept
+// unfused by precise), one sqrt and four selects, against a single built-in acos.
+// Input is clamped to [-1, 1].
+float sbrdf_acos_poly(float x) {
+  float xc = x < 1.0 ? x : 1.0;
+  xc = xc > -1.0 ? xc : -1.0;
+  float ax = xc < 0.0 ? -xc : xc;
+  SBRDF_PRECISE float p = -0.0012624911;
+  p = p * ax + 0.0066700901;
+  p = p * ax + -0.0170881256;
+  p = p * ax + 0.0308918810;
+  p = p * ax + -0.0501743046;
+  p = p * ax + 0.0889789874;
+  p = p * ax + -0.2145988016;
+  p = p * ax + 1.5707963050;
+  SBRDF_PRECISE float r = sqrt(1.0 - ax) * p;
+  SBRDF_PRECISE float pi_minus_r = sbrdf_pi_v - r;
+  return xc < 0.0 ? pi_minus_r : r;
+}
+
+// The inverse cosine the core uses: in C++ acos_poly for float (the GLSL twin's precision) and
+// std::acos for double and long double (the reference); GLSL is float only, so always acos_poly.
+float sbrdf_lobe_acos(float x) {
+  return sbrdf_acos_poly(x);
+}
+
+// Lobe cosine of the reflection parametrization: u = R.V with R = 2(N.L)N - L the mirror of L
+// about N; expanded, R.V = 2 (N.L)(N.V) - L.V, so it needs only the three cosines.
+// Phong 1975 and the paper use this one.
+float sbrdf_reflect_cosine(float NoL, float NoV, float LoV) {
+  SBRDF_PRECISE float u = 2.0 * NoL * NoV - LoV;
+  return u;
+}
+
+// Lobe cosine of the half-vector parametrization: u = N.H with H = (L+V)/|L+V|;
+// |L+V| = sqrt(2 + 2 L.V) for unit L and V. Blinn 1977 uses this one.
+// The squared length is floored (floor_denominator): L = -V gives |L+V| = 0, and then
+// N.L + N.V = 0 too, so the floor turns 0/0 into 0 instead of NaN.
+float sbrdf_half_cosine(float NoL, float NoV, float LoV) {
+  SBRDF_PRECISE float len2 = 2.0 + 2.0 * LoV;
+  SBRDF_PRECISE float u = (NoL + NoV) / sqrt(sbrdf_floor_denominator(len2));
+  return u;
+}
+
+// True when both directions are strictly above the horizon; a BRDF is 0 otherwise.
+bool sbrdf_above_horizon(float NoL, float NoV) {
+  return NoL > 0.0 && NoV > 0.0;
+}
+
+// ---------------------------------------------------------------------------------------------
+// detail/rational_moment.hpp
+//
+// The one integral behind every closed-form normalization of the rational lobes:
+//
+//     I = integral_{s0}^{1} P(s) / w(s)^k ds,   w(s) = n (1 - s) + C s,   k = 1 or 2,
+//
+// with P a polynomial of degree D (coefficients p[0..D], p[i] multiplies s^i). The modified
+// Schlick lobe has C = 1.25, k = 2; Schlick's has C = 1, k = 1; s0 = 0 for the reflection
+// parametrization and 1/sqrt(2) for the half-vector one (docs/normalization.md derives the P).
+// GLSL has no templates: rational_moment<T, D> is written out once per degree the core
+// instantiates, sbrdf_rational_moment_2 (p[3]) and sbrdf_rational_moment_4 (p[5]); the two
+// bodies are identical except for D. (A macro cannot generate them: GLSL 3.30 has no line
+// continuation.)
+//
+// Two evaluations, chosen by z = (w(1) - w(s0)) / (w(1) + w(s0)) = (C - n)(1 - s0) / (w0 + C):
+//  * |z| < 1/2: a power series in z. With s = sm + hs v (v in [-1, 1]) w = m (1 + z v), so
+//        I = hs m^-k sum_j c_j (-z)^j sum_i r_i M(i + j),  M(q) = 2/(q+1) for even q, else 0,
+//    where r_i are the coefficients of P(sm + hs v) in v and c_j = j + 1 (k = 2) or 1 (k = 1).
+//    Terms fall like |z|^j: 57 terms reach double rounding at |z| = 1/2, 24 reach float's.
+//    This branch covers the removable singularity n = C (z = 0), where the closed form is 0/0.
+//  * |z| >= 1/2: the closed form. Expanding P around the pole ss = -n/(C - n) of 1/w
+//    (Taylor coefficients e_q by repeated synthetic division, no cancellation) and writing
+//    x = s - ss = w / (C - n):
+//        I = (C - n)^-k sum_q e_q X_q,  X_q = log(w1/w0) if q = k - 1,
+//                                        else (x1^(q-k+1) - x0^(q-k+1)) / (q-k+1).
+//    Working in x rather than w keeps every power O(1) or a plain reciprocal, so nothing
+//    overflows for n up to 1e10 in float.
+// Measured against mpmath (40 digits) over n in [1e-3, 1e8] in double: at most 1.3e-15
+// relative for all four normalizations; the threshold 1/2 was chosen from 0.3..0.7 as the one
+// where both branches stay below 1.5e-15.
+
+// |z| below this uses the series (see above for why 1/2).
+const float sbrdf_rational_moment_series_limit = 0.5;
+
+// Upper bound on series terms: at |z| < 1/2, double needs 57, long double 67; 200 leaves room
+// (float stops after about 24).
+const int sbrdf_rational_moment_max_terms = 200;
+
+// x^e for e >= 0 by repeated multiplication (detail::integer_power).
+float sbrdf_integer_power(float x, int e) {
+  SBRDF_PRECISE float r = 1.0;
+  for (int i = 0; i < e; ++i) r *= x;
+  return r;
+}
+
+// detail::rational_moment<float, 2>.
+float sbrdf_rational_moment_2(float p[3], float n, float C, int k, float s0) {
+  SBRDF_PRECISE float w0 = n * (1.0 - s0) + C * s0;  // same stable form as the lobe
+  float w1 = C;
+  SBRDF_PRECISE float z = (C - n) * (1.0 - s0) / (w0 + w1);
+
+  if (abs(z) < sbrdf_rational_moment_series_limit) {
+    SBRDF_PRECISE float sm = 0.5 * (1.0 + s0);
+    SBRDF_PRECISE float hs = 0.5 * (1.0 - s0);
+    SBRDF_PRECISE float m = 0.5 * (w0 + w1);
+    // r_i: coefficients of R(v) = P(sm + hs v) = sum_j p_j (sm + hs v)^j.
+    float r[3];
+    float rmax = 0.0;
+    SBRDF_PRECISE float hs_i = 1.0;
+    for (int i = 0; i <= 2; ++i) {
+      SBRDF_PRECISE float acc = 0.0;
+      SBRDF_PRECISE float binom = 1.0;  // binom(j, i), starting at j = i
+      SBRDF_PRECISE float sm_pow = 1.0;  // sm^(j - i)
+      for (int j = i; j <= 2; ++j) {
+        acc += p[j] * binom * sm_pow;
+        binom = binom * float(j + 1) / float(j + 1 - i);
+        sm_pow *= sm;
+      }
+      SBRDF_PRECISE float ri = acc * hs_i;
+      r[i] = ri;
+      hs_i *= hs;
+      float ar = abs(r[i]);
+      rmax = ar > rmax ? ar : rmax;
+    }
+    SBRDF_PRECISE float total = 0.0;
+    SBRDF_PRECISE float zj = 1.0;  // (-z)^j
+    SBRDF_PRECISE float stop = sbrdf_float_epsilon / 8.0;
+    for (int j = 0; j < sbrdf_rational_moment_max_terms; ++j) {
+      SBRDF_PRECISE float inner = 0.0;
+      for (int i = 0; i <= 2; ++i) {
+        int q = i + j;
+        if (q % 2 == 0) inner += r[i] * (2.0 / float(q + 1));
+      }
+      float cj = k == 2 ? float(j + 1) : 1.0;
+      total += cj * zj * inner;
+      // Remaining terms are bounded by a geometric tail of ratio |z| < 1/2, i.e. at most about
+      // twice the next one; stop once that is below eps/8 of the sum.
+      SBRDF_PRECISE float tail = abs(cj * zj) * rmax;
+      SBRDF_PRECISE float bound = stop * abs(total);
+      if (j > 2 && tail < bound) break;
+      zj *= -z;
+    }
+    SBRDF_PRECISE float mk = k == 2 ? m * m : m;
+    SBRDF_PRECISE float series = hs * total / mk;
+    return series;
+  }
+
+  SBRDF_PRECISE float b = C - n;
+  SBRDF_PRECISE float ss = -n / b;
+  // e_q: Taylor coefficients of P about ss, by repeated synthetic division.
+  float a[3];
+  for (int i = 0; i <= 2; ++i) a[i] = p[i];
+  float e[3];
+  for (int q = 0; q <= 2; ++q) {
+    int top = 2 - q;
+    float acc = a[top];
+    for (int i = top - 1; i >= 0; --i) {
+      SBRDF_PRECISE float next = a[i] + acc * ss;
+      a[i + 1] = acc;  // quotient coefficient of s^i stored one place up
+      acc = next;
+    }
+    e[q] = acc;
+    for (int i = 0; i < top; ++i) a[i] = a[i + 1];
+  }
+  SBRDF_PRECISE float x0 = w0 / b;
+  SBRDF_PRECISE float x1 = w1 / b;
+  SBRDF_PRECISE float total = 0.0;
+  for (int q = 0; q <= 2; ++q) {
+    int ex = q - k + 1;
+    SBRDF_PRECISE float X;
+    if (ex == 0) {
+      X = log(w1 / w0);
+    } else if (ex < 0) {
+      X = (sbrdf_integer_power(1.0 / x1, -ex) - sbrdf_integer_power(1.0 / x0, -ex)) / float(ex);
+    } else {
+      X = (sbrdf_integer_power(x1, ex) - sbrdf_integer_power(x0, ex)) / float(ex);
+    }
+    total += e[q] * X;
+  }
+  SBRDF_PRECISE float bk = k == 2 ? b * b : b;
+  SBRDF_PRECISE float closed = total / bk;
+  return closed;
+}
+
+// detail::rational_moment<float, 4>: the body of sbrdf_rational_moment_2 with D = 4.
+float sbrdf_rational_moment_4(float p[5], float n, float C, int k, float s0) {
+  SBRDF_PRECISE float w0 = n * (1.0 - s0) + C * s0;  // same stable form as the lobe
+  float w1 = C;
+  SBRDF_PRECISE float z = (C - n) * (1.0 - s0) / (w0 + w1);
+
+  if (abs(z) < sbrdf_rational_moment_series_limit) {
+    SBRDF_PRECISE float sm = 0.5 * (1.0 + s0);
+    SBRDF_PRECISE float hs = 0.5 * (1.0 - s0);
+    SBRDF_PRECISE float m = 0.5 * (w0 + w1);
+    // r_i: coefficients of R(v) = P(sm + hs v) = sum_j p_j (sm + hs v)^j.
+    float r[5];
+    float rmax = 0.0;
+    SBRDF_PRECISE float hs_i = 1.0;
+    for (int i = 0; i <= 4; ++i) {
+      SBRDF_PRECISE float acc = 0.0;
+      SBRDF_PRECISE float binom = 1.0;  // binom(j, i), starting at j = i
+      SBRDF_PRECISE float sm_pow = 1.0;  // sm^(j - i)
+      for (int j = i; j <= 4; ++j) {
+        acc += p[j] * binom * sm_pow;
+        binom = binom * float(j + 1) / float(j + 1 - i);
+        sm_pow *= sm;
+      }
+      SBRDF_PRECISE float ri = acc * hs_i;
+      r[i] = ri;
+      hs_i *= hs;
+      float ar = abs(r[i]);
+      rmax = ar > rmax ? ar : rmax;
+    }
+    SBRDF_PRECISE float total = 0.0;
+    SBRDF_PRECISE float zj = 1.0;  // (-z)^j
+    SBRDF_PRECISE float stop = sbrdf_float_epsilon / 8.0;
+    for (int j = 0; j < sbrdf_rational_moment_max_terms; ++j) {
+      SBRDF_PRECISE float inner = 0.0;
+      for (int i = 0; i <= 4; ++i) {
+        int q = i + j;
+        if (q % 2 == 0) inner += r[i] * (2.0 / float(q + 1));
+      }
+      float cj = k == 2 ? float(j + 1) : 1.0;
+      total += cj * zj * inner;
+      // Remaining terms are bounded by a geometric tail of ratio |z| < 1/2, i.e. at most about
+      // twice the next one; stop once that is below eps/8 of the sum.
+      SBRDF_PRECISE float tail = abs(cj * zj) * rmax;
+      SBRDF_PRECISE float bound = stop * abs(total);
+      if (j > 4 && tail < bound) break;
+      zj *= -z;
+    }
+    SBRDF_PRECISE float mk = k == 2 ? m * m : m;
+    SBRDF_PRECISE float series = hs * total / mk;
+    return series;
+  }
+
+  SBRDF_PRECISE float b = C - n;
+  SBRDF_PRECISE float ss = -n / b;
+  // e_q: Taylor coefficients of P about ss, by repeated synthetic division.
+  float a[5];
+  for (int i = 0; i <= 4; ++i) a[i] = p[i];
+  float e[5];
+  for (int q = 0; q <= 4; ++q) {
+    int top = 4 - q;
+    float acc = a[top];
+    for (int i = top - 1; i >= 0; --i) {
+      SBRDF_PRECISE float next = a[i] + acc * ss;
+      a[i + 1] = acc;  // quotient coefficient of s^i stored one place up
+      acc = next;
+    }
+    e[q] = acc;
+    for (int i = 0; i < top; ++i) a[i] = a[i + 1];
+  }
+  SBRDF_PRECISE float x0 = w0 / b;
+  SBRDF_PRECISE float x1 = w1 / b;
+  SBRDF_PRECISE float total = 0.0;
+  for (int q = 0; q <= 4; ++q) {
+    int ex = q - k + 1;
+    SBRDF_PRECISE float X;
+    if (ex == 0) {
+      X = log(w1 / w0);
+    } else if (ex < 0) {
+      X = (sbrdf_integer_power(1.0 / x1, -ex) - sbrdf_integer_power(1.0 / x0, -ex)) / float(ex);
+    } else {
+      X = (sbrdf_integer_power(x1, ex) - sbrdf_integer_power(x0, ex)) / float(ex);
+    }
+    total += e[q] * X;
+  }
+  SBRDF_PRECISE float bk = k == 2 ? b * b : b;
+  SBRDF_PRECISE float closed = total / bk;
+  return closed;
+}
+
+#endif  // SBRDF_COMMON_GLSL

@@ -1,0 +1,65 @@
+// Cosine-power lobe: Phong (around the mirror direction) and Blinn-Phong (around the normal, in
+// the half vector).
+//
+//     lobe(u, n) = u^n
+//     phong:       u = R.V, coef = (n + 2) / (2 pi)                         (exact)
+//     blinn_phong: u = N.H, coef = (n + 2)(n + 4) / (8 pi (2^(-n/2) + n))   (exact)
+//                  common alternative (n + 8) / (8 pi) ("blinn8"), above the exact factor for
+//                  every n > 0 (+7.5% near n = 8.8), so it does not conserve energy.
+//
+// Citations: Phong 1975, "Illumination for Computer Generated Pictures"; Blinn 1977, "Models of
+// Light Reflection for Computer Synthesized Pictures"; normalizations: Lewis 1994, "Making
+// Shaders More Physically Plausible" (Phong), Giesen 2009, "The Blinn-Phong Normalization
+// Zoo" (exact Blinn-Phong), Akenine-Moller, Haines, Hoffman 2008, "Real-Time Rendering" (blinn8).
+// GLSL twin of include/schlickbrdf/cosine_power.hpp
+//
+// Parameters: u in [0, 1]; n >= 0 (n = 0 is Lambert's lobe), stated accuracy on [1e-3, 1e8].
+// Edges: u <= 0 (or NaN) gives 0 (also for n = 0, where pow(0, 0) would be 1; GLSL leaves
+// pow(0, y <= 0) undefined, and the select discards it); u > 1 is treated as 1; n < 0 or NaN
+// behaves like n = 0. n -> infinity: a delta at u = 1.
+// GPU note: GLSL pow is exp2(n log2(u)) with driver-defined error (lavapipe: up to 1.1e-4
+// relative for n <= 1000, GPU.md), so this lobe matches the C++ only to that tolerance.
+
+#ifndef SBRDF_COSINE_POWER_GLSL
+#define SBRDF_COSINE_POWER_GLSL
+
+#include "common.glsl"
+
+float sbrdf_cosine_power_lobe(float u, float n) {
+  float uc = sbrdf_saturate(u);
+  float value = pow(uc, sbrdf_nonnegative(n));
+  return uc > 0.0 ? value : 0.0;
+}
+
+// Exact normalization of `phong`: E = 2 pi / (n + 2).
+float sbrdf_phong_norm(float n) {
+  SBRDF_PRECISE float coef = (sbrdf_clamp_specularity(n) + 2.0) / (2.0 * sbrdf_pi_v);
+  return coef;
+}
+
+// Exact normalization of `blinn_phong`: E = 8 pi (n + 2^(-n/2)) / ((n + 2)(n + 4)).
+float sbrdf_blinn_phong_norm(float n) {
+  float nc = sbrdf_clamp_specularity(n);
+  SBRDF_PRECISE float coef = (nc + 2.0) * (nc + 4.0) / (8.0 * sbrdf_pi_v * (exp2(-0.5 * nc) + nc));
+  return coef;
+}
+
+// The common Blinn-Phong normalization (n + 8) / (8 pi); kept for comparison only.
+float sbrdf_blinn_phong_norm_blinn8(float n) {
+  SBRDF_PRECISE float coef = (sbrdf_clamp_specularity(n) + 8.0) / (8.0 * sbrdf_pi_v);
+  return coef;
+}
+
+// BRDF of `phong`: coef * (R.V)^n; 0 below the horizon.
+float sbrdf_phong_brdf(float NoL, float NoV, float LoV, float n, float coef) {
+  SBRDF_PRECISE float f = coef * sbrdf_cosine_power_lobe(sbrdf_reflect_cosine(NoL, NoV, LoV), n);
+  return sbrdf_above_horizon(NoL, NoV) ? f : 0.0;
+}
+
+// BRDF of `blinn_phong`: coef * (N.H)^n; 0 below the horizon.
+float sbrdf_blinn_phong_brdf(float NoL, float NoV, float LoV, float n, float coef) {
+  SBRDF_PRECISE float f = coef * sbrdf_cosine_power_lobe(sbrdf_half_cosine(NoL, NoV, LoV), n);
+  return sbrdf_above_horizon(NoL, NoV) ? f : 0.0;
+}
+
+#endif  // SBRDF_COSINE_POWER_GLSL

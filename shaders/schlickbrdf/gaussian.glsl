@@ -1,0 +1,184 @@
+// Gaussian lobe in the lobe angle.
+//
+//     lobe(u, n) = exp(-n alpha^2),   alpha = acos(u)
+//     BRDF       = coef(n) lobe(u, n),   coef(n) E(n) = 1 at normal incidence
+//
+// Citation: Ward 1992, "Measuring and Modeling Anisotropic Reflection" (isotropic Gaussian lobe
+// exp(-tan^2 / m^2)); the form in the lobe angle is the one the paper compares against.
+// GLSL twin of include/schlickbrdf/gaussian.hpp
+//
+// Parameters: u in [0, 1]; n > 0 (n ~ 1/m^2 for a slope width m), stated accuracy on [1e-3, 1e8].
+// Edges: u <= 0 (or NaN) gives 0; u > 1 is treated as 1; n < 0 or NaN behaves like n = 0
+// (lobe 1 for u > 0). The float twin uses acos_poly (error 2e-8 absolute, see common.glsl), so
+// float lobes differ from double by up to 2 n alpha * 2e-8 relative.
+// Normalization: no elementary closed form. With alpha the lobe angle,
+//     reflect: E(n) = pi integral_0^{pi/2} exp(-n a^2) sin(2a) da
+//     half:    E(n) = 2 pi integral_0^{pi/4} exp(-n b^2) sin(4b) db   (u = cos b = N.H, L = N)
+// For large n the range can be extended to infinity (error exp(-n pi^2/4), exp(-n pi^2/16)),
+// where the integral is the convergent series of Dawson's function:
+//     reflect: E = (pi/n) sum_k t_k, t_0 = 1, t_{k+1} = t_k * (-2 / ((2k + 3) n))
+//     half:    E = (4 pi/n) sum_k t_k, t_0 = 1, t_{k+1} = t_k * (-8 / ((2k + 3) n))
+// Below the thresholds a fixed composite 15-point Kronrod rule integrates the smooth integrand
+// (no adaptivity, so this GLSL twin can do the same). Both branches are checked against mpmath
+// to 1e-14 relative in double (tests/test_known_values.cpp).
+// GPU note: GLSL exp and sin carry the driver's error (lavapipe: exp up to 62 ULP, sin <= 1 ULP
+// on [-pi, pi], GPU.md); the lobe's acos is acos_poly in both twins for that reason.
+
+#ifndef SBRDF_GAUSSIAN_GLSL
+#define SBRDF_GAUSSIAN_GLSL
+
+#include "common.glsl"
+
+float sbrdf_gaussian_lobe(float u, float n) {
+  float uc = sbrdf_saturate(u);
+  float alpha = sbrdf_lobe_acos(uc);
+  SBRDF_PRECISE float value = exp(-sbrdf_nonnegative(n) * alpha * alpha);
+  return uc > 0.0 ? value : 0.0;
+}
+
+// ---- detail (C++ namespace schlickbrdf::detail) ----
+
+// Series thresholds: the horizon truncation exp(-n pi^2/4) at n = 16 is 6e-18 and
+// exp(-n pi^2/16) at n = 64 is 7e-18, below double rounding of E.
+const float sbrdf_gaussian_series_min_n = 16.0;
+const float sbrdf_gaussian_half_series_min_n = 64.0;
+// Panels of the composite rule below the thresholds: the integrand's width is 1/sqrt(2n) >= 0.18
+// (reflect) and >= 0.09 (half); panels of 0.39 and 0.098 resolve it to double rounding.
+const int sbrdf_gaussian_panels = 4;
+const int sbrdf_gaussian_half_panels = 8;
+// Series terms: the ratio is at most 2/(3n) <= 1/24 (reflect) and 8/(3n) <= 1/24 (half), so
+// 14 terms reach 1e-19; 32 is a safe cap.
+const int sbrdf_gaussian_series_max_terms = 32;
+
+// Gauss-Kronrod G7/K15 tables on [-1, 1], symmetric: a node x is used as +x and -x; copied
+// digit for digit from detail::gk15_table in include/schlickbrdf/quadrature.hpp (which has no
+// GLSL twin of its own). Source: Piessens et al. 1983, QUADPACK dqk15 (arrays xgk, wgk),
+// rounded to 21 significant digits. Only the Kronrod value is computed here, so the Gauss
+// weights wg (used by quadrature.hpp's error estimate only) are not needed.
+// Kronrod abscissae, QUADPACK dqk15 xgk: xgk[1], xgk[3], xgk[5] are the Gauss abscissae,
+// the others the Kronrod additions; xgk[7] = 0 is the centre.
+const float sbrdf_gk15_xgk[8] = float[8](
+    0.991455371120812639207,
+    0.949107912342758524526,
+    0.864864423359769072790,
+    0.741531185599394439864,
+    0.586087235467691130294,
+    0.405845151377397166907,
+    0.207784955007898467601,
+    0.0);
+// Kronrod weights, QUADPACK dqk15 wgk, one per entry of xgk (wgk[7] belongs to the centre).
+const float sbrdf_gk15_wgk[8] = float[8](
+    0.0229353220105292249637,
+    0.0630920926299785532907,
+    0.104790010322250183840,
+    0.140653259715525918745,
+    0.169004726639267902827,
+    0.190350578064785409913,
+    0.204432940075298892414,
+    0.209482141084727828013);
+
+float sbrdf_gaussian_dawson_series(float n, float ratio_numerator) {
+  SBRDF_PRECISE float sum = 1.0;
+  SBRDF_PRECISE float term = 1.0;
+  for (int k = 0; k < sbrdf_gaussian_series_max_terms; ++k) {
+    term *= -ratio_numerator / (float(2 * k + 3) * n);
+    sum += term;
+    if (abs(term) < sbrdf_float_epsilon * 0.125) break;
+  }
+  return sum;
+}
+
+// The integrand f(a) = exp(-n a^2) sin(freq a) of gaussian_panel_integral: in C++ it is the
+// lambda `f` inside detail::gaussian_panel_integral; GLSL has no lambdas, so it is named here.
+float sbrdf_gaussian_panel_integrand(float n, float freq, float a) {
+  SBRDF_PRECISE float fa = exp(-n * a * a) * sin(freq * a);
+  return fa;
+}
+
+// integral_0^{upper} exp(-n a^2) sin(freq a) da by `panels` fixed 15-point Kronrod panels.
+// Each panel is gauss_kronrod15(f, h i, h (i + 1)).value of quadrature.hpp, inlined with the
+// same operation order (centre, then the Gauss abscissae j = 1, 3, 5, then the Kronrod-only
+// ones j = 0, 2, 4, 6, each as the sum f(centr - absc) + f(centr + absc)).
+float sbrdf_gaussian_panel_integral(float n, float freq, float upper, int panels) {
+  SBRDF_PRECISE float h = upper / float(panels);
+  SBRDF_PRECISE float sum = 0.0;
+  for (int i = 0; i < panels; ++i) {
+    SBRDF_PRECISE float a = h * float(i);
+    SBRDF_PRECISE float b = h * float(i + 1);
+    // Written as half-sums, so a = -max, b = max does not overflow.
+    SBRDF_PRECISE float centr = 0.5 * a + 0.5 * b;
+    SBRDF_PRECISE float hlgth = 0.5 * b - 0.5 * a;
+    SBRDF_PRECISE float fc = sbrdf_gaussian_panel_integrand(n, freq, centr);
+    SBRDF_PRECISE float resk = fc * sbrdf_gk15_wgk[7];
+    for (int j = 0; j < 3; ++j) {  // Gauss abscissae, shared by both rules
+      int jtw = 2 * j + 1;
+      SBRDF_PRECISE float absc = hlgth * sbrdf_gk15_xgk[jtw];
+      SBRDF_PRECISE float fval1 = sbrdf_gaussian_panel_integrand(n, freq, centr - absc);
+      SBRDF_PRECISE float fval2 = sbrdf_gaussian_panel_integrand(n, freq, centr + absc);
+      SBRDF_PRECISE float fsum = fval1 + fval2;
+      resk += sbrdf_gk15_wgk[jtw] * fsum;
+    }
+    for (int j = 0; j < 4; ++j) {  // Kronrod-only abscissae
+      int jtwm1 = 2 * j;
+      SBRDF_PRECISE float absc = hlgth * sbrdf_gk15_xgk[jtwm1];
+      SBRDF_PRECISE float fval1 = sbrdf_gaussian_panel_integrand(n, freq, centr - absc);
+      SBRDF_PRECISE float fval2 = sbrdf_gaussian_panel_integrand(n, freq, centr + absc);
+      SBRDF_PRECISE float fsum = fval1 + fval2;
+      resk += sbrdf_gk15_wgk[jtwm1] * fsum;
+    }
+    sum += resk * hlgth;  // gk15_result::value
+  }
+  return sum;
+}
+
+// ---- end of detail ----
+
+// Normal-incidence energy of `gaussian` (coef = 1).
+float sbrdf_gaussian_energy(float n) {
+  float nc = sbrdf_clamp_specularity(n);
+  if (nc >= sbrdf_gaussian_series_min_n) {
+    SBRDF_PRECISE float series = sbrdf_pi_v / nc * sbrdf_gaussian_dawson_series(nc, 2.0);
+    return series;
+  }
+  SBRDF_PRECISE float panel =
+      sbrdf_pi_v * sbrdf_gaussian_panel_integral(nc, 2.0, 0.5 * sbrdf_pi_v, sbrdf_gaussian_panels);
+  return panel;
+}
+
+// Normal-incidence energy of `gaussian_half` (coef = 1).
+float sbrdf_gaussian_half_energy(float n) {
+  float nc = sbrdf_clamp_specularity(n);
+  if (nc >= sbrdf_gaussian_half_series_min_n) {
+    SBRDF_PRECISE float series = 4.0 * sbrdf_pi_v / nc * sbrdf_gaussian_dawson_series(nc, 8.0);
+    return series;
+  }
+  SBRDF_PRECISE float panel = 2.0 * sbrdf_pi_v *
+      sbrdf_gaussian_panel_integral(nc, 4.0, 0.25 * sbrdf_pi_v, sbrdf_gaussian_half_panels);
+  return panel;
+}
+
+// Normalization of `gaussian`: 1 / E(n), series for n >= 16, composite Kronrod below.
+float sbrdf_gaussian_norm(float n) {
+  SBRDF_PRECISE float coef = 1.0 / sbrdf_gaussian_energy(n);
+  return coef;
+}
+
+// Normalization of `gaussian_half`: 1 / E(n), series for n >= 64, composite Kronrod below.
+float sbrdf_gaussian_half_norm(float n) {
+  SBRDF_PRECISE float coef = 1.0 / sbrdf_gaussian_half_energy(n);
+  return coef;
+}
+
+// BRDF of `gaussian`: coef * exp(-n acos(R.V)^2); 0 below the horizon.
+float sbrdf_gaussian_brdf(float NoL, float NoV, float LoV, float n, float coef) {
+  SBRDF_PRECISE float f = coef * sbrdf_gaussian_lobe(sbrdf_reflect_cosine(NoL, NoV, LoV), n);
+  return sbrdf_above_horizon(NoL, NoV) ? f : 0.0;
+}
+
+// BRDF of `gaussian_half`: coef * exp(-n acos(N.H)^2); 0 below the horizon.
+float sbrdf_gaussian_half_brdf(float NoL, float NoV, float LoV, float n, float coef) {
+  SBRDF_PRECISE float f = coef * sbrdf_gaussian_lobe(sbrdf_half_cosine(NoL, NoV, LoV), n);
+  return sbrdf_above_horizon(NoL, NoV) ? f : 0.0;
+}
+
+#endif  // SBRDF_GAUSSIAN_GLSL

@@ -1,0 +1,94 @@
+// Modified Schlick specular lobe: the paper's model.
+//
+//     lobe(u, n) = 2u / (c (n (1 - u) + c u)^2),   c = 1.25 (written 1 + 1/4 in the paper)
+//     BRDF       = coef(n) lobe(u, n),   coef(n) E(n) = 1 at normal incidence
+//
+// Citation: the paper on "the development of physically correct light reflectance model which is
+// based on the modified Schlick model" (Ukrainian journal article; title and authors lost in the
+// OCR, see docs/paper.md), built on Schlick 1994, "A Fast Alternative to Phong's Specular Model".
+// GLSL twin of include/schlickbrdf/modified_schlick.hpp
+//
+// Parameters: u = lobe cosine (R.V for `modified_schlick`, N.H for `modified_schlick_half`),
+// meaningful in [0, 1]; n = specularity, n > 0, stated accuracy on [1e-3, 1e8].
+// Edges: u <= 0 (or NaN) gives 0; u > 1 is treated as 1 (rounding of unit vectors); n <= 0 or
+// NaN behaves like n = 0 in the lobe, which then is 2/(c^3 u), finite for every u > 0 thanks to
+// floor_denominator. Peak lobe(1, n) = 2/c^3 = 1.024 for every n. n -> infinity: a delta at u = 1
+// with coef ~ (n - 3.75 + 2.5 ln(0.8 n)) / (2.56 pi).
+// Normalizations: exact (closed form with a series around the removable singularity n = c),
+// paper (the paper's fitted formula, kept to reproduce it; it does not conserve energy).
+
+#ifndef SBRDF_MODIFIED_SCHLICK_GLSL
+#define SBRDF_MODIFIED_SCHLICK_GLSL
+
+#include "common.glsl"
+
+// c = 1 + 1/4: the paper's constant; makes lobe(1) = 2/c^3 and puts the removable singularity
+// of the closed form at n = c.
+const float sbrdf_modified_schlick_c = 1.25;
+
+float sbrdf_modified_schlick_lobe(float u, float n) {
+  const float c = sbrdf_modified_schlick_c;
+  float uc = sbrdf_saturate(u);
+  float nc = sbrdf_nonnegative(n);
+  // n (1 - u) + c u, not n - n u + c u: the latter loses 1e-8 relative at n = 1e8 near u = 1.
+  SBRDF_PRECISE float d = nc * (1.0 - uc) + c * uc;
+  SBRDF_PRECISE float value = 2.0 * uc / sbrdf_floor_denominator(c * d * d);
+  return uc > 0.0 ? value : 0.0;
+}
+
+// Int(n) = integral_0^1 lobe(u, n) u du  (normal incidence, reflection parametrization).
+// Closed form (docs/normalization.md): with b = c - n,
+//     Int(n) = (2/c) [b (1 + n/c) - 2 n ln(c/n)] / b^3,   Int(c) = 1.024 / 3,
+// evaluated through sbrdf_rational_moment_2 with P(u) = 2u^2/c, k = 2.
+float sbrdf_modified_schlick_moment(float n) {
+  const float c = sbrdf_modified_schlick_c;
+  const float p[3] = float[3](0.0, 0.0, 2.0 / c);
+  return sbrdf_rational_moment_2(p, sbrdf_clamp_specularity(n), c, 2, 0.0);
+}
+
+// Exact normalization of `modified_schlick`: coef(n) = 1 / (2 pi Int(n)).
+// Relative error <= 1.3e-15 in double on [1e-3, 1e8] (the float twin: float rounding).
+float sbrdf_modified_schlick_norm(float n) {
+  SBRDF_PRECISE float coef = 1.0 / (2.0 * sbrdf_pi_v * sbrdf_modified_schlick_moment(n));
+  return coef;
+}
+
+// The paper's fitted normalization (its Fig. 5, size-12 candidate, rounded):
+//     coef(n) ~ 0.125 n - 45.76 / (n + 46.578) + 1.317
+// Energy error up to 4.2e-2 on [2, 1000] (at n = 2), 0.147 at n = 1; it overshoots where the
+// error is positive, so it does not conserve energy. Kept only to reproduce the paper.
+float sbrdf_modified_schlick_norm_paper(float n) {
+  float nc = sbrdf_clamp_specularity(n);
+  SBRDF_PRECISE float coef = 0.125 * nc - 45.76 / (nc + 46.578) + 1.317;
+  return coef;
+}
+
+// Normal-incidence energy of the half-vector variant (u = N.H, L = N, so u = cos(theta_v / 2)):
+//     E(n) = 8 pi integral_{1/sqrt2}^1 lobe(s) s (2 s^2 - 1) ds,
+// i.e. sbrdf_rational_moment_4 with P(s) = (4 s^4 - 2 s^2) / c, k = 2, s0 = 1/sqrt(2).
+float sbrdf_modified_schlick_half_moment(float n) {
+  const float c = sbrdf_modified_schlick_c;
+  const float p[5] = float[5](0.0, 0.0, -2.0 / c, 0.0, 4.0 / c);
+  return sbrdf_rational_moment_4(p, sbrdf_clamp_specularity(n), c, 2, sbrdf_inv_sqrt2_v);
+}
+
+// Exact normalization of `modified_schlick_half`: coef(n) = 1 / (8 pi moment(n)).
+float sbrdf_modified_schlick_half_norm(float n) {
+  SBRDF_PRECISE float coef = 1.0 / (8.0 * sbrdf_pi_v * sbrdf_modified_schlick_half_moment(n));
+  return coef;
+}
+
+// BRDF of `modified_schlick` from the three cosines (N.L, N.V, L.V of unit vectors pointing
+// away from the surface): coef * lobe(R.V); 0 when L or V is not strictly above the horizon.
+float sbrdf_modified_schlick_brdf(float NoL, float NoV, float LoV, float n, float coef) {
+  SBRDF_PRECISE float f = coef * sbrdf_modified_schlick_lobe(sbrdf_reflect_cosine(NoL, NoV, LoV), n);
+  return sbrdf_above_horizon(NoL, NoV) ? f : 0.0;
+}
+
+// BRDF of `modified_schlick_half`: coef * lobe(N.H); 0 below the horizon.
+float sbrdf_modified_schlick_half_brdf(float NoL, float NoV, float LoV, float n, float coef) {
+  SBRDF_PRECISE float f = coef * sbrdf_modified_schlick_lobe(sbrdf_half_cosine(NoL, NoV, LoV), n);
+  return sbrdf_above_horizon(NoL, NoV) ? f : 0.0;
+}
+
+#endif  // SBRDF_MODIFIED_SCHLICK_GLSL

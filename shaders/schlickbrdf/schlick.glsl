@@ -1,0 +1,69 @@
+// Original Schlick rational lobe, the cheap stand-in for cos^n.
+//
+//     lobe(u, n) = u / (n (1 - u) + u)
+//     BRDF       = coef(n) lobe(u, n),   coef(n) E(n) = 1 at normal incidence
+//
+// Citation: Schlick 1994, "A Fast Alternative to Phong's Specular Model" (Graphics Gems IV).
+// GLSL twin of include/schlickbrdf/schlick.hpp
+//
+// Parameters: u = lobe cosine (R.V for `schlick`, N.H for `schlick_half`), meaningful in [0, 1];
+// n = specularity, n > 0, stated accuracy on [1e-3, 1e8].
+// Edges: u <= 0 (or NaN) gives 0; u > 1 is treated as 1; the lobe is in [0, 1] with lobe(1) = 1.
+// n <= 0 or NaN behaves like n = 0 (lobe 1 for u > 0). Its tail is heavy, ~ 1/(n (1 - u)), so
+// Phong's normalization over-brightens it by 1.6x at n = 10 and 7.7x at n = 1e4: it needs its own.
+// n -> infinity: coef ~ n / (2 pi (ln n - 3/2)) grows more slowly than Phong's (n + 2) / (2 pi).
+
+#ifndef SBRDF_SCHLICK_GLSL
+#define SBRDF_SCHLICK_GLSL
+
+#include "common.glsl"
+
+float sbrdf_schlick_lobe(float u, float n) {
+  float uc = sbrdf_saturate(u);
+  float nc = sbrdf_nonnegative(n);
+  // Same stable form as the modified lobe; d >= u, so the quotient is at most 1.
+  SBRDF_PRECISE float d = nc * (1.0 - uc) + uc;
+  SBRDF_PRECISE float value = uc / sbrdf_floor_denominator(d);
+  return uc > 0.0 ? value : 0.0;
+}
+
+// Int_s(n) = integral_0^1 lobe(u, n) u du. Closed form (docs/normalization.md):
+//     Int_s(n) = [(1 - n)(1 - 3n)/2 - n^2 ln n] / (1 - n)^3,   Int_s(1) = 1/3,
+// evaluated through sbrdf_rational_moment_2 with P(u) = u^2, C = 1, k = 1.
+float sbrdf_schlick_moment(float n) {
+  const float p[3] = float[3](0.0, 0.0, 1.0);
+  return sbrdf_rational_moment_2(p, sbrdf_clamp_specularity(n), 1.0, 1, 0.0);
+}
+
+// Exact normalization of `schlick`: coef(n) = 1 / (2 pi Int_s(n)).
+float sbrdf_schlick_norm(float n) {
+  SBRDF_PRECISE float coef = 1.0 / (2.0 * sbrdf_pi_v * sbrdf_schlick_moment(n));
+  return coef;
+}
+
+// Normal-incidence energy of the half-vector variant: E = 8 pi integral_{1/sqrt2}^1
+// lobe(s) s (2 s^2 - 1) ds, i.e. sbrdf_rational_moment_4 with P(s) = 2 s^4 - s^2, C = 1, k = 1.
+float sbrdf_schlick_half_moment(float n) {
+  const float p[5] = float[5](0.0, 0.0, -1.0, 0.0, 2.0);
+  return sbrdf_rational_moment_4(p, sbrdf_clamp_specularity(n), 1.0, 1, sbrdf_inv_sqrt2_v);
+}
+
+// Exact normalization of `schlick_half`: coef(n) = 1 / (8 pi moment(n)).
+float sbrdf_schlick_half_norm(float n) {
+  SBRDF_PRECISE float coef = 1.0 / (8.0 * sbrdf_pi_v * sbrdf_schlick_half_moment(n));
+  return coef;
+}
+
+// BRDF of `schlick`: coef * lobe(R.V); 0 below the horizon.
+float sbrdf_schlick_brdf(float NoL, float NoV, float LoV, float n, float coef) {
+  SBRDF_PRECISE float f = coef * sbrdf_schlick_lobe(sbrdf_reflect_cosine(NoL, NoV, LoV), n);
+  return sbrdf_above_horizon(NoL, NoV) ? f : 0.0;
+}
+
+// BRDF of `schlick_half`: coef * lobe(N.H); 0 below the horizon.
+float sbrdf_schlick_half_brdf(float NoL, float NoV, float LoV, float n, float coef) {
+  SBRDF_PRECISE float f = coef * sbrdf_schlick_lobe(sbrdf_half_cosine(NoL, NoV, LoV), n);
+  return sbrdf_above_horizon(NoL, NoV) ? f : 0.0;
+}
+
+#endif  // SBRDF_SCHLICK_GLSL

@@ -1,0 +1,46 @@
+# Compile tests of the GLSL twins (ctest -R glsl), added from shaders/CMakeLists.txt:
+#   glsl_compile_vulkan450_{vert,frag,comp}  Vulkan GLSL 450 with #include, SPIR-V validated
+#   glsl_compile_gl330_{vert,frag}           OpenGL GLSL 3.30 core against the amalgamation
+#   glsl_compile_gl430_comp                  OpenGL GLSL 4.30 core (compute needs 4.30)
+#   glsl_library_rules                       no #version / #extension, include guards
+#   glsl_consumer_find_package               a user shader against the installed tree
+# Each test shader calls every public function through call_all.glsl.
+
+find_program(SBRDF_GLSLANG_VALIDATOR NAMES glslangValidator
+  DOC "glslangValidator used to compile the schlickbrdf GLSL shaders to SPIR-V")
+if(NOT SBRDF_GLSLANG_VALIDATOR)
+  message(STATUS "schlickbrdf: glslangValidator not found, GLSL compile tests skipped")
+  return()
+endif()
+
+foreach(stage vert frag comp)
+  add_test(NAME glsl_compile_vulkan450_${stage}
+           COMMAND "${SBRDF_GLSLANG_VALIDATOR}" -V --target-env vulkan1.1 --spirv-val
+                   "-I${PROJECT_SOURCE_DIR}/shaders"
+                   -o "${CMAKE_CURRENT_BINARY_DIR}/vulkan450_${stage}.spv"
+                   "${CMAKE_CURRENT_SOURCE_DIR}/vulkan450.${stage}")
+endforeach()
+
+# OpenGL: no #include, so compile_amalgamated.cmake pastes the amalgamation and call_all.glsl in
+# place of the marker line of each shader, and glslangValidator (no -V) validates the result as
+# OpenGL GLSL of the shader's #version.
+foreach(shader gl330.vert gl330.frag gl430.comp)
+  string(REPLACE "." "_" name "${shader}")
+  add_test(NAME glsl_compile_${name}
+           COMMAND "${CMAKE_COMMAND}" "-DGLSLANG=${SBRDF_GLSLANG_VALIDATOR}"
+                   "-DSHADER=${CMAKE_CURRENT_SOURCE_DIR}/${shader}"
+                   "-DPARTS=${SBRDF_GLSL_AMALGAMATION}|${CMAKE_CURRENT_SOURCE_DIR}/call_all.glsl"
+                   "-DOUTPUT=${CMAKE_CURRENT_BINARY_DIR}/${shader}"
+                   -P "${CMAKE_CURRENT_SOURCE_DIR}/compile_amalgamated.cmake")
+endforeach()
+
+add_test(NAME glsl_library_rules
+         COMMAND "${CMAKE_COMMAND}" "-DFILES=${SBRDF_GLSL_SOURCES}"
+                 -P "${CMAKE_CURRENT_SOURCE_DIR}/check_library_rules.cmake")
+
+add_test(NAME glsl_consumer_find_package
+         COMMAND "${CMAKE_COMMAND}" "-DSOURCE_DIR=${PROJECT_SOURCE_DIR}" "-DBUILD_DIR=${PROJECT_BINARY_DIR}"
+                 "-DWORK_DIR=${PROJECT_BINARY_DIR}/consumer_glsl" "-DGENERATOR=${CMAKE_GENERATOR}"
+                 "-DGLSLANG=${SBRDF_GLSLANG_VALIDATOR}"
+                 -P "${PROJECT_SOURCE_DIR}/tests/consumer/run_glsl_consumer.cmake")
+set_tests_properties(glsl_consumer_find_package PROPERTIES LABELS consumer)

@@ -1,0 +1,18 @@
+# ctest driver of glsl_library_rules: every library .glsl (FILES, ';'-separated) has no #version
+# and no #extension line (the user's shader owns both) and an include guard #ifndef SBRDF_..._GLSL.
+cmake_minimum_required(VERSION 3.20)
+set(bad "")
+foreach(file IN LISTS FILES)
+  file(READ "${file}" text)
+  if(text MATCHES "(^|\n)[ \t]*#[ \t]*(version|extension)[^\n]*")
+    string(APPEND bad "${file}: '${CMAKE_MATCH_0}' (library files have no #version/#extension)\n")
+  endif()
+  if(NOT text MATCHES "(^|\n)#ifndef SBRDF_[A-Z0-9_]+_GLSL\n#define SBRDF_[A-Z0-9_]+_GLSL\n")
+    string(APPEND bad "${file}: no include guard '#ifndef SBRDF_<NAME>_GLSL' + '#define'\n")
+  endif()
+endforeach()
+if(bad)
+  message(FATAL_ERROR "GLSL library rules broken:\n${bad}")
+endif()
+list(LENGTH FILES count)
+message(STATUS "${count} GLSL library files follow the rules")

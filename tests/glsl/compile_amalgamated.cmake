@@ -1,0 +1,26 @@
+# ctest driver of the OpenGL compile tests: writes OUTPUT = SHADER with its marker line
+# "// SBRDF_PASTE_LIBRARY_HERE" replaced by the files of PARTS ('|'-separated, in order), then
+# validates OUTPUT with glslangValidator as OpenGL GLSL (no -V: the #version line decides).
+#   cmake -DGLSLANG=... -DSHADER=... -DPARTS=a.glsl|b.glsl -DOUTPUT=... -P compile_amalgamated.cmake
+cmake_minimum_required(VERSION 3.20)
+file(READ "${SHADER}" text)
+set(marker "// SBRDF_PASTE_LIBRARY_HERE\n")
+string(FIND "${text}" "${marker}" pos)
+if(pos LESS 0)
+  message(FATAL_ERROR "${SHADER} has no line '// SBRDF_PASTE_LIBRARY_HERE'")
+endif()
+set(library "")
+string(REPLACE "|" ";" parts "${PARTS}")
+foreach(part IN LISTS parts)
+  if(NOT EXISTS "${part}")
+    message(FATAL_ERROR "${part} does not exist (build the project first: it generates the amalgamation)")
+  endif()
+  file(READ "${part}" content)
+  string(APPEND library "${content}")
+endforeach()
+string(REPLACE "${marker}" "${library}" text "${text}")
+file(WRITE "${OUTPUT}" "${text}")
+execute_process(COMMAND "${GLSLANG}" "${OUTPUT}" RESULT_VARIABLE rc)
+if(rc)
+  message(FATAL_ERROR "glslangValidator rejected ${OUTPUT} (from ${SHADER}): ${rc}")
+endif()
