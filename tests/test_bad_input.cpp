@@ -69,7 +69,7 @@ TEST_CASE("bad input: the CLI rejects bad specularities", "[bad_input][cli]") {
   check_rejected({"albedo", "--model", "phong", "--n", "-1", "--theta-deg", "10"}, "must be > 0");
 }
 
-TEST_CASE("bad input: the CLI rejects incidence angles outside [0, 90)", "[bad_input][cli]") {
+TEST_CASE("bad input: the CLI rejects incidence angles outside 0 to 90 degrees", "[bad_input][cli]") {
   for (const char* t : {"90", "-0.5", "120", "nan", "inf", "x"}) {
     CAPTURE(t);
     cli_result r = run_cli({"albedo", "--model", "phong", "--n", "10", "--theta-deg", t});

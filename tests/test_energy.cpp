@@ -161,7 +161,7 @@ TEST_CASE("energy: measured violations - modified Schlick below n ~ 0.06 gains e
   CHECK(h.theta_deg > 85);
 }
 
-TEST_CASE("energy: the paper's fit and blinn8 do not conserve energy; exact forms do", "[energy]") {
+TEST_CASE("energy: the paper's fit and blinn8 do not conserve energy, exact forms do", "[energy]") {
   // Paper: 4.2e-2 at n = 2 (its maximum on [2, 1000]), 14.7% at n = 1, overshooting.
   double e2 = sb::energy_error(sb::model::modified_schlick, sb::norm_method::paper, 2.0);
   CHECK(e2 == Approx(4.234e-2).margin(5e-5));
