@@ -10,8 +10,8 @@
 //
 // Parameters: u in [0, 1]; n > 0 (n ~ 1/m^2 for a slope width m), stated accuracy on [1e-3, 1e8].
 // Edges: u <= 0 (or NaN) gives 0; u > 1 is treated as 1; n < 0 or NaN behaves like n = 0
-// (lobe 1 for u > 0). The float twin uses acos_poly (error 2e-8 absolute, see common.hpp), so
-// float lobes differ from double by up to 2 n alpha * 2e-8 relative.
+// (lobe 1 for u > 0). The float twin uses acos_poly (error 2.2e-8 absolute, see common.hpp), so
+// float lobes differ from double by up to 2 n alpha * 2.2e-8 relative.
 // Normalization: no elementary closed form. With alpha the lobe angle,
 //     reflect: E(n) = pi integral_0^{pi/2} exp(-n a^2) sin(2a) da
 //     half:    E(n) = 2 pi integral_0^{pi/4} exp(-n b^2) sin(4b) db   (u = cos b = N.H, L = N)

@@ -81,7 +81,8 @@ float sbrdf_floor_denominator(float x) {
 
 // Inverse cosine on [-1, 1] from + - * / sqrt only, Abramowitz & Stegun 1964, "Handbook of
 // Mathematical Functions", eq. 4.4.46: acos(x) = sqrt(1-x) * (a0 + a1 x + ... + a7 x^7) on
-// [0, 1], |error| <= 2e-8 absolute (1.5e-8 relative near x = 1), and acos(-x) = pi - acos(x).
+// [0, 1], |error| <= 2.2e-8 absolute (A&S quote 2e-8;
+// 2.18e-8 measured at x = 0 with these 10-digit coefficients; 1.5e-8 relative near x = 1), and acos(-x) = pi - acos(x).
 // Why: lavapipe's GLSL acos is off by 1.6e-4 (GPU.md), so the float twins both use this.
 // Cost: 7 multiply-adds of the Horner chain plus one multiply (8 FMA-shaped operations, kept
 // unfused by precise), one sqrt and four selects, against a single built-in acos.
