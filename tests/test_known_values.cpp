@@ -3,10 +3,14 @@
 #include <catch2/catch.hpp>
 
 #include <cmath>
+#include <cstdio>
+#include <cstdlib>
+#include <sstream>
 #include <string>
 
 #include <schlickbrdf/schlickbrdf.hpp>
 
+#include "cli.hpp"
 #include "reference_values.hpp"
 
 namespace sb = schlickbrdf;
@@ -150,4 +154,20 @@ TEST_CASE("known values: directional albedo matches the mpmath 2-D references", 
     ++checked;
   }
   CHECK(checked > 0);
+}
+
+TEST_CASE("known values: the CLI prints coef to 1e-14 of the reference", "[known_values][cli]") {
+  // The acceptance points: n = 1e-3, 1, 1.25, 2, 1e3, 1e8 for modified_schlick.
+  for (const auto& ref : schlickbrdf_ref::coef_refs) {
+    if (std::string(ref.model) != "modified_schlick") continue;
+    if (!(ref.n == 1e-3 || ref.n == 1 || ref.n == 1.25 || ref.n == 2 || ref.n == 1e3 || ref.n == 1e8)) continue;
+    char n_text[64];
+    std::snprintf(n_text, sizeof n_text, "%.17g", ref.n);
+    std::ostringstream out, err;
+    int rc = schlickbrdf_cli::run({"schlickbrdf", "coef", "--model", "modified_schlick", "--n", n_text}, out, err);
+    CAPTURE(ref.n, out.str(), err.str());
+    REQUIRE(rc == 0);
+    double printed = std::strtod(out.str().c_str(), nullptr);
+    CHECK(std::fabs(printed / static_cast<double>(ref.coef) - 1) <= double_norm_rel_tol);
+  }
 }
