@@ -1,0 +1,27 @@
+#!/usr/bin/env bash
+# Shows that the float batch loops of modified Schlick in schlickbrdf_bench use packed AVX
+# instructions: disassembles the out-of-line copies that bench/cpu_vector.cpp instantiates
+# (compiled with the bench's flags, -O3 -march=native, no -ffast-math) and counts the packed
+# single-precision divides, multiplies and adds on ymm/zmm registers. Exit status 1 when
+# brdf_batch<modified_schlick, float> has no packed vdivps.
+#   bench/check_vectorized.sh [path/to/schlickbrdf_bench]
+set -euo pipefail
+bin="${1:-build/bin/schlickbrdf_bench}"
+status=0
+for fn in brdf_batch lobe_batch; do
+  sym=$(nm "$bin" | awk -v f="$fn" '$3 ~ ("^_ZN11schlickbrdf" length(f) f "ILNS_5modelE0EfEEv") {print $3}' | head -n 1)
+  if [ -z "$sym" ]; then
+    echo "$fn<modified_schlick, float>: symbol not found in $bin" >&2
+    exit 1
+  fi
+  asm=$(objdump -d --no-show-raw-insn "--disassemble=$sym" "$bin")
+  div=$(grep -cE 'vdivps.*%[yz]mm' <<<"$asm" || true)
+  mul=$(grep -cE 'vmulps.*%[yz]mm' <<<"$asm" || true)
+  fma=$(grep -cE 'vf(n)?m(add|sub)[0-9]+ps.*%[yz]mm' <<<"$asm" || true)
+  scalar_div=$(grep -cE 'vdivss' <<<"$asm" || true)
+  calls=$(grep -cE '\bcall' <<<"$asm" || true)
+  echo "$fn<modified_schlick, float>: packed vdivps ${div}, vmulps ${mul}, FMA ${fma} on ymm/zmm;" \
+       "scalar vdivss ${scalar_div} (remainder loop); calls ${calls}"
+  [ "$fn" = brdf_batch ] && [ "$div" -eq 0 ] && status=1
+done
+exit $status

@@ -1,0 +1,67 @@
+// CPU cases compiled with the auto-vectorizer on (-O3 -march=native, no -ffast-math): the batch
+// API (batch.hpp) and the vector API in a loop the compiler may vectorize.
+#include "cpu_kernels.hpp"
+#include "cpu_cases.hpp"
+
+// Out-of-line copies of the batch loops, compiled with the bench's flags: bench/check_vectorized.sh
+// disassembles these symbols to show the packed instructions (docs/performance.md).
+template void schlickbrdf::brdf_batch<schlickbrdf::model::modified_schlick, float>(
+    const float* __restrict, const float* __restrict, const float* __restrict, float, float, float* __restrict,
+    std::size_t);
+template void schlickbrdf::lobe_batch<schlickbrdf::model::modified_schlick, float>(const float* __restrict, float,
+                                                                                     float* __restrict, std::size_t);
+
+namespace schlickbrdf::bench {
+namespace {
+
+// The batch API for library models; GGX (bench-only) gets the identical loop.
+template <int ID, class T>
+void batch_brdf(const T* __restrict NoL, const T* __restrict NoV, const T* __restrict LoV, material<T> m,
+                T* __restrict out, std::size_t count) {
+  if constexpr (ID < model_count) {
+    brdf_batch<static_cast<model>(ID)>(NoL, NoV, LoV, m.shape, m.coef, out, count);
+  } else {
+    api_brdf_cos<ID>(NoL, NoV, LoV, m, out, count);
+  }
+}
+
+template <int ID, class T>
+void batch_lobe(const T* __restrict u, material<T> m, T* __restrict out, std::size_t count) {
+  if constexpr (ID < model_count) {
+    lobe_batch<static_cast<model>(ID)>(u, m.shape, out, count);
+  } else {
+    api_lobe<ID>(u, m, out, count);
+  }
+}
+
+template <class T>
+void register_type() {
+  const char* t = type_name<T>();
+  for_each_bench_model([&](auto id) {
+    constexpr int ID = decltype(id)::value;
+    add_case(cpu_case("cpu", "brdf_vec_loop", t, ID),
+             [](benchmark::State& st) { bm_vec<ID, T>(st, api_brdf_vec<ID, T>); });
+    if constexpr (has_hand_version<ID>)
+      add_case(cpu_case("abstraction", "brdf_vec_loop", t, ID, "hand"),
+               [](benchmark::State& st) { bm_vec<ID, T>(st, hand_brdf_vec<ID, T>); });
+    add_case(cpu_case("cpu", "brdf_batch", t, ID),
+             [](benchmark::State& st) { bm_cos<ID, T>(st, batch_brdf<ID, T>); });
+    if constexpr (has_hand_version<ID>)
+      add_case(cpu_case("abstraction", "brdf_batch", t, ID, "hand"),
+               [](benchmark::State& st) { bm_cos<ID, T>(st, hand_brdf_cos<ID, T>); });
+    add_case(cpu_case("cpu", "lobe_batch", t, ID),
+             [](benchmark::State& st) { bm_lobe<ID, T>(st, batch_lobe<ID, T>); });
+    if constexpr (has_hand_version<ID>)
+      add_case(cpu_case("abstraction", "lobe_batch", t, ID, "hand"),
+               [](benchmark::State& st) { bm_lobe<ID, T>(st, hand_lobe_loop<ID, T>); });
+  });
+}
+
+}  // namespace
+
+void register_cpu_vector() {
+  register_type<float>();
+  register_type<double>();
+}
+
+}  // namespace schlickbrdf::bench

@@ -1,0 +1,27 @@
+#pragma once
+// The output: one JSON document with every figure and ratio (--json), or the readable tables
+// rendered from that same document.
+
+#include <ostream>
+#include <string>
+#include <vector>
+
+#include "registry.hpp"
+#include "vulkan.hpp"
+
+namespace schlickbrdf::bench {
+
+// What the machine looked like around the run (load averages from /proc/loadavg).
+struct run_context {
+  std::vector<double> load_before, load_after;
+  std::string started_utc;
+  double seconds = 0;
+};
+
+run_context begin_run();
+void end_run(run_context& run);
+
+void print_report(std::ostream& os, const config& cfg, const collector& results, const vulkan_status& vk,
+                  const run_context& run);
+
+}  // namespace schlickbrdf::bench
