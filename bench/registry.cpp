@@ -64,13 +64,8 @@ benchmark::internal::Benchmark* add_case(const case_info& info, std::function<vo
 
 const std::vector<case_info>& registered_cases() { return case_storage(); }
 
-bool collector::ReportContext(const Context& context) {
-  num_cpus_ = context.cpu_info.num_cpus;
-  mhz_ = context.cpu_info.cycles_per_second / 1e6;
-  scaling_ = context.cpu_info.scaling == benchmark::CPUInfo::ENABLED;
-  load_ = context.cpu_info.load_avg;
-  return true;
-}
+// The machine is described from benchmark::CPUInfo when the report is printed (report.cpp).
+bool collector::ReportContext(const Context&) { return true; }
 
 void collector::ReportRuns(const std::vector<Run>& runs) {
   for (const Run& r : runs) {

@@ -77,17 +77,9 @@ class collector : public benchmark::BenchmarkReporter {
   void ReportRuns(const std::vector<Run>& runs) override;
 
   const std::map<std::string, case_result>& results() const { return results_; }
-  int num_cpus() const { return num_cpus_; }
-  double cpu_mhz() const { return mhz_; }
-  const std::vector<double>& load_before() const { return load_; }
-  bool frequency_scaling() const { return scaling_; }
 
  private:
   std::map<std::string, case_result> results_;
-  int num_cpus_ = 0;
-  double mhz_ = 0;
-  bool scaling_ = false;
-  std::vector<double> load_;
 };
 
 }  // namespace schlickbrdf::bench

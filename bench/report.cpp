@@ -130,10 +130,11 @@ json build_document(const config& cfg, const collector& col, const vulkan_status
   doc["mode"] = cfg.quick ? "quick" : "full";
   utsname u{};
   uname(&u);
+  const benchmark::CPUInfo& ci = benchmark::CPUInfo::Get();
   doc["machine"] = {{"cpu", cpu_model_name()},
-                    {"cpus", col.num_cpus()},
-                    {"mhz", col.cpu_mhz()},
-                    {"frequency_scaling", col.frequency_scaling()},
+                    {"cpus", ci.num_cpus},
+                    {"mhz", ci.cycles_per_second / 1e6},
+                    {"frequency_scaling", ci.scaling == benchmark::CPUInfo::ENABLED},
                     {"kernel", std::string(u.sysname) + " " + u.release},
                     {"load_before", run.load_before},
                     {"load_after", run.load_after},
@@ -266,8 +267,10 @@ json build_document(const config& cfg, const collector& col, const vulkan_status
                 {"speedup_vs_phong", num(phong / t)}};
       if (c.model != "inputs_only") {
         // Net of the loop without a BRDF (inputs_only of the same variant): the BRDF's own cost.
-        e["ns_per_eval_net"] = num(t - base);
-        e["speedup_vs_phong_net"] = num(phong_net / (t - base));
+        // Below inputs_only's own time it is noise, not a cost: null.
+        const double net = t - base > 0 ? t - base : nan_v;
+        e["ns_per_eval_net"] = num(net);
+        e["speedup_vs_phong_net"] = num(phong_net / net);
       }
       if (c.model == "modified_schlick") {
         e["speedup_vs_schlick"] = num(L.ns("vulkan", c.column, c.type, "schlick") / t);
@@ -480,7 +483,7 @@ void print_text(std::ostream& os, const json& doc, const config& cfg) {
         std::string rate = e ? fmt("%.0f", get(*e, "evaluations_per_s") / 1e6) + " (" +
                                    fmt_ratio(get(*e, "speedup_vs_phong")) + ")"
                              : "-";
-        std::string net = e && e->contains("ns_per_eval_net")
+        std::string net = e && e->contains("ns_per_eval_net") && (*e)["ns_per_eval_net"].is_number()
                               ? fmt("%.3f", get(*e, "ns_per_eval_net")) + " (" + fmt_ratio(get(*e, "speedup_vs_phong_net")) + ")"
                               : "-";
         os << pad(rate, std::string(variant) == "generated" ? 24 : 22) << pad(net, std::string(variant) == "generated" ? 26 : 20);
