@@ -1,0 +1,45 @@
+# Shared by examples/render_spheres and examples/viewer (added from their CMakeLists.txt):
+# the scene description and its CPU twin (sbrdf_example_scene, no Vulkan: the ctest checker links
+# it too) and the Vulkan helpers with the sphere shaders compiled to SPIR-V headers
+# (sbrdf_example_vk).
+include("${PROJECT_SOURCE_DIR}/cmake/SchlickbrdfShaders.cmake")
+
+find_path(SBRDF_STB_INCLUDE_DIR stb/stb_image_write.h DOC "folder holding stb/ (Debian libstb-dev)")
+
+add_library(sbrdf_example_scene STATIC scene.cpp scene.hpp scene_cli.cpp scene_cli.hpp text.cpp text.hpp
+            image_io.cpp image_io.hpp exit_codes.hpp)
+target_include_directories(sbrdf_example_scene PUBLIC "${CMAKE_CURRENT_SOURCE_DIR}")
+# stb lives in a system folder, so its headers' warnings stay out of -Werror.
+target_include_directories(sbrdf_example_scene SYSTEM PUBLIC "${SBRDF_STB_INCLUDE_DIR}")
+target_link_libraries(sbrdf_example_scene PUBLIC schlickbrdf::schlickbrdf CLI11::CLI11
+                      PRIVATE schlickbrdf_warnings)
+# shade<float> must round like the GLSL `precise` code: no a*b+c -> fma contraction.
+target_compile_options(sbrdf_example_scene PRIVATE $<$<CXX_COMPILER_ID:GNU,Clang,AppleClang>:-ffp-contract=off>)
+
+sbrdf_add_spirv_header(sbrdf_example_shaders
+  OUTPUT_DIR "${CMAKE_CURRENT_BINARY_DIR}/spirv"
+  INCLUDE_DIRS "${PROJECT_SOURCE_DIR}/shaders" "${CMAKE_CURRENT_SOURCE_DIR}/shaders"
+  SHADERS shaders/spheres.vert shaders/spheres.frag shaders/text.vert shaders/text.frag)
+
+add_library(sbrdf_example_vk STATIC vk_context.cpp vk_context.hpp sphere_renderer.cpp sphere_renderer.hpp)
+target_link_libraries(sbrdf_example_vk PUBLIC sbrdf_example_scene Vulkan::Vulkan
+                      PRIVATE sbrdf_example_shaders schlickbrdf_warnings)
+
+# Lavapipe's ICD for the ctests (tests/examples/vk_env.cmake pins it unless the user chose a
+# device or driver at ctest time).
+set(_sbrdf_lvp "")
+foreach(_dir /usr/share/vulkan/icd.d /usr/local/share/vulkan/icd.d)
+  if(EXISTS "${_dir}/lvp_icd.${CMAKE_SYSTEM_PROCESSOR}.json")
+    set(_sbrdf_lvp "${_dir}/lvp_icd.${CMAKE_SYSTEM_PROCESSOR}.json")
+    break()
+  endif()
+endforeach()
+set(SCHLICKBRDF_EXAMPLES_VK_ICD "${_sbrdf_lvp}" CACHE FILEPATH
+  "Vulkan ICD json the example ctests pin (VK_DRIVER_FILES/VK_ICD_FILENAMES) when SCHLICKBRDF_VK_DEVICE, VK_DRIVER_FILES and VK_ICD_FILENAMES are unset at ctest time (empty: loader default)")
+
+if(SCHLICKBRDF_BUILD_TESTS)
+  # The pixel checker of the example ctests (tests/examples/).
+  add_executable(sbrdf_example_check "${PROJECT_SOURCE_DIR}/tests/examples/check_image.cpp")
+  target_link_libraries(sbrdf_example_check PRIVATE sbrdf_example_scene schlickbrdf_warnings)
+  target_compile_options(sbrdf_example_check PRIVATE $<$<CXX_COMPILER_ID:GNU,Clang,AppleClang>:-ffp-contract=off>)
+endif()

@@ -1,0 +1,8 @@
+#version 450
+// The viewer's overlay text: flat colour (the C++ side converts it for *_SRGB targets).
+layout(location = 0) in vec4 v_color;
+layout(location = 0) out vec4 out_color;
+
+void main() {
+  out_color = v_color;
+}
