@@ -1,6 +1,7 @@
 // Reciprocity f(L, V) = f(V, L) for every model, float and double, from vectors and cosines.
 #include <catch2/catch.hpp>
 
+#include <limits>
 #include <random>
 
 #include <schlickbrdf/schlickbrdf.hpp>
@@ -61,4 +62,22 @@ TEST_CASE("reciprocity: the compile-time and runtime paths agree", "[reciprocity
       REQUIRE(a == b);
     }
   });
+}
+
+TEMPLATE_TEST_CASE("reciprocity: extreme finite cosines stay reciprocal (fuzzer regression)", "[reciprocity]", float,
+                   double) {
+  // schlickbrdf_fuzz found (2 NoL) NoV overflowing for NoL near the largest finite value and
+  // NoV subnormal, while (2 NoV) NoL did not: reflect_cosine now multiplies NoL NoV first.
+  using T = TestType;
+  const T big = std::numeric_limits<T>::max() * T(0.9);
+  const T tiny = std::numeric_limits<T>::denorm_min();
+  for (const sb::model_info& mi : sb::model_table) {
+    CAPTURE(mi.name);
+    for (T LoV : {T(0.46), T(-0.13)}) {
+      T a = sb::brdf(mi.id, big, tiny, LoV, T(1.4), T(0.5));
+      T b = sb::brdf(mi.id, tiny, big, LoV, T(1.4), T(0.5));
+      CAPTURE(LoV, a, b);
+      CHECK(a == b);
+    }
+  }
 }

@@ -126,7 +126,10 @@ SBRDF_FUNC T lobe_acos(T x) {
 template <class T>
 SBRDF_FUNC T reflect_cosine(T NoL, T NoV, T LoV) {
   check_floating<T>();
-  return T(2) * NoL * NoV - LoV;
+  // 2 * (NoL * NoV), not (2 * NoL) * NoV: the product first keeps the expression symmetric in
+  // L and V even where 2 * NoL overflows (the fuzzer found NoL = 3e38, NoV = 1e-45); for other
+  // inputs both orders are bitwise equal, since scaling by 2 is exact.
+  return T(2) * (NoL * NoV) - LoV;
 }
 
 // Lobe cosine of the half-vector parametrization: u = N.H with H = (L+V)/|L+V|;

@@ -114,7 +114,10 @@ float sbrdf_lobe_acos(float x) {
 // about N; expanded, R.V = 2 (N.L)(N.V) - L.V, so it needs only the three cosines.
 // Phong 1975 and the paper use this one.
 float sbrdf_reflect_cosine(float NoL, float NoV, float LoV) {
-  SBRDF_PRECISE float u = 2.0 * NoL * NoV - LoV;
+  // 2 * (NoL * NoV), not (2 * NoL) * NoV: the product first keeps the expression symmetric in
+  // L and V even where 2 * NoL overflows (the fuzzer found NoL = 3e38, NoV = 1e-45); for other
+  // inputs both orders are bitwise equal, since scaling by 2 is exact.
+  SBRDF_PRECISE float u = 2.0 * (NoL * NoV) - LoV;
   return u;
 }
 

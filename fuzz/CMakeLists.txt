@@ -1,0 +1,29 @@
+# Contract fuzzer (every compiler) and the libFuzzer target on the CLI (Clang only).
+
+add_executable(schlickbrdf_fuzz fuzz_contract.cpp)
+target_link_libraries(schlickbrdf_fuzz PRIVATE schlickbrdf::schlickbrdf schlickbrdf_warnings)
+# Short run for the test suite; the long run for the record: schlickbrdf_fuzz --count 100000000.
+add_test(NAME fuzz_contract_short COMMAND schlickbrdf_fuzz --seconds 5 --seed 20261213)
+set_tests_properties(fuzz_contract_short PROPERTIES LABELS fuzz)
+
+option(SCHLICKBRDF_LIBFUZZER "Build the libFuzzer target on the CLI (Clang)" ON)
+if(SCHLICKBRDF_LIBFUZZER AND CMAKE_CXX_COMPILER_ID MATCHES "Clang" AND TARGET schlickbrdf_cli)
+  find_package(CLI11 REQUIRED)
+  find_package(nlohmann_json 3 REQUIRED)
+  # The CLI sources are compiled into the fuzzer itself so they carry its coverage instrumentation.
+  add_executable(schlickbrdf_cli_fuzz fuzz_cli.cpp ../examples/cli.cpp ../examples/report.cpp)
+  target_include_directories(schlickbrdf_cli_fuzz PRIVATE ../examples)
+  target_link_libraries(schlickbrdf_cli_fuzz PRIVATE schlickbrdf::schlickbrdf CLI11::CLI11
+                        nlohmann_json::nlohmann_json schlickbrdf_warnings)
+  target_compile_options(schlickbrdf_cli_fuzz PRIVATE -fsanitize=fuzzer,address,undefined)
+  target_link_options(schlickbrdf_cli_fuzz PRIVATE -fsanitize=fuzzer,address,undefined)
+  # 30 s run from the seed corpus; new inputs go to a scratch copy, never into the source tree.
+  set(_corpus "${CMAKE_CURRENT_BINARY_DIR}/cli_corpus")
+  add_test(NAME fuzz_cli_30s
+           COMMAND "${CMAKE_COMMAND}" -E env ASAN_OPTIONS=detect_leaks=1
+                   $<TARGET_FILE:schlickbrdf_cli_fuzz> -max_total_time=30 -timeout=10 -max_len=256
+                   -print_final_stats=1 "${_corpus}" "${CMAKE_CURRENT_SOURCE_DIR}/corpus/cli")
+  add_test(NAME fuzz_cli_corpus_setup COMMAND "${CMAKE_COMMAND}" -E make_directory "${_corpus}")
+  set_tests_properties(fuzz_cli_corpus_setup PROPERTIES FIXTURES_SETUP cli_corpus)
+  set_tests_properties(fuzz_cli_30s PROPERTIES FIXTURES_REQUIRED cli_corpus LABELS fuzz TIMEOUT 120)
+endif()
