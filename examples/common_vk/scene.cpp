@@ -100,10 +100,14 @@ std::vector<label> grid_labels(const grid_layout& g, const std::vector<sb::model
     out.push_back({name, static_cast<float>(g.x0) - 6.0f * static_cast<float>(s) - w,
                    g.center_y(r) - 4.5f * static_cast<float>(s), s});
   }
+  // Narrow cells: all "n=..." at scale 1, so that neighbouring labels do not run into each other.
+  int cs = s;
+  for (float n : ns)
+    if (text_width(format_n(n)) * s + 4 * s > g.cell) cs = 1;
   for (int c = 0; c < g.cols; ++c) {
     std::string text = format_n(ns[static_cast<std::size_t>(c)]);
-    const float w = static_cast<float>(text_width(text) * s);
-    out.push_back({text, g.center_x(c) - 0.5f * w, static_cast<float>(g.y0 - g.line_height), s});
+    const float w = static_cast<float>(text_width(text) * cs);
+    out.push_back({text, g.center_x(c) - 0.5f * w, static_cast<float>(g.y0 - 10 * cs), cs});
   }
   return out;
 }

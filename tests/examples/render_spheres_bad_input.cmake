@@ -1,6 +1,7 @@
 # ctest examples.render_spheres_bad_input: every bad command line gives exit status 2, one line
 # on stderr and nothing on stdout (no Vulkan needed: options are checked first).
 #   cmake -DRENDER=... -DWORK_DIR=... -P render_spheres_bad_input.cmake
+cmake_minimum_required(VERSION 3.20)  # script policies (CMP0007: lists keep empty elements)
 set(_cases
   "--models|no_such_model"
   "--n|0"

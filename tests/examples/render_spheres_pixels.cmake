@@ -3,6 +3,7 @@
 # compares every sphere pixel with the C++ twin of the fragment shader (tolerance in
 # check_image.cpp: 1 level of 8 bits per channel).
 #   cmake -DRENDER=... -DCHECK=... -DWORK_DIR=... -DICD=... -P render_spheres_pixels.cmake
+cmake_minimum_required(VERSION 3.20)  # script policies (CMP0007: lists keep empty elements)
 include("${CMAKE_CURRENT_LIST_DIR}/vk_env.cmake")
 file(MAKE_DIRECTORY "${WORK_DIR}")
 
