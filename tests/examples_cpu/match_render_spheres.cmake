@@ -1,0 +1,47 @@
+# ctest cpu_render.matches_render_spheres: render_spheres (Vulkan; lavapipe by default) and
+# cpu_render draw the same grids with the same flags (labels off: their text is no BRDF), and
+# compare_png bounds the difference per 8-bit channel: mean <= MAX_MEAN, max <= MAX_DIFF.
+#   cmake -DRENDER=... -DCPU=... -DCOMPARE=... -DWORK_DIR=... -DICD=... -DMAX_MEAN=... -DMAX_DIFF=...
+#         -P match_render_spheres.cmake
+# The driver: the ICD given (lavapipe) unless the user chose a device or a driver.
+if(NOT ICD STREQUAL "" AND "$ENV{SCHLICKBRDF_VK_DEVICE}" STREQUAL "" AND "$ENV{VK_DRIVER_FILES}" STREQUAL ""
+   AND "$ENV{VK_ICD_FILENAMES}" STREQUAL "")
+  set(ENV{VK_DRIVER_FILES} "${ICD}")
+  set(ENV{VK_ICD_FILENAMES} "${ICD}")
+endif()
+file(MAKE_DIRECTORY "${WORK_DIR}")
+
+# 1: every model at the default n and light; 2: render_spheres' own second case (three models,
+#    a grazing light, a bright exposure, n off the defaults); 3: the default size.
+set(_cases
+  "--size|320x400"
+  "--size|300x180|--models|modified_schlick,blinn_phong,gaussian_half|--n|1.5,7,33.3,400|--light|1,0.2,0.3|--exposure|4"
+  "")
+set(_i 0)
+foreach(_case IN LISTS _cases)
+  string(REPLACE "|" ";" _args "${_case}")
+  math(EXPR _i "${_i} + 1")
+  set(_gpu "${WORK_DIR}/match_${_i}_gpu.png")
+  set(_cpu "${WORK_DIR}/match_${_i}_cpu.png")
+  file(REMOVE "${_gpu}" "${_cpu}")
+  execute_process(COMMAND "${RENDER}" ${_args} --no-labels --out "${_gpu}" RESULT_VARIABLE _rc
+                  OUTPUT_VARIABLE _out ERROR_VARIABLE _err)
+  if(_rc EQUAL 3)
+    message("SKIPPED: render_spheres found no Vulkan device: ${_err}")
+    return()
+  endif()
+  if(NOT _rc EQUAL 0)
+    message(FATAL_ERROR "render_spheres ${_args}: exit status ${_rc}: ${_out}${_err}")
+  endif()
+  message("${_out}${_err}")
+  execute_process(COMMAND "${CPU}" ${_args} --no-labels --out "${_cpu}" RESULT_VARIABLE _rc ERROR_VARIABLE _err)
+  if(NOT _rc EQUAL 0)
+    message(FATAL_ERROR "cpu_render ${_args}: exit status ${_rc}: ${_err}")
+  endif()
+  execute_process(COMMAND "${COMPARE}" "${_gpu}" "${_cpu}" "${MAX_MEAN}" "${MAX_DIFF}" RESULT_VARIABLE _rc
+                  OUTPUT_VARIABLE _out ERROR_VARIABLE _err)
+  message("case ${_i} (${_args}): ${_out}${_err}")
+  if(NOT _rc EQUAL 0)
+    message(FATAL_ERROR "cpu_render differs from render_spheres beyond mean ${MAX_MEAN} / max ${MAX_DIFF} levels")
+  endif()
+endforeach()
