@@ -46,7 +46,12 @@ sb::model require_model(const std::string& name) {
 sb::norm_method require_method(sb::model m, const std::string& name) {
   if (name.empty()) return sb::info(m).default_method;
   auto meth = sb::find_method(name);
-  if (!meth) throw bad_input{"unknown method '" + name + "' (known: exact, series, paper, blinn8, numeric)"};
+  if (!meth) {
+    std::string known;
+    for (int i = 0; i < sb::norm_method_count; ++i)
+      known += std::string(known.empty() ? "" : ", ") + sb::norm_method_name(static_cast<sb::norm_method>(i));
+    throw bad_input{"unknown method '" + name + "' (known: " + known + ")"};
+  }
   std::string why = sb::check_method(m, *meth);
   if (!why.empty()) throw bad_input{why};
   return *meth;
@@ -110,7 +115,7 @@ int run(const std::vector<std::string>& args, std::ostream& out, std::ostream& e
   CLI::App* coef_cmd = app.add_subcommand("coef", "Print the normalization coefficient coef(n)");
   coef_cmd->add_option("--model", model_name, "Model name (see `models`)")->required();
   coef_cmd->add_option("--n", n_text, "Specularity n > 0")->required();
-  coef_cmd->add_option("--method", method_name, "exact|series|paper|blinn8|numeric (default: the accurate one)");
+  coef_cmd->add_option("--method", method_name, "exact|series|paper|blinn8|numeric|fast (default: the accurate one)");
 
   bool json = false;
   CLI::App* albedo_cmd = app.add_subcommand("albedo", "Print the directional albedo rho(theta_i)");

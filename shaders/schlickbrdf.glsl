@@ -16,6 +16,7 @@
 #include "schlickbrdf/schlick.glsl"
 #include "schlickbrdf/cosine_power.glsl"
 #include "schlickbrdf/gaussian.glsl"
+#include "schlickbrdf/fast_norm.glsl"
 #include "schlickbrdf/models.glsl"
 
 #endif  // SBRDF_SCHLICKBRDF_GLSL

@@ -10,6 +10,7 @@
 
 #include "common.hpp"
 #include "cosine_power.hpp"
+#include "fast_norm.hpp"
 #include "gaussian.hpp"
 #include "modified_schlick.hpp"
 #include "schlick.hpp"
@@ -39,8 +40,10 @@ enum class parametrization : int { reflect = 0, half = 1 };
 //  paper:   the paper's fitted formula (modified_schlick only).
 //  blinn8:  (n + 8) / (8 pi) (blinn_phong only).
 //  numeric: the adaptive Gauss-Kronrod integral itself (every model; energy.hpp).
-enum class norm_method : int { exact = 0, series = 1, paper = 2, blinn8 = 3, numeric = 4 };
-constexpr int norm_method_count = 5;
+//  fast:    the cheap branch-free approximation for shaders (fast_norm.hpp; below 4.5e-5
+//           relative on n in [1, 1e4]; not for n < 1 on the reflect lobes).
+enum class norm_method : int { exact = 0, series = 1, paper = 2, blinn8 = 3, numeric = 4, fast = 5 };
+constexpr int norm_method_count = 6;
 
 constexpr std::uint32_t method_bit(norm_method m) { return 1u << static_cast<int>(m); }
 
@@ -57,21 +60,22 @@ struct model_info {
 };
 
 constexpr std::uint32_t numeric_bit = method_bit(norm_method::numeric);
+constexpr std::uint32_t fast_bit = method_bit(norm_method::fast);
 
 constexpr std::array<model_info, model_count> model_table = {{
     {model::modified_schlick, "modified_schlick", lobe_kind::modified_schlick,
-     parametrization::reflect, method_bit(norm_method::exact) | method_bit(norm_method::paper) | numeric_bit,
+     parametrization::reflect, method_bit(norm_method::exact) | method_bit(norm_method::paper) | numeric_bit | fast_bit,
      norm_method::exact, "sbrdf_modified_schlick_brdf", "sbrdf_modified_schlick_norm",
      "the modified Schlick paper (see docs/paper.md)"},
     {model::modified_schlick_half, "modified_schlick_half", lobe_kind::modified_schlick,
-     parametrization::half, method_bit(norm_method::exact) | numeric_bit, norm_method::exact,
+     parametrization::half, method_bit(norm_method::exact) | numeric_bit | fast_bit, norm_method::exact,
      "sbrdf_modified_schlick_half_brdf", "sbrdf_modified_schlick_half_norm",
      "the modified Schlick paper, half-vector variant"},
     {model::schlick, "schlick", lobe_kind::schlick, parametrization::reflect,
-     method_bit(norm_method::exact) | numeric_bit, norm_method::exact, "sbrdf_schlick_brdf",
+     method_bit(norm_method::exact) | numeric_bit | fast_bit, norm_method::exact, "sbrdf_schlick_brdf",
      "sbrdf_schlick_norm", "Schlick 1994, \"A Fast Alternative to Phong's Specular Model\""},
     {model::schlick_half, "schlick_half", lobe_kind::schlick, parametrization::half,
-     method_bit(norm_method::exact) | numeric_bit, norm_method::exact, "sbrdf_schlick_half_brdf",
+     method_bit(norm_method::exact) | numeric_bit | fast_bit, norm_method::exact, "sbrdf_schlick_half_brdf",
      "sbrdf_schlick_half_norm", "Schlick 1994, half-vector variant"},
     {model::phong, "phong", lobe_kind::cosine_power, parametrization::reflect,
      method_bit(norm_method::exact) | numeric_bit, norm_method::exact, "sbrdf_phong_brdf",
@@ -81,10 +85,10 @@ constexpr std::array<model_info, model_count> model_table = {{
      norm_method::exact, "sbrdf_blinn_phong_brdf", "sbrdf_blinn_phong_norm",
      "Blinn 1977, \"Models of Light Reflection for Computer Synthesized Pictures\""},
     {model::gaussian, "gaussian", lobe_kind::gaussian, parametrization::reflect,
-     method_bit(norm_method::series) | numeric_bit, norm_method::series, "sbrdf_gaussian_brdf",
+     method_bit(norm_method::series) | numeric_bit | fast_bit, norm_method::series, "sbrdf_gaussian_brdf",
      "sbrdf_gaussian_norm", "Ward 1992, \"Measuring and Modeling Anisotropic Reflection\""},
     {model::gaussian_half, "gaussian_half", lobe_kind::gaussian, parametrization::half,
-     method_bit(norm_method::series) | numeric_bit, norm_method::series,
+     method_bit(norm_method::series) | numeric_bit | fast_bit, norm_method::series,
      "sbrdf_gaussian_half_brdf", "sbrdf_gaussian_half_norm", "Ward 1992, half-vector variant"},
 }};
 
@@ -111,6 +115,7 @@ constexpr const char* norm_method_name(norm_method m) {
     case norm_method::paper: return "paper";
     case norm_method::blinn8: return "blinn8";
     case norm_method::numeric: return "numeric";
+    case norm_method::fast: return "fast";
   }
   return "?";
 }
@@ -173,6 +178,17 @@ struct model_traits {
     else if constexpr (M == model::gaussian) return gaussian_norm(n);
     else return gaussian_half_norm(n);
   }
+  // The cheap shader normalization (norm_method::fast); 0 for the models without one.
+  template <class T>
+  static SBRDF_FUNC T norm_fast(T n) {
+    if constexpr (M == model::modified_schlick) return modified_schlick_norm_fast(n);
+    else if constexpr (M == model::modified_schlick_half) return modified_schlick_half_norm_fast(n);
+    else if constexpr (M == model::schlick) return schlick_norm_fast(n);
+    else if constexpr (M == model::schlick_half) return schlick_half_norm_fast(n);
+    else if constexpr (M == model::gaussian) return gaussian_norm_fast(n);
+    else if constexpr (M == model::gaussian_half) return gaussian_half_norm_fast(n);
+    else return T(0) * n;
+  }
 };
 
 // Calls f(std::integral_constant<model, M>{}) for every model in table order.
@@ -224,6 +240,8 @@ SBRDF_FUNC T norm_analytic(model m, norm_method method, T n) {
   if (!supports(m, method) || method == norm_method::numeric) return T(0);
   if (method == norm_method::paper) return modified_schlick_norm_paper(n);
   if (method == norm_method::blinn8) return blinn_phong_norm_blinn8(n);
+  if (method == norm_method::fast)
+    return visit_model(m, [&](auto tag) { return model_traits<decltype(tag)::value>::norm_fast(n); });
   return norm(m, n);
 }
 

@@ -11,6 +11,7 @@
 #include "gaussian.hpp"
 #include "models.hpp"
 #include "energy.hpp"
+#include "fast_norm.hpp"
 #include "validate.hpp"
 #include "vector.hpp"
 #include "batch.hpp"

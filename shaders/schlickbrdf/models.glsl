@@ -11,6 +11,7 @@
 
 #include "common.glsl"
 #include "cosine_power.glsl"
+#include "fast_norm.glsl"
 #include "gaussian.glsl"
 #include "modified_schlick.glsl"
 #include "schlick.glsl"
@@ -44,12 +45,15 @@
 //  blinn8:  (n + 8) / (8 pi) (blinn_phong only).
 //  numeric: the adaptive Gauss-Kronrod integral itself (every model; C++ energy.hpp only, so a
 //           shader never gets it from sbrdf_norm_analytic).
+//  fast:    the cheap branch-free approximation for shaders (fast_norm.glsl; below 4.5e-5
+//           relative on n in [1, 1e4]; not for n < 1 on the reflect lobes).
 #define SBRDF_NORM_METHOD_EXACT 0
 #define SBRDF_NORM_METHOD_SERIES 1
 #define SBRDF_NORM_METHOD_PAPER 2
 #define SBRDF_NORM_METHOD_BLINN8 3
 #define SBRDF_NORM_METHOD_NUMERIC 4
-#define SBRDF_NORM_METHOD_COUNT 5  // norm_method_count
+#define SBRDF_NORM_METHOD_FAST 5
+#define SBRDF_NORM_METHOD_COUNT 6  // norm_method_count
 
 uint sbrdf_method_bit(int m) {
   return 1u << m;
@@ -59,10 +63,11 @@ uint sbrdf_method_bit(int m) {
 // false for an id outside the table.
 bool sbrdf_supports(int m, int method) {
   uint numeric_bit = sbrdf_method_bit(SBRDF_NORM_METHOD_NUMERIC);
+  uint fast_bit = sbrdf_method_bit(SBRDF_NORM_METHOD_FAST);
   uint methods = 0u;
   switch (m) {
     case SBRDF_MODEL_MODIFIED_SCHLICK:
-      methods = sbrdf_method_bit(SBRDF_NORM_METHOD_EXACT) | sbrdf_method_bit(SBRDF_NORM_METHOD_PAPER) | numeric_bit;
+      methods = sbrdf_method_bit(SBRDF_NORM_METHOD_EXACT) | sbrdf_method_bit(SBRDF_NORM_METHOD_PAPER) | numeric_bit | fast_bit;
       break;
     case SBRDF_MODEL_BLINN_PHONG:
       methods = sbrdf_method_bit(SBRDF_NORM_METHOD_EXACT) | sbrdf_method_bit(SBRDF_NORM_METHOD_BLINN8) | numeric_bit;
@@ -70,12 +75,14 @@ bool sbrdf_supports(int m, int method) {
     case SBRDF_MODEL_MODIFIED_SCHLICK_HALF:
     case SBRDF_MODEL_SCHLICK:
     case SBRDF_MODEL_SCHLICK_HALF:
+      methods = sbrdf_method_bit(SBRDF_NORM_METHOD_EXACT) | numeric_bit | fast_bit;
+      break;
     case SBRDF_MODEL_PHONG:
       methods = sbrdf_method_bit(SBRDF_NORM_METHOD_EXACT) | numeric_bit;
       break;
     case SBRDF_MODEL_GAUSSIAN:
     case SBRDF_MODEL_GAUSSIAN_HALF:
-      methods = sbrdf_method_bit(SBRDF_NORM_METHOD_SERIES) | numeric_bit;
+      methods = sbrdf_method_bit(SBRDF_NORM_METHOD_SERIES) | numeric_bit | fast_bit;
       break;
     default:
       break;
@@ -134,12 +141,28 @@ float sbrdf_norm(int m, float n) {
   return sbrdf_gaussian_half_norm(n);
 }
 
+// The cheap shader normalization of model m (C++ model_traits<M>::norm_fast); 0 for the models
+// without one (phong and blinn_phong, whose exact forms are already cheap).
+float sbrdf_norm_fast(int m, float n) {
+  switch (m) {
+    case SBRDF_MODEL_MODIFIED_SCHLICK: return sbrdf_modified_schlick_norm_fast(n);
+    case SBRDF_MODEL_MODIFIED_SCHLICK_HALF: return sbrdf_modified_schlick_half_norm_fast(n);
+    case SBRDF_MODEL_SCHLICK: return sbrdf_schlick_norm_fast(n);
+    case SBRDF_MODEL_SCHLICK_HALF: return sbrdf_schlick_half_norm_fast(n);
+    case SBRDF_MODEL_GAUSSIAN: return sbrdf_gaussian_norm_fast(n);
+    case SBRDF_MODEL_GAUSSIAN_HALF: return sbrdf_gaussian_half_norm_fast(n);
+    default: break;
+  }
+  return 0.0;
+}
+
 // Closed-form or fitted normalization by method. `numeric` is not here (it needs the adaptive
 // integrator, C++ energy.hpp); an unsupported (model, method) returns 0.
 float sbrdf_norm_analytic(int m, int method, float n) {
   if (!sbrdf_supports(m, method) || method == SBRDF_NORM_METHOD_NUMERIC) return 0.0;
   if (method == SBRDF_NORM_METHOD_PAPER) return sbrdf_modified_schlick_norm_paper(n);
   if (method == SBRDF_NORM_METHOD_BLINN8) return sbrdf_blinn_phong_norm_blinn8(n);
+  if (method == SBRDF_NORM_METHOD_FAST) return sbrdf_norm_fast(m, n);
   return sbrdf_norm(m, n);
 }
 

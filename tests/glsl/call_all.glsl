@@ -56,6 +56,11 @@ float sbrdf_test_call_all(vec3 N, vec3 L, vec3 V, float n) {
   s += sbrdf_gaussian_norm(n) + sbrdf_gaussian_half_norm(n);
   s += sbrdf_gaussian_brdf(NoL, NoV, LoV, n, 1.0) + sbrdf_gaussian_half_brdf(NoL, NoV, LoV, n, 1.0);
 
+  // fast_norm.glsl
+  s += sbrdf_modified_schlick_norm_fast(n) + sbrdf_modified_schlick_half_norm_fast(n);
+  s += sbrdf_schlick_norm_fast(n) + sbrdf_schlick_half_norm_fast(n);
+  s += sbrdf_gaussian_norm_fast(n) + sbrdf_gaussian_half_norm_fast(n);
+
   // models.glsl
   s += float(SBRDF_MODEL_COUNT + SBRDF_NORM_METHOD_COUNT + SBRDF_LOBE_GAUSSIAN + SBRDF_PARAMETRIZATION_HALF);
   s += float(sbrdf_method_bit(SBRDF_NORM_METHOD_BLINN8));
@@ -63,7 +68,7 @@ float sbrdf_test_call_all(vec3 N, vec3 L, vec3 V, float n) {
   for (int l = SBRDF_LOBE_MODIFIED_SCHLICK; l <= SBRDF_LOBE_GAUSSIAN; ++l) s += sbrdf_lobe(l, u, n);
   s += sbrdf_lobe_cosine(SBRDF_PARAMETRIZATION_REFLECT, NoL, NoV, LoV);
   for (int m = 0; m < SBRDF_MODEL_COUNT; ++m) {
-    float coef = sbrdf_norm(m, n);
+    float coef = sbrdf_norm(m, n) + sbrdf_norm_fast(m, n);
     s += sbrdf_brdf(m, NoL, NoV, LoV, n, coef) + sbrdf_brdf_vec(m, N, L, V, n, coef);
     for (int method = 0; method < SBRDF_NORM_METHOD_COUNT; ++method) s += sbrdf_norm_analytic(m, method, n);
   }
