@@ -103,7 +103,7 @@ std::vector<label> grid_labels(const grid_layout& g, const std::vector<sb::model
   // Narrow cells: all "n=..." at scale 1, so that neighbouring labels do not run into each other.
   int cs = s;
   for (float n : ns)
-    if (text_width(format_n(n)) * s + 4 * s > g.cell) cs = 1;
+    if (text_width(format_n(n)) * s + 2 * s > g.cell) cs = 1;
   for (int c = 0; c < g.cols; ++c) {
     std::string text = format_n(ns[static_cast<std::size_t>(c)]);
     const float w = static_cast<float>(text_width(text) * cs);
@@ -113,8 +113,9 @@ std::vector<label> grid_labels(const grid_layout& g, const std::vector<sb::model
 }
 
 label caption_label(const grid_layout& g, const std::string& text) {
-  return {text, static_cast<float>(4 * g.text_scale), static_cast<float>(g.height - g.bottom + 3 * g.text_scale),
-          g.text_scale};
+  // Scale 1 when the line would not fit the width at the layout's scale (it is clipped beyond).
+  const int s = text_width(text) * g.text_scale + 8 * g.text_scale <= g.width ? g.text_scale : 1;
+  return {text, static_cast<float>(4 * g.text_scale), static_cast<float>(g.height - g.bottom + 3 * g.text_scale), s};
 }
 
 std::string scene_caption(const glm::vec3& l, float exposure) {

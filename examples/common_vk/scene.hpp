@@ -14,7 +14,7 @@
 //
 // Exposure: a normalized lobe peaks at coef * lobe(1), from ~0.6 (n = 2) to ~130 (modified
 // Schlick, n = 1000) and ~320 (Gaussian, n = 1000). Reinhard maps that whole range below 1
-// without clipping: a peak of 0.6 shows as sRGB 0.64 (163/255), 130 as 0.997; so with
+// without clipping: a peak of 0.6 shows as sRGB 0.646 (165/255), 130 as 0.997 (254/255); so with
 // exposure 1 every column is visible and the size of the bright spot shows n.
 
 #include <schlickbrdf/models.hpp>
@@ -48,7 +48,7 @@ glm::vec3 normalize_light(const glm::vec3& l);
 // Colours, linear; the light colour is the irradiance scale E (radiance = E brdf N.L).
 constexpr std::array<float, 3> light_color{1.0f, 0.96f, 0.90f};
 // "A dim ambient term": radiance added everywhere on a sphere (shows the silhouette where the lobe
-// is dark); sRGB about (37, 41, 49).
+// is dark); sRGB about (38, 42, 49).
 constexpr std::array<float, 3> ambient_color{0.020f, 0.024f, 0.032f};
 // Background (clear colour) as 8-bit values, so that clearing an 8-bit image reproduces them.
 constexpr std::array<std::uint8_t, 3> background_rgb8{14, 14, 18};
@@ -110,7 +110,7 @@ struct label {
 // Model names left of the rows, "n = ..." above the columns.
 std::vector<label> grid_labels(const grid_layout& layout, const std::vector<sb::model>& models,
                                const std::vector<float>& ns);
-// One line in the bottom margin.
+// One line in the bottom margin (at scale 1 if it does not fit the width at the layout's scale).
 label caption_label(const grid_layout& layout, const std::string& text);
 // "light (-0.41, 0.49, 0.77), exposure 1, Reinhard, sRGB"
 std::string scene_caption(const glm::vec3& unit_light, float exposure);

@@ -325,9 +325,7 @@ void upload(view_state& s, ex::sphere_renderer& r, VkExtent2D extent) {
                 static_cast<double>(s.light.y), static_cast<double>(s.light.z), static_cast<double>(s.exposure));
   // Clipped at the right edge when the window is narrow: the state comes first.
   const std::string text = std::string(state) + "M/N: model/n  +/-: n  drag/arrows: light  E: exposure  G: grid  R: reset  Esc";
-  ex::label caption = ex::caption_label(s.layout, text);
-  if (ex::text_width(text) * ts + 8 * ts > s.layout.width) caption.scale = 1;
-  labels.push_back(caption);
+  labels.push_back(ex::caption_label(s.layout, text));
   r.set_text(labels, ex::label_rgb8.data());
   s.dirty = false;
 }
