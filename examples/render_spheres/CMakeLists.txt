@@ -42,7 +42,7 @@ if(SCHLICKBRDF_BUILD_TESTS)
   # Bad input: one line on stderr, nothing on stdout, exit status 2.
   add_test(NAME examples.render_spheres_bad_input
            COMMAND "${CMAKE_COMMAND}" "-DRENDER=$<TARGET_FILE:render_spheres>" "-DWORK_DIR=${_work}"
-                   -P "${_tests}/render_spheres_bad_input.cmake"
+                   -P "${_tests}/bad_input.cmake"
            WORKING_DIRECTORY "${CMAKE_CURRENT_BINARY_DIR}")
   set_tests_properties(examples.render_spheres_pixels PROPERTIES
     LABELS "examples;vulkan" SKIP_REGULAR_EXPRESSION "SKIPPED:" TIMEOUT 120)

@@ -33,5 +33,10 @@ if(SCHLICKBRDF_BUILD_TESTS)
   add_test(NAME examples.viewer_no_display
            COMMAND "${CMAKE_COMMAND}" "-DVIEWER=$<TARGET_FILE:viewer>" -P "${_tests}/viewer_no_display.cmake"
            WORKING_DIRECTORY "${CMAKE_CURRENT_BINARY_DIR}")
-  set_tests_properties(examples.viewer_no_display PROPERTIES LABELS examples TIMEOUT 60)
+  # Bad input: exit status 2, one line on stderr, nothing on stdout (before any window opens).
+  add_test(NAME examples.viewer_bad_input
+           COMMAND "${CMAKE_COMMAND}" "-DRENDER=$<TARGET_FILE:viewer>" "-DWORK_DIR=${_work}" -DVIEWER=1
+                   -P "${_tests}/bad_input.cmake"
+           WORKING_DIRECTORY "${CMAKE_CURRENT_BINARY_DIR}")
+  set_tests_properties(examples.viewer_no_display examples.viewer_bad_input PROPERTIES LABELS examples TIMEOUT 60)
 endif()
