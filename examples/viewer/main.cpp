@@ -602,7 +602,7 @@ int main(int argc, char** argv) {
   app.add_flag("--grid", opt.grid, "Start on the grid of all --models x --n (the G key toggles it)");
   // (--n with one value: the grid shows n = 2, 10, 50, 250, 1000.)
   app.add_option("--frames", opt.frames, "Present this many frames, then exit (default: until the window closes)")
-      ->check(CLI::NonNegativeNumber);
+      ->check(CLI::Range(0, 100000000));
   app.add_option("--screenshot", opt.screenshot, "With --frames N: write the N-th presented frame to this PNG");
   app.add_option("--resize", opt.resize, "After the first frame, resize the window to WxH (tests swapchain re-creation)");
   app.add_flag("--strict", opt.strict, "Exit with 1 if the Vulkan validation layer reported any warning or error");
@@ -613,7 +613,14 @@ int main(int argc, char** argv) {
     if (!opt.resize.empty()) {  // same rules as --size
       ex::scene_cli probe;
       probe.size = opt.resize;
-      const ex::scene_settings r = ex::finish_scene(probe, defaults);
+      ex::scene_settings r;
+      try {
+        r = ex::finish_scene(probe, defaults);
+      } catch (const std::invalid_argument& e) {
+        std::string why = e.what();
+        why.replace(0, std::string("--size").size(), "--resize");
+        throw std::invalid_argument(why);
+      }
       opt.resize_w = r.width;
       opt.resize_h = r.height;
     }
