@@ -45,12 +45,16 @@ endif()
 add_library(schlickbrdf_warnings INTERFACE)
 target_compile_options(schlickbrdf_warnings INTERFACE -Wall -Wextra -Wpedantic -Werror)
 
+# Before the examples: their folders register ctests too.
+if(SCHLICKBRDF_BUILD_TESTS)
+  enable_testing()
+endif()
+
 if(SCHLICKBRDF_BUILD_EXAMPLES)
   add_subdirectory(examples)
 endif()
 
 if(SCHLICKBRDF_BUILD_TESTS)
-  enable_testing()
   add_subdirectory(tests)
   add_subdirectory(fuzz)
 endif()

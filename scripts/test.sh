@@ -1,10 +1,27 @@
 #!/usr/bin/env bash
-# Installs what is missing, builds, and runs every test (ctest). In CI (CI=true) or with
-# SCHLICKBRDF_REQUIRE_VULKAN=1 a missing Vulkan device fails the suite instead of skipping.
+# Installs what is missing, builds, and runs every test (ctest):
+#   1. the Release build (GCC, -Wall -Wextra -Wpedantic -Werror on our targets): the whole suite,
+#      with a 5-second contract-fuzzer run;
+#   2. the asan-ubsan preset (Clang, AddressSanitizer + UndefinedBehaviorSanitizer, -Werror): the
+#      whole suite again, plus the 30-second libFuzzer run on the CLI.
+# In CI (CI=true) or with SCHLICKBRDF_REQUIRE_VULKAN=1 a missing Vulkan device fails the suite
+# instead of skipping. SCHLICKBRDF_SKIP_SANITIZERS=1 runs stage 1 only (quick local iteration).
 set -euo pipefail
 cd "$(dirname "$0")/.."
 source scripts/deps.sh
 schlickbrdf_install_packages
-schlickbrdf_build
 if [ "${CI:-}" = "true" ]; then export SCHLICKBRDF_REQUIRE_VULKAN=1; fi
-ctest --test-dir build --output-on-failure -j"$(nproc)"
+jobs="$(nproc)"
+
+echo "== stage 1: Release build and tests"
+schlickbrdf_build
+ctest --test-dir build --output-on-failure -j"$jobs"
+
+if [ "${SCHLICKBRDF_SKIP_SANITIZERS:-0}" = "1" ]; then
+  echo "== stage 2 skipped (SCHLICKBRDF_SKIP_SANITIZERS=1)"
+  exit 0
+fi
+echo "== stage 2: asan-ubsan build (Clang) and tests"
+cmake --preset asan-ubsan >/dev/null
+cmake --build --preset asan-ubsan -j"$jobs"
+ctest --preset asan-ubsan -j"$jobs"

@@ -30,7 +30,6 @@ add_executable(render_spheres main.cpp)
 target_link_libraries(render_spheres PRIVATE sbrdf_example_vk schlickbrdf_warnings)
 
 if(SCHLICKBRDF_BUILD_TESTS)
-  include("${PROJECT_SOURCE_DIR}/tests/examples/enable_tests_here.cmake")
   set(_tests "${PROJECT_SOURCE_DIR}/tests/examples")
   set(_work "${CMAKE_CURRENT_BINARY_DIR}/test_out")
   # The picture is right: a small grid of every model, every pixel checked against the C++ twin.

@@ -17,7 +17,6 @@ add_executable(viewer main.cpp)
 target_link_libraries(viewer PRIVATE sbrdf_example_vk glfw schlickbrdf_warnings)
 
 if(SCHLICKBRDF_BUILD_TESTS)
-  include("${PROJECT_SOURCE_DIR}/tests/examples/enable_tests_here.cmake")
   set(_tests "${PROJECT_SOURCE_DIR}/tests/examples")
   set(_work "${CMAKE_CURRENT_BINARY_DIR}/test_out")
   # Under xvfb-run: the N-th presented frame against render_spheres with the same flags, once at
