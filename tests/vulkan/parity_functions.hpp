@@ -1,0 +1,225 @@
+#pragma once
+// The C++ side of the GLSL parity shaders: parity_eval<T>(fn, args) evaluates the C++ function
+// with id fn (tests/vulkan/shaders/parity_ids.h) on the inputs of one invocation, exactly as the
+// shader's switch does for the GLSL twin. T = float is the transcription reference, T = double
+// the accuracy reference, T = parity::vk_float the set of results the Vulkan rules allow and
+// T = parity::lvp_float the set of results lavapipe's measured behaviour allows.
+//
+// parity_interval.hpp comes first: its std:: overloads must be visible where the core's
+// templates are defined (see that file).
+
+#include "parity_interval.hpp"
+
+#include <glm/vec3.hpp>
+
+#include <cstdint>
+#include <utility>
+
+#include "schlickbrdf/common.hpp"
+#include "schlickbrdf/quadrature.hpp"
+
+namespace schlickbrdf::parity {
+
+// gauss_kronrod15 on the interval types, found by argument-dependent lookup from
+// gaussian_panel_integral and preferred there as the more specialized overload: the library's
+// own gauss_kronrod15, run in a quiet_scope. gaussian_panel_integral (and its GLSL twin, which
+// computes only the Kronrod sum) uses only .value, and no comparison lies on the path to it;
+// the comparisons of QUADPACK's error estimate would otherwise multiply the decision paths
+// (up to 2^4 per panel) without changing the value.
+template <rules R, class F>
+gk15_result<basic_vk_float<R>> gauss_kronrod15(F&& f, basic_vk_float<R> a, basic_vk_float<R> b) {
+  interval_detail::quiet_scope quiet;
+  return schlickbrdf::gauss_kronrod15<basic_vk_float<R>>(std::forward<F>(f), a, b);
+}
+
+}  // namespace schlickbrdf::parity
+
+#include "schlickbrdf/cosine_power.hpp"
+#include "schlickbrdf/detail/rational_moment.hpp"
+#include "schlickbrdf/gaussian.hpp"
+#include "schlickbrdf/models.hpp"
+#include "schlickbrdf/modified_schlick.hpp"
+#include "schlickbrdf/schlick.hpp"
+#include "schlickbrdf/vector.hpp"
+#if __has_include("schlickbrdf/fast_norm.hpp")
+#include "schlickbrdf/fast_norm.hpp"
+#define SBRDF_PARITY_HAVE_FAST_NORM 1
+#endif
+
+#include "shaders/parity_ids.h"
+
+namespace schlickbrdf::parity {
+
+// One entry of the job table of a parity dispatch (parity_io.glsl's ParityJob, std430: 32 bytes).
+struct parity_job {
+  std::uint32_t fn;
+  std::uint32_t arity;
+  std::uint32_t out_arity;
+  std::uint32_t count;
+  std::uint32_t arg_offset;
+  std::uint32_t out_offset;
+  std::uint32_t pad0;
+  std::uint32_t pad1;
+};
+static_assert(sizeof(parity_job) == 32, "parity_job must match the std430 layout of ParityJob");
+
+// A buffer float as the shader sees it: the value itself, or for an interval type an input
+// interval (under the Vulkan rules a subnormal may be flushed on use).
+template <class T>
+T as_input(float x) {
+  if constexpr (is_interval<T>::value)
+    return T::input(x);
+  else
+    return static_cast<T>(x);
+}
+
+// Integers (model ids, k, panel counts, exponents) travel as exact float values.
+inline int as_int(float x) { return static_cast<int>(x); }
+
+template <class T>
+glm::vec<3, T> as_vec3(const float* a) {
+  return glm::vec<3, T>(as_input<T>(a[0]), as_input<T>(a[1]), as_input<T>(a[2]));
+}
+
+// Twin of parity_common.comp.
+template <class T>
+T parity_eval_common(int fn, const float* a) {
+  auto x = [a](int k) { return as_input<T>(a[k]); };
+  switch (fn) {
+    case SBRDF_PARITY_SATURATE: return saturate(x(0));
+    case SBRDF_PARITY_NONNEGATIVE: return nonnegative(x(0));
+    case SBRDF_PARITY_CLAMP_SPECULARITY: return clamp_specularity(x(0));
+    case SBRDF_PARITY_FLOOR_DENOMINATOR: return floor_denominator(x(0));
+    case SBRDF_PARITY_ACOS_POLY: return acos_poly(x(0));
+    case SBRDF_PARITY_LOBE_ACOS: return lobe_acos(x(0));
+    case SBRDF_PARITY_REFLECT_COSINE: return reflect_cosine(x(0), x(1), x(2));
+    case SBRDF_PARITY_HALF_COSINE: return half_cosine(x(0), x(1), x(2));
+    case SBRDF_PARITY_ABOVE_HORIZON: return above_horizon(x(0), x(1)) ? T(1) : T(0);
+    case SBRDF_PARITY_INTEGER_POWER: return detail::integer_power(x(0), as_int(a[1]));
+    case SBRDF_PARITY_RATIONAL_MOMENT_2: {
+      const T p[3] = {x(0), x(1), x(2)};
+      return detail::rational_moment<T, 2>(p, x(3), x(4), as_int(a[5]), x(6));
+    }
+    case SBRDF_PARITY_RATIONAL_MOMENT_4: {
+      const T p[5] = {x(0), x(1), x(2), x(3), x(4)};
+      return detail::rational_moment<T, 4>(p, x(5), x(6), as_int(a[7]), x(8));
+    }
+    default: break;
+  }
+  return T(std::numeric_limits<double>::quiet_NaN());
+}
+
+// Twin of parity_lobes.comp.
+template <class T>
+T parity_eval_lobes(int fn, const float* a) {
+  auto x = [a](int k) { return as_input<T>(a[k]); };
+  switch (fn) {
+    case SBRDF_PARITY_MODIFIED_SCHLICK_LOBE: return modified_schlick_lobe(x(0), x(1));
+    case SBRDF_PARITY_SCHLICK_LOBE: return schlick_lobe(x(0), x(1));
+    case SBRDF_PARITY_COSINE_POWER_LOBE: return cosine_power_lobe(x(0), x(1));
+    case SBRDF_PARITY_GAUSSIAN_LOBE: return gaussian_lobe(x(0), x(1));
+    case SBRDF_PARITY_LOBE: return lobe(static_cast<lobe_kind>(as_int(a[0])), x(1), x(2));
+    case SBRDF_PARITY_LOBE_COSINE:
+      return lobe_cosine(static_cast<parametrization>(as_int(a[0])), x(1), x(2), x(3));
+    default: break;
+  }
+  return T(std::numeric_limits<double>::quiet_NaN());
+}
+
+// Twin of parity_norms.comp.
+template <class T>
+T parity_eval_norms(int fn, const float* a) {
+  auto x = [a](int k) { return as_input<T>(a[k]); };
+  const T n = x(0);
+  switch (fn) {
+    case SBRDF_PARITY_MODIFIED_SCHLICK_MOMENT: return modified_schlick_moment(n);
+    case SBRDF_PARITY_MODIFIED_SCHLICK_NORM: return modified_schlick_norm(n);
+    case SBRDF_PARITY_MODIFIED_SCHLICK_NORM_PAPER: return modified_schlick_norm_paper(n);
+    case SBRDF_PARITY_MODIFIED_SCHLICK_HALF_MOMENT: return modified_schlick_half_moment(n);
+    case SBRDF_PARITY_MODIFIED_SCHLICK_HALF_NORM: return modified_schlick_half_norm(n);
+    case SBRDF_PARITY_SCHLICK_MOMENT: return schlick_moment(n);
+    case SBRDF_PARITY_SCHLICK_NORM: return schlick_norm(n);
+    case SBRDF_PARITY_SCHLICK_HALF_MOMENT: return schlick_half_moment(n);
+    case SBRDF_PARITY_SCHLICK_HALF_NORM: return schlick_half_norm(n);
+    case SBRDF_PARITY_PHONG_NORM: return phong_norm(n);
+    case SBRDF_PARITY_BLINN_PHONG_NORM: return blinn_phong_norm(n);
+    case SBRDF_PARITY_BLINN_PHONG_NORM_BLINN8: return blinn_phong_norm_blinn8(n);
+    case SBRDF_PARITY_GAUSSIAN_ENERGY: return gaussian_energy(n);
+    case SBRDF_PARITY_GAUSSIAN_HALF_ENERGY: return gaussian_half_energy(n);
+    case SBRDF_PARITY_GAUSSIAN_NORM: return gaussian_norm(n);
+    case SBRDF_PARITY_GAUSSIAN_HALF_NORM: return gaussian_half_norm(n);
+    case SBRDF_PARITY_GAUSSIAN_DAWSON_SERIES: return detail::gaussian_dawson_series(n, x(1));
+    case SBRDF_PARITY_GAUSSIAN_PANEL_INTEGRAL: return detail::gaussian_panel_integral(n, x(1), x(2), as_int(a[3]));
+    case SBRDF_PARITY_NORM: return norm(static_cast<model>(as_int(a[1])), n);
+    case SBRDF_PARITY_NORM_ANALYTIC:
+      return norm_analytic(static_cast<model>(as_int(a[1])), static_cast<norm_method>(as_int(a[2])), n);
+    default: break;
+  }
+  return T(std::numeric_limits<double>::quiet_NaN());
+}
+
+// Twin of parity_brdf.comp.
+template <class T>
+T parity_eval_brdf(int fn, const float* a) {
+  const T NoL = as_input<T>(a[0]), NoV = as_input<T>(a[1]), LoV = as_input<T>(a[2]);
+  const T n = as_input<T>(a[3]), coef = as_input<T>(a[4]);
+  switch (fn) {
+    case SBRDF_PARITY_MODIFIED_SCHLICK_BRDF: return modified_schlick_brdf(NoL, NoV, LoV, n, coef);
+    case SBRDF_PARITY_MODIFIED_SCHLICK_HALF_BRDF: return modified_schlick_half_brdf(NoL, NoV, LoV, n, coef);
+    case SBRDF_PARITY_SCHLICK_BRDF: return schlick_brdf(NoL, NoV, LoV, n, coef);
+    case SBRDF_PARITY_SCHLICK_HALF_BRDF: return schlick_half_brdf(NoL, NoV, LoV, n, coef);
+    case SBRDF_PARITY_PHONG_BRDF: return phong_brdf(NoL, NoV, LoV, n, coef);
+    case SBRDF_PARITY_BLINN_PHONG_BRDF: return blinn_phong_brdf(NoL, NoV, LoV, n, coef);
+    case SBRDF_PARITY_GAUSSIAN_BRDF: return gaussian_brdf(NoL, NoV, LoV, n, coef);
+    case SBRDF_PARITY_GAUSSIAN_HALF_BRDF: return gaussian_half_brdf(NoL, NoV, LoV, n, coef);
+    case SBRDF_PARITY_BRDF: return brdf(static_cast<model>(as_int(a[5])), NoL, NoV, LoV, n, coef);
+    default: break;
+  }
+  return T(std::numeric_limits<double>::quiet_NaN());
+}
+
+// Twin of parity_vec.comp (scalar results; SBRDF_PARITY_MIRROR is parity_eval_mirror).
+template <class T>
+T parity_eval_vec(int fn, const float* a) {
+  const glm::vec<3, T> N = as_vec3<T>(a), L = as_vec3<T>(a + 3), V = as_vec3<T>(a + 6);
+  const T n = as_input<T>(a[9]), coef = as_input<T>(a[10]);
+  switch (fn) {
+    case SBRDF_PARITY_BRDF_VEC: return brdf(static_cast<model>(as_int(a[11])), N, L, V, n, coef);
+    case SBRDF_PARITY_MODIFIED_SCHLICK_BRDF_VEC: return brdf<model::modified_schlick>(N, L, V, n, coef);
+    case SBRDF_PARITY_MODIFIED_SCHLICK_HALF_BRDF_VEC: return brdf<model::modified_schlick_half>(N, L, V, n, coef);
+    case SBRDF_PARITY_SCHLICK_BRDF_VEC: return brdf<model::schlick>(N, L, V, n, coef);
+    case SBRDF_PARITY_SCHLICK_HALF_BRDF_VEC: return brdf<model::schlick_half>(N, L, V, n, coef);
+    case SBRDF_PARITY_PHONG_BRDF_VEC: return brdf<model::phong>(N, L, V, n, coef);
+    case SBRDF_PARITY_BLINN_PHONG_BRDF_VEC: return brdf<model::blinn_phong>(N, L, V, n, coef);
+    case SBRDF_PARITY_GAUSSIAN_BRDF_VEC: return brdf<model::gaussian>(N, L, V, n, coef);
+    case SBRDF_PARITY_GAUSSIAN_HALF_BRDF_VEC: return brdf<model::gaussian_half>(N, L, V, n, coef);
+    default: break;
+  }
+  return T(std::numeric_limits<double>::quiet_NaN());
+}
+
+// Component c of mirror(N, L) (SBRDF_PARITY_MIRROR writes three floats per input).
+template <class T>
+T parity_eval_mirror(int c, const float* a) {
+  return mirror(as_vec3<T>(a), as_vec3<T>(a + 3))[c];
+}
+
+#ifdef SBRDF_PARITY_HAVE_FAST_NORM
+// Twin of parity_fast_norm.comp.
+template <class T>
+T parity_eval_fast_norm(int fn, const float* a) {
+  const T n = as_input<T>(a[0]);
+  switch (fn) {
+    case SBRDF_PARITY_MODIFIED_SCHLICK_NORM_FAST: return modified_schlick_norm_fast(n);
+    case SBRDF_PARITY_MODIFIED_SCHLICK_HALF_NORM_FAST: return modified_schlick_half_norm_fast(n);
+    case SBRDF_PARITY_SCHLICK_NORM_FAST: return schlick_norm_fast(n);
+    case SBRDF_PARITY_SCHLICK_HALF_NORM_FAST: return schlick_half_norm_fast(n);
+    case SBRDF_PARITY_GAUSSIAN_NORM_FAST: return gaussian_norm_fast(n);
+    case SBRDF_PARITY_GAUSSIAN_HALF_NORM_FAST: return gaussian_half_norm_fast(n);
+    default: break;
+  }
+  return T(std::numeric_limits<double>::quiet_NaN());
+}
+#endif
+
+}  // namespace schlickbrdf::parity

@@ -1,0 +1,31 @@
+#version 450
+// GLSL parity suite, group "brdf": every <model>_brdf(NoL, NoV, LoV, n, coef) and the runtime
+// dispatch sbrdf_brdf. Inputs NoL, NoV, LoV, n, coef (then the model id for SBRDF_PARITY_BRDF).
+// C++ twin: parity_eval_brdf() in tests/vulkan/parity_functions.hpp.
+#extension GL_GOOGLE_include_directive : require
+
+#include "schlickbrdf.glsl"
+#include "parity_io.glsl"
+
+float parity_eval(uint fn, uint i) {
+  float NoL = arg(i, 0u), NoV = arg(i, 1u), LoV = arg(i, 2u), n = arg(i, 3u), coef = arg(i, 4u);
+  switch (fn) {
+    case SBRDF_PARITY_MODIFIED_SCHLICK_BRDF: return sbrdf_modified_schlick_brdf(NoL, NoV, LoV, n, coef);
+    case SBRDF_PARITY_MODIFIED_SCHLICK_HALF_BRDF: return sbrdf_modified_schlick_half_brdf(NoL, NoV, LoV, n, coef);
+    case SBRDF_PARITY_SCHLICK_BRDF: return sbrdf_schlick_brdf(NoL, NoV, LoV, n, coef);
+    case SBRDF_PARITY_SCHLICK_HALF_BRDF: return sbrdf_schlick_half_brdf(NoL, NoV, LoV, n, coef);
+    case SBRDF_PARITY_PHONG_BRDF: return sbrdf_phong_brdf(NoL, NoV, LoV, n, coef);
+    case SBRDF_PARITY_BLINN_PHONG_BRDF: return sbrdf_blinn_phong_brdf(NoL, NoV, LoV, n, coef);
+    case SBRDF_PARITY_GAUSSIAN_BRDF: return sbrdf_gaussian_brdf(NoL, NoV, LoV, n, coef);
+    case SBRDF_PARITY_GAUSSIAN_HALF_BRDF: return sbrdf_gaussian_half_brdf(NoL, NoV, LoV, n, coef);
+    case SBRDF_PARITY_BRDF: return sbrdf_brdf(iarg(i, 5u), NoL, NoV, LoV, n, coef);
+    default: break;
+  }
+  return parity_unknown();
+}
+
+void main() {
+  uint i;
+  if (!parity_begin(i)) return;
+  parity_store(i, 0u, parity_eval(parity_job.fn, i));
+}

@@ -1,0 +1,97 @@
+// Function ids of the GLSL parity suite: the one place they are defined. Included by the parity
+// shaders (tests/vulkan/shaders/parity_*.comp, glslang) and by the C++ side
+// (tests/vulkan/parity_functions.hpp), so both switch on the same numbers. Plain #defines: the
+// only syntax GLSL and C++ share. Ids are unique across all groups (a shader given an id of
+// another group writes NaN, which the suite reports).
+// The job table that selects them per workgroup row: parity_io.glsl (ParityJob) and parity_job
+// in parity_functions.hpp.
+
+#ifndef SBRDF_PARITY_IDS_H
+#define SBRDF_PARITY_IDS_H
+
+// common.glsl (common.hpp, detail/rational_moment.hpp): parity_common.comp
+#define SBRDF_PARITY_SATURATE 0
+#define SBRDF_PARITY_NONNEGATIVE 1
+#define SBRDF_PARITY_CLAMP_SPECULARITY 2
+#define SBRDF_PARITY_FLOOR_DENOMINATOR 3
+#define SBRDF_PARITY_ACOS_POLY 4
+#define SBRDF_PARITY_LOBE_ACOS 5
+#define SBRDF_PARITY_REFLECT_COSINE 6
+#define SBRDF_PARITY_HALF_COSINE 7
+#define SBRDF_PARITY_ABOVE_HORIZON 8
+#define SBRDF_PARITY_INTEGER_POWER 9
+#define SBRDF_PARITY_RATIONAL_MOMENT_2 10
+#define SBRDF_PARITY_RATIONAL_MOMENT_4 11
+
+// Lobes and the lobe dispatch (models.glsl): parity_lobes.comp
+#define SBRDF_PARITY_MODIFIED_SCHLICK_LOBE 20
+#define SBRDF_PARITY_SCHLICK_LOBE 21
+#define SBRDF_PARITY_COSINE_POWER_LOBE 22
+#define SBRDF_PARITY_GAUSSIAN_LOBE 23
+#define SBRDF_PARITY_LOBE 24
+#define SBRDF_PARITY_LOBE_COSINE 25
+
+// Normalizations, moments, energies: parity_norms.comp
+#define SBRDF_PARITY_MODIFIED_SCHLICK_MOMENT 40
+#define SBRDF_PARITY_MODIFIED_SCHLICK_NORM 41
+#define SBRDF_PARITY_MODIFIED_SCHLICK_NORM_PAPER 42
+#define SBRDF_PARITY_MODIFIED_SCHLICK_HALF_MOMENT 43
+#define SBRDF_PARITY_MODIFIED_SCHLICK_HALF_NORM 44
+#define SBRDF_PARITY_SCHLICK_MOMENT 45
+#define SBRDF_PARITY_SCHLICK_NORM 46
+#define SBRDF_PARITY_SCHLICK_HALF_MOMENT 47
+#define SBRDF_PARITY_SCHLICK_HALF_NORM 48
+#define SBRDF_PARITY_PHONG_NORM 49
+#define SBRDF_PARITY_BLINN_PHONG_NORM 50
+#define SBRDF_PARITY_BLINN_PHONG_NORM_BLINN8 51
+#define SBRDF_PARITY_GAUSSIAN_ENERGY 52
+#define SBRDF_PARITY_GAUSSIAN_HALF_ENERGY 53
+#define SBRDF_PARITY_GAUSSIAN_NORM 54
+#define SBRDF_PARITY_GAUSSIAN_HALF_NORM 55
+#define SBRDF_PARITY_GAUSSIAN_DAWSON_SERIES 56
+#define SBRDF_PARITY_GAUSSIAN_PANEL_INTEGRAL 57
+#define SBRDF_PARITY_NORM 58
+#define SBRDF_PARITY_NORM_ANALYTIC 59
+
+// BRDFs from the three cosines: parity_brdf.comp
+#define SBRDF_PARITY_MODIFIED_SCHLICK_BRDF 70
+#define SBRDF_PARITY_MODIFIED_SCHLICK_HALF_BRDF 71
+#define SBRDF_PARITY_SCHLICK_BRDF 72
+#define SBRDF_PARITY_SCHLICK_HALF_BRDF 73
+#define SBRDF_PARITY_PHONG_BRDF 74
+#define SBRDF_PARITY_BLINN_PHONG_BRDF 75
+#define SBRDF_PARITY_GAUSSIAN_BRDF 76
+#define SBRDF_PARITY_GAUSSIAN_HALF_BRDF 77
+#define SBRDF_PARITY_BRDF 78
+
+// Vector wrappers (vector.hpp / models.glsl): parity_vec.comp
+#define SBRDF_PARITY_BRDF_VEC 90
+#define SBRDF_PARITY_MODIFIED_SCHLICK_BRDF_VEC 91
+#define SBRDF_PARITY_MODIFIED_SCHLICK_HALF_BRDF_VEC 92
+#define SBRDF_PARITY_SCHLICK_BRDF_VEC 93
+#define SBRDF_PARITY_SCHLICK_HALF_BRDF_VEC 94
+#define SBRDF_PARITY_PHONG_BRDF_VEC 95
+#define SBRDF_PARITY_BLINN_PHONG_BRDF_VEC 96
+#define SBRDF_PARITY_GAUSSIAN_BRDF_VEC 97
+#define SBRDF_PARITY_GAUSSIAN_HALF_BRDF_VEC 98
+#define SBRDF_PARITY_MIRROR 99
+
+// Fast normalizations (fast_norm.hpp / fast_norm.glsl): parity_fast_norm.comp
+#define SBRDF_PARITY_MODIFIED_SCHLICK_NORM_FAST 110
+#define SBRDF_PARITY_MODIFIED_SCHLICK_HALF_NORM_FAST 111
+#define SBRDF_PARITY_SCHLICK_NORM_FAST 112
+#define SBRDF_PARITY_SCHLICK_HALF_NORM_FAST 113
+#define SBRDF_PARITY_GAUSSIAN_NORM_FAST 114
+#define SBRDF_PARITY_GAUSSIAN_HALF_NORM_FAST 115
+
+// The driver's built-in transcendental functions alone (parity_probe.comp): measured against
+// double to check the driver model that check 1 uses (parity_interval.hpp, lavapipe_rules).
+#define SBRDF_PARITY_PROBE_EXP 200
+#define SBRDF_PARITY_PROBE_EXP2 201
+#define SBRDF_PARITY_PROBE_LOG 202
+#define SBRDF_PARITY_PROBE_LOG2 203
+#define SBRDF_PARITY_PROBE_POW 204
+#define SBRDF_PARITY_PROBE_SIN 205
+#define SBRDF_PARITY_PROBE_COS 206
+
+#endif  // SBRDF_PARITY_IDS_H

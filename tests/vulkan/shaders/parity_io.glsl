@@ -1,0 +1,58 @@
+// Buffers shared by the parity shaders (parity_*.comp). One dispatch evaluates every function of
+// a group: workgroup row gl_WorkGroupID.y runs job y of the job table. C++ side: parity_job and
+// run_group() in tests/vulkan/test_glsl_parity.cpp.
+//   binding 0: the inputs of all jobs; job y reads `arity` floats per input from arg_offset
+//              (integers such as a model id are stored as exact float values, read with int())
+//   binding 1: the results; job y writes `out_arity` floats per input from out_offset
+//   binding 2: the job table
+// Every parity shader defines `float parity_eval(uint fn, uint i)` (or stores results itself).
+// An id the shader does not know yields NaN.
+
+#ifndef SBRDF_PARITY_IO_GLSL
+#define SBRDF_PARITY_IO_GLSL
+
+#include "parity_ids.h"
+
+#extension GL_KHR_shader_subgroup_ballot : require
+
+// SBRDF_LOCAL_SIZE comes from tests/vulkan/CMakeLists.txt (glslang -D), as for the C++ side.
+layout(local_size_x = SBRDF_LOCAL_SIZE) in;
+
+struct ParityJob {
+  uint fn;          // SBRDF_PARITY_* id
+  uint arity;       // floats per input
+  uint out_arity;   // floats per result
+  uint count;       // inputs; the last workgroup of the row may run past it
+  uint arg_offset;  // first float of the job's inputs in parity_args
+  uint out_offset;  // first float of the job's results in parity_results
+  uint pad0;
+  uint pad1;
+};
+
+layout(std430, set = 0, binding = 0) restrict readonly buffer ParityArgs { float parity_args[]; };
+layout(std430, set = 0, binding = 1) writeonly buffer ParityResults { float parity_results[]; };
+layout(std430, set = 0, binding = 2) restrict readonly buffer ParityJobs { ParityJob parity_jobs[]; };
+
+ParityJob parity_job;  // this invocation's job (private)
+
+float arg(uint i, uint k) { return parity_args[parity_job.arg_offset + i * parity_job.arity + k]; }
+int iarg(uint i, uint k) { return int(arg(i, k)); }
+vec3 varg(uint i, uint k) { return vec3(arg(i, k), arg(i, k + 1u), arg(i, k + 2u)); }
+
+// Loads the job of this workgroup row; false when this invocation has no input.
+// subgroupBroadcastFirst makes the job provably uniform (a subgroup never spans two workgroups
+// here), so the driver branches on the function id instead of running every case under a mask:
+// on lavapipe that is 14x faster for the norms group.
+bool parity_begin(out uint i) {
+  uint row = subgroupBroadcastFirst(gl_WorkGroupID.y);
+  parity_job = parity_jobs[row];
+  i = gl_GlobalInvocationID.x;
+  return i < parity_job.count;
+}
+
+void parity_store(uint i, uint c, float v) { parity_results[parity_job.out_offset + i * parity_job.out_arity + c] = v; }
+
+// A quiet NaN for an unknown id: uintBitsToFloat keeps it out of constant folding.
+float parity_unknown() { return uintBitsToFloat(0x7fc00000u); }
+
+#endif  // SBRDF_PARITY_IO_GLSL

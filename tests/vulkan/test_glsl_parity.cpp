@@ -1,0 +1,920 @@
+// GLSL parity suite: every twinned function of shaders/schlickbrdf/*.glsl evaluated on the GPU
+// (lavapipe in CI) on 10^6 inputs and compared with
+//   check 1 (transcription): the C++ float instantiation of the same function, built with
+//           -ffp-contract=off. 0 ULP where only + - * / sqrt and selects are involved; where the
+//           driver's exp/exp2/log/pow/sin enter, the value must lie in the interval the same
+//           source gives on lvp_float (lavapipe's measured behaviour, parity_interval.hpp);
+//   check 2 (accuracy): the interval of results the Vulkan precision rules allow for that
+//           expression (the library templates instantiated on vk_float), which must contain
+//           the GPU's value; the relative error against the double instantiation is reported.
+// docs/parity.md explains the design and records a run. Function ids: shaders/parity_ids.h.
+
+#include "parity_functions.hpp"  // first: parity_interval.hpp must precede the core headers
+#include "parity_inputs.hpp"
+
+#include <algorithm>
+#include <chrono>
+#include <cstdlib>
+#include <cstdio>
+#include <ctime>
+#include <iomanip>
+#include <map>
+#include <memory>
+#include <sstream>
+#include <string>
+#include <thread>
+#include <vector>
+
+#include "parity_brdf_comp_spv.h"
+#include "parity_common_comp_spv.h"
+#include "parity_constants_comp_spv.h"
+#include "parity_lobes_comp_spv.h"
+#include "parity_norms_comp_spv.h"
+#include "parity_probe_comp_spv.h"
+#include "parity_vec_comp_spv.h"
+#ifdef SBRDF_PARITY_HAVE_FAST_NORM
+#include "parity_fast_norm_comp_spv.h"
+#endif
+#include "vk_test_support.hpp"
+
+namespace {
+
+using namespace schlickbrdf;
+using namespace schlickbrdf::parity;
+using schlickbrdf::gpu::compute_runner;
+using schlickbrdf::gpu::test::ulp_distance;
+
+// Inputs per function: the required minimum, 10^6 (grids of 1000 x 1000 where two parameters
+// are swept).
+constexpr std::size_t kInputs = 1000000;
+// Side of the (u, n) and (cosine triple, n) grids: kGridSide^2 = kInputs.
+constexpr std::size_t kGridSide = 1000;
+// Consecutive floats taken on each side of every special specularity (series switch points,
+// 1, 1.25, the Gaussian thresholds, the clamp ends) in the 1-D n lists.
+constexpr int kNeighbours = 2000;
+// Fewer in the 1000-point n axis of the grids, so the grid stays mostly stratified.
+constexpr int kGridNeighbours = 2;
+// Ambiguous comparisons: at most this many decision paths per input (2^6); more is reported
+// as "capped" and fails.
+constexpr int kMaxPaths = 64;
+// Interval sampling strides (see function_case::stride): every input where an interval costs
+// at most a few microseconds; 1 in kMomentStride for the rational moments and normalizations
+// (about 5 us per interval), 1 in kGaussianStride for the Gaussian energies below their series
+// thresholds (about 50 us: 4 or 8 panels of 15 exp and sin), 1 in kDispatchStride for the
+// norm dispatchers (a quarter of their inputs are Gaussian). Keeps the suite under a minute.
+constexpr std::size_t kMomentStride = 8;
+constexpr std::size_t kGaussianStride = 64;
+constexpr std::size_t kDispatchStride = 16;
+// Threads for the CPU side (float, double, intervals): the 2 cores of the CI machine.
+constexpr unsigned kThreads = 2;
+// Floats per storage buffer of one dispatch: 96 MiB, below lavapipe's 128 MiB limit (GPU.md);
+// a group whose inputs are larger is split into several dispatches.
+constexpr std::size_t kMaxBufferFloats = std::size_t(24) << 20;
+constexpr std::uint32_t kSeed = 0x9a417e5u;
+
+enum class group { common, lobes, norms, brdf, vec, fast_norm };
+
+// Check 1 bound. Exact functions (only + - * / sqrt and selects, which lavapipe rounds
+// correctly): 0 ULP. Functions that call the driver's exp/exp2/log/pow/sin: the GPU value must
+// equal the C++ float value or lie in the interval that the same source gives on lvp_float,
+// i.e. with every + - * / sqrt correctly rounded and every built-in call off by at most
+// lavapipe's measured error (parity_interval.hpp, re-measured by the probe test case). A fixed
+// ULP bound cannot work there: the closed-form moments cancel (a 2-ulp log error becomes 400+
+// ulp of the result) and pow(u, n) = exp2(n log2 u) carries n times log2's absolute error.
+struct transcription_bound {
+  const char* driver_functions = nullptr;  // nullptr: exact (0 ULP); else the built-ins used
+};
+const transcription_bound kExact{};
+const transcription_bound kLog{"log"};
+const transcription_bound kExp{"exp"};
+const transcription_bound kExp2{"exp2"};
+const transcription_bound kPow{"pow"};
+const transcription_bound kExpSin{"exp, sin"};
+const transcription_bound kAll{"log, pow, exp, exp2, sin"};
+
+using input_set = std::shared_ptr<const std::vector<float>>;
+input_set share(std::vector<float> v) { return std::make_shared<const std::vector<float>>(std::move(v)); }
+
+struct function_case {
+  int id = 0;
+  const char* name = "";
+  group g = group::common;
+  int arity = 1;
+  int out_arity = 1;
+  input_set inputs;
+  transcription_bound bound;
+  // The intervals (check 2, and check 1 of the transcendental functions where the GPU and C++
+  // differ) are evaluated on the first `edge_block` inputs (edge cases and special-point
+  // neighbourhoods come first in every list) and on every `stride`-th input after them.
+  std::size_t stride = 1;
+  std::size_t edge_block = 0;
+
+  std::size_t count() const { return inputs->size() / std::size_t(arity); }
+  const float* args(std::size_t i) const { return inputs->data() + i * std::size_t(arity); }
+  bool sampled(std::size_t i) const { return i < edge_block || i % stride == 0; }
+};
+
+template <class T>
+T eval_component(group g, int fn, int c, const float* a) {
+  switch (g) {
+    case group::common: return parity_eval_common<T>(fn, a);
+    case group::lobes: return parity_eval_lobes<T>(fn, a);
+    case group::norms: return parity_eval_norms<T>(fn, a);
+    case group::brdf: return parity_eval_brdf<T>(fn, a);
+    case group::vec: return fn == SBRDF_PARITY_MIRROR ? parity_eval_mirror<T>(c, a) : parity_eval_vec<T>(fn, a);
+    case group::fast_norm:
+#ifdef SBRDF_PARITY_HAVE_FAST_NORM
+      return parity_eval_fast_norm<T>(fn, a);
+#else
+      break;
+#endif
+  }
+  return T(std::numeric_limits<double>::quiet_NaN());
+}
+
+template <class V>
+path_union<V> interval_of(const function_case& f, std::size_t i, int c) {
+  const float* a = f.args(i);
+  return evaluate_all_paths<V>([&] { return eval_component<V>(f.g, f.id, c, a); }, kMaxPaths);
+}
+
+// Subnormal results: equal within FLT_MIN (a driver may flush them, GPU.md).
+bool equal_within_flt_min(float a, float b) {
+  if (std::isnan(a) || std::isnan(b)) return std::isnan(a) && std::isnan(b);
+  return std::fabs(double(a) - double(b)) <= FLT_MIN;
+}
+
+// Statistics of one function over a range of inputs (merged across threads).
+struct stats {
+  std::size_t count = 0;
+  std::size_t sampled = 0;  // inputs with intervals
+  // check 1
+  std::uint32_t max_ulp = 0;
+  double max_rel_cpu = 0;
+  std::size_t mismatches = 0;  // not bit-identical (after the FLT_MIN rule)
+  std::size_t check1_fail = 0;
+  std::uint32_t worst_check1_ulp = 0;
+  std::size_t worst_check1_at = SIZE_MAX;
+  std::size_t model_checked = 0;    // mismatches decided by the lavapipe model
+  std::uint32_t max_model_ulp = 0;  // widest model interval used (ulp from the C++ float value)
+  std::size_t model_unbounded = 0;
+  // check 2
+  std::size_t outside = 0;
+  double worst_outside = -1;
+  std::size_t worst_outside_at = SIZE_MAX;
+  std::size_t subnormal_log = 0;  // outside, with a subnormal log/pow argument (driver deviation)
+  std::size_t subnormal_log_at = SIZE_MAX;
+  std::size_t ambiguous = 0;
+  std::size_t capped = 0;
+  std::size_t unbounded = 0;
+  double max_rel_bound = 0;
+  std::vector<float> rel_bounds;
+  // vs double
+  double max_rel_double = 0;
+  std::size_t nan_results = 0;
+
+  void merge(const stats& o) {
+    count += o.count;
+    sampled += o.sampled;
+    max_ulp = std::max(max_ulp, o.max_ulp);
+    max_rel_cpu = std::max(max_rel_cpu, o.max_rel_cpu);
+    mismatches += o.mismatches;
+    if (o.check1_fail && (check1_fail == 0 || o.worst_check1_ulp > worst_check1_ulp)) {
+      worst_check1_ulp = o.worst_check1_ulp;
+      worst_check1_at = o.worst_check1_at;
+    }
+    check1_fail += o.check1_fail;
+    model_checked += o.model_checked;
+    max_model_ulp = std::max(max_model_ulp, o.max_model_ulp);
+    model_unbounded += o.model_unbounded;
+    if (o.worst_outside > worst_outside) {
+      worst_outside = o.worst_outside;
+      worst_outside_at = o.worst_outside_at;
+    }
+    outside += o.outside;
+    if (subnormal_log == 0) subnormal_log_at = o.subnormal_log_at;
+    subnormal_log += o.subnormal_log;
+    ambiguous += o.ambiguous;
+    capped += o.capped;
+    unbounded += o.unbounded;
+    max_rel_bound = std::max(max_rel_bound, o.max_rel_bound);
+    rel_bounds.insert(rel_bounds.end(), o.rel_bounds.begin(), o.rel_bounds.end());
+    max_rel_double = std::max(max_rel_double, o.max_rel_double);
+    nan_results += o.nan_results;
+  }
+};
+
+void compare_one(const function_case& f, const std::vector<float>& gpu, std::size_t i, int c, stats& s) {
+  const std::size_t k = i * std::size_t(f.out_arity) + std::size_t(c);
+  const float* a = f.args(i);
+  const float g = gpu[k];
+  const float cpu = eval_component<float>(f.g, f.id, c, a);
+  const bool sampled = f.sampled(i);
+  // The double reference on the interval sample only (it costs as much as the float twin).
+  const double ref = sampled ? eval_component<double>(f.g, f.id, c, a) : 0.0;
+  ++s.count;
+  if (std::isnan(g)) ++s.nan_results;
+
+  // Check 1: transcription.
+  const std::uint32_t ulps = equal_within_flt_min(g, cpu) ? 0 : ulp_distance(g, cpu);
+  bool pass1 = ulps == 0;
+  if (!pass1) {
+    ++s.mismatches;
+    double rel = std::fabs(double(g) - double(cpu)) / std::max(std::fabs(double(cpu)), double(FLT_MIN));
+    s.max_rel_cpu = std::max(s.max_rel_cpu, std::isnan(rel) ? 1e300 : rel);
+    s.max_ulp = std::max(s.max_ulp, ulps);
+    if (f.bound.driver_functions) {
+      // Every mismatch is decided by its own lavapipe-model interval (a few microseconds
+      // each; mismatches are a few percent of the inputs), not by extrapolating from the
+      // sampled ones, which undercounts the cancellation of the closed-form moments.
+      ++s.model_checked;
+      const lvp_float m = interval_of<lvp_float>(f, i, c).value;
+      pass1 = m.contains(double(g));
+      if (m.is_unbounded()) {
+        ++s.model_unbounded;
+      } else {
+        const std::uint32_t wide = std::max(ulp_distance(float(m.lo), cpu), ulp_distance(float(m.hi), cpu));
+        s.max_model_ulp = std::max(s.max_model_ulp, wide);
+      }
+    }
+  }
+  if (!pass1) {
+    if (s.check1_fail == 0 || ulps > s.worst_check1_ulp) {
+      s.worst_check1_ulp = ulps;
+      s.worst_check1_at = k;
+    }
+    ++s.check1_fail;
+  }
+
+  // Check 2: the Vulkan precision rules.
+  if (sampled) {
+    ++s.sampled;
+    const path_union<vk_float> u = interval_of<vk_float>(f, i, c);
+    const vk_float& v = u.value;
+    if (u.paths > 1) ++s.ambiguous;
+    if (u.capped) ++s.capped;
+    if (v.is_unbounded()) {
+      ++s.unbounded;
+    } else {
+      if (!v.contains(double(g))) {
+        if (u.subnormal_log_argument) {
+          if (s.subnormal_log == 0) s.subnormal_log_at = k;
+          ++s.subnormal_log;
+        } else {
+          const double width = std::max(v.hi - v.lo, double(FLT_TRUE_MIN));
+          const double dist = std::isnan(g) ? 1e300 : std::max(v.lo - double(g), double(g) - v.hi) / width;
+          if (dist > s.worst_outside) {
+            s.worst_outside = dist;
+            s.worst_outside_at = k;
+          }
+          ++s.outside;
+        }
+      }
+      const double scale = std::max(std::fabs(ref), double(FLT_MIN));
+      const double rb = std::max(std::fabs(v.hi - ref), std::fabs(ref - v.lo)) / scale;
+      if (std::isfinite(rb)) s.max_rel_bound = std::max(s.max_rel_bound, rb);
+      s.rel_bounds.push_back(float(std::min(rb, 1e30)));
+    }
+  }
+
+  if (!sampled) return;
+  // Against the double reference.
+  double rel_d = std::fabs(double(g) - ref) / std::max(std::fabs(ref), double(FLT_MIN));
+  if (std::isnan(rel_d)) rel_d = std::isnan(ref) && std::isnan(g) ? 0 : 1e300;
+  s.max_rel_double = std::max(s.max_rel_double, rel_d);
+}
+
+stats compare_range(const function_case& f, const std::vector<float>& gpu, std::size_t begin, std::size_t end) {
+  stats s;
+  for (std::size_t i = begin; i < end; ++i)
+    for (int c = 0; c < f.out_arity; ++c) compare_one(f, gpu, i, c, s);
+  return s;
+}
+
+const std::uint32_t* shader_of(group g, std::size_t& words) {
+  switch (g) {
+    case group::common: words = parity_common_comp_spv_words; return parity_common_comp_spv;
+    case group::lobes: words = parity_lobes_comp_spv_words; return parity_lobes_comp_spv;
+    case group::norms: words = parity_norms_comp_spv_words; return parity_norms_comp_spv;
+    case group::brdf: words = parity_brdf_comp_spv_words; return parity_brdf_comp_spv;
+    case group::vec: words = parity_vec_comp_spv_words; return parity_vec_comp_spv;
+    case group::fast_norm:
+#ifdef SBRDF_PARITY_HAVE_FAST_NORM
+      words = parity_fast_norm_comp_spv_words;
+      return parity_fast_norm_comp_spv;
+#else
+      break;
+#endif
+  }
+  words = 0;
+  return nullptr;
+}
+
+std::string describe_input(const function_case& f, std::size_t k) {
+  const std::size_t i = k / std::size_t(f.out_arity);
+  std::ostringstream s;
+  s.precision(9);
+  s << f.name << "(";
+  for (int j = 0; j < f.arity; ++j) s << (j ? ", " : "") << f.args(i)[j];
+  s << ")";
+  if (f.out_arity > 1) s << "[" << k % std::size_t(f.out_arity) << "]";
+  return s.str();
+}
+
+// The worst input of a failure: the input, GPU, C++ float and double values and both intervals.
+std::string describe_values(const function_case& f, const std::vector<float>& gpu, std::size_t k) {
+  if (k == SIZE_MAX) return "-";
+  const std::size_t i = k / std::size_t(f.out_arity);
+  const int c = int(k % std::size_t(f.out_arity));
+  const float cpu = eval_component<float>(f.g, f.id, c, f.args(i));
+  const double ref = eval_component<double>(f.g, f.id, c, f.args(i));
+  const path_union<vk_float> v = interval_of<vk_float>(f, i, c);
+  std::ostringstream s;
+  s.precision(9);
+  s << describe_input(f, k) << ": gpu " << gpu[k] << ", cpu float " << cpu << " (" << ulp_distance(gpu[k], cpu)
+    << " ulp), double " << std::setprecision(17) << ref << ", Vulkan-allowed [" << v.value.lo << ", " << v.value.hi
+    << "] (" << v.paths << " path(s))";
+  if (f.bound.driver_functions) {
+    const lvp_float m = interval_of<lvp_float>(f, i, c).value;
+    s << ", lavapipe model [" << m.lo << ", " << m.hi << "]";
+  }
+  return s.str();
+}
+
+std::string format_bound(const transcription_bound& b) {
+  return b.driver_functions ? std::string("lavapipe model (") + b.driver_functions + ")" : std::string("0 ulp");
+}
+
+// SCHLICKBRDF_PARITY_TIMING=1: one dispatch per function, each timed (slower: one pipeline each).
+bool per_function_timing() {
+  const char* v = std::getenv("SCHLICKBRDF_PARITY_TIMING");
+  return v && std::string(v) == "1";
+}
+
+// Runs every case of one group on the GPU: one dispatch (or a few, if the inputs exceed
+// kMaxBufferFloats), one job per case, cases sharing an input set share its region.
+std::vector<std::vector<float>> run_group(compute_runner& runner, const std::vector<function_case>& cases,
+                                          schlickbrdf::gpu::run_timing& timing) {
+  std::vector<std::vector<float>> results(cases.size());
+  std::size_t first = 0;
+  while (first < cases.size()) {
+    std::vector<float> args;
+    std::vector<parity_job> jobs;
+    std::map<const std::vector<float>*, std::size_t> offsets;
+    std::size_t out_floats = 0, last = first, max_count = 0;
+    for (; last < cases.size(); ++last) {
+      const function_case& f = cases[last];
+      const bool known = offsets.count(f.inputs.get()) != 0;
+      const std::size_t add_in = known ? 0 : f.inputs->size(), add_out = f.count() * std::size_t(f.out_arity);
+      if (last > first && (args.size() + add_in > kMaxBufferFloats || out_floats + add_out > kMaxBufferFloats)) break;
+      if (last > first && per_function_timing()) break;
+      if (!known) {
+        offsets[f.inputs.get()] = args.size();
+        args.insert(args.end(), f.inputs->begin(), f.inputs->end());
+      }
+      jobs.push_back({std::uint32_t(f.id), std::uint32_t(f.arity), std::uint32_t(f.out_arity),
+                      std::uint32_t(f.count()), std::uint32_t(offsets[f.inputs.get()]), std::uint32_t(out_floats), 0, 0});
+      out_floats += add_out;
+      max_count = std::max(max_count, f.count());
+    }
+    std::vector<float> out(out_floats, std::numeric_limits<float>::quiet_NaN());
+    std::size_t words = 0;
+    const std::uint32_t* spv = shader_of(cases[first].g, words);
+    REQUIRE(spv != nullptr);
+    const std::vector<float>& in = args;
+    const std::vector<parity_job>& table = jobs;
+    const std::clock_t c0 = std::clock();
+    const schlickbrdf::gpu::run_timing t = runner.run(spv, words, {{0, in}, {1, out}, {2, table}}, nullptr, 0,
+                                                       schlickbrdf::gpu::test::groups_for(max_count),
+                                                       std::uint32_t(jobs.size()));
+    if (per_function_timing())
+      std::printf("parity: GPU %s: pipeline %.0f ms, dispatch %.0f ms, %.0f ms of process CPU time\n", cases[first].name,
+                  t.pipeline_ms, t.dispatch_ms, 1000.0 * double(std::clock() - c0) / CLOCKS_PER_SEC);
+    timing.pipeline_ms += t.pipeline_ms;
+    timing.upload_ms += t.upload_ms;
+    timing.dispatch_ms += t.dispatch_ms;
+    timing.download_ms += t.download_ms;
+    timing.total_ms += t.total_ms;
+    for (std::size_t j = first; j < last; ++j) {
+      const std::size_t off = jobs[j - first].out_offset, n = cases[j].count() * std::size_t(cases[j].out_arity);
+      results[j].assign(out.begin() + std::ptrdiff_t(off), out.begin() + std::ptrdiff_t(off + n));
+    }
+    first = last;
+  }
+  return results;
+}
+
+// Evaluates the three C++ instantiations for one case, checks and prints its table row.
+void check_function(const function_case& f, const std::vector<float>& gpu) {
+  const std::size_t count = f.count();
+  const auto t0 = std::chrono::steady_clock::now();
+  std::vector<stats> parts(kThreads);
+  std::vector<std::thread> threads;
+  for (unsigned t = 0; t < kThreads; ++t)
+    threads.emplace_back([&, t] { parts[t] = compare_range(f, gpu, count * t / kThreads, count * (t + 1) / kThreads); });
+  for (std::thread& th : threads) th.join();
+  stats s;
+  for (const stats& p : parts) s.merge(p);
+  const double cpu_ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
+
+  double median_bound = 0;
+  if (!s.rel_bounds.empty()) {
+    auto mid = s.rel_bounds.begin() + std::ptrdiff_t(s.rel_bounds.size() / 2);
+    std::nth_element(s.rel_bounds.begin(), mid, s.rel_bounds.end());
+    median_bound = *mid;
+  }
+  std::string model = "-";
+  if (f.bound.driver_functions) {
+    std::ostringstream m;
+    m << s.model_checked << " decided, width " << s.max_model_ulp << " ulp";
+    if (s.model_unbounded) m << ", " << s.model_unbounded << " unbounded";
+    model = m.str();
+  }
+  std::printf("parity: | %s | %zu | %u | %.2g | %zu | %s | %s | %zu | %.3g / %.3g | %zu | %zu | %zu | %zu | %.3g | %.0f ms |\n",
+              f.name, s.count, s.max_ulp, s.max_rel_cpu, s.mismatches, format_bound(f.bound).c_str(), model.c_str(),
+              s.sampled, median_bound, s.max_rel_bound, s.outside, s.subnormal_log, s.ambiguous, s.unbounded,
+              s.max_rel_double, cpu_ms);
+  std::fflush(stdout);
+
+  INFO("function " << f.name << " (id " << f.id << "), " << s.count << " results");
+  {
+    INFO("check 1 (GPU vs C++ float), bound " << format_bound(f.bound) << ": " << s.check1_fail
+         << " input(s) over the bound, " << s.mismatches << " not bit-identical; worst: "
+         << describe_values(f, gpu, s.worst_check1_at));
+    CHECK(s.check1_fail == 0);
+  }
+  {
+    INFO("check 2 (GPU inside the Vulkan-allowed interval): " << s.outside << " outside; worst: "
+         << describe_values(f, gpu, s.worst_outside_at));
+    CHECK(s.outside == 0);
+  }
+  if (s.subnormal_log) {
+    // lavapipe's log2 (and pow through it) treats a subnormal argument neither as itself nor as
+    // 0 (the two choices the Vulkan rules allow); counted, not failed (docs/parity.md).
+    std::printf("parity:   %s: %zu input(s) outside the Vulkan interval with a subnormal log/pow argument, "
+                "first: %s\n",
+                f.name, s.subnormal_log, describe_values(f, gpu, s.subnormal_log_at).c_str());
+  }
+  CHECK(s.capped == 0);
+  CHECK(s.nan_results == 0);
+}
+
+void run_cases(const std::vector<function_case>& cases) {
+  SBRDF_VK_RUNNER_OR_SKIP(runner);
+  schlickbrdf::gpu::run_timing t;
+  const std::clock_t c0 = std::clock();
+  const std::vector<std::vector<float>> gpu = run_group(*runner, cases, t);
+  const double gpu_cpu_ms = 1000.0 * double(std::clock() - c0) / CLOCKS_PER_SEC;
+  std::printf("parity: group of %zu functions: GPU %.0f ms (pipeline creation %.0f, upload %.0f, dispatch %.0f, "
+              "download %.0f), %.0f ms of process CPU time\n",
+              cases.size(), t.total_ms, t.pipeline_ms, t.upload_ms, t.dispatch_ms, t.download_ms, gpu_cpu_ms);
+  std::printf("parity: | function | inputs | max ulp vs C++ float | max rel vs C++ float | not bit-identical | "
+              "check-1 bound | lavapipe model | inputs with intervals | Vulkan-allowed rel (median / max) | outside | "
+              "subnormal log arg | ambiguous | unbounded | max rel vs double | cpu time |\n");
+  for (std::size_t j = 0; j < cases.size(); ++j) check_function(cases[j], gpu[j]);
+  SBRDF_CHECK_NO_VALIDATION_MESSAGES(runner);
+}
+
+function_case make_case(int id, const char* name, group g, int arity, input_set inputs, transcription_bound bound = kExact,
+                        std::size_t stride = 1, std::size_t edge_block = 0, int out_arity = 1) {
+  function_case f;
+  f.id = id;
+  f.name = name;
+  f.g = g;
+  f.arity = arity;
+  f.out_arity = out_arity;
+  f.inputs = std::move(inputs);
+  f.bound = bound;
+  f.stride = stride;
+  f.edge_block = edge_block;
+  return f;
+}
+
+// ---------------------------------------------------------------------------------------------
+// Inputs per function.
+
+// Edge cases and special-point neighbourhoods at the head of specularity_list(kInputs, ...).
+std::size_t specularity_edge_block(int neighbours) {
+  return specularity_edges().size() + specularity_special_points().size() * std::size_t(2 * neighbours + 1);
+}
+
+std::vector<float> grid_u_n() {
+  const std::vector<float> u = cosine_list(kGridSide, kSeed + 1);
+  const std::vector<float> n = specularity_list(kGridSide, kGridNeighbours, kSeed + 2);
+  std::vector<float> out;
+  out.reserve(2 * kGridSide * kGridSide);
+  for (float ni : n)
+    for (float ui : u) out.insert(out.end(), {ui, ni});
+  return out;
+}
+
+std::vector<float> triples_flat(std::size_t total) {
+  std::vector<float> out;
+  for (const cosine_triple& t : cosine_triples(total, kSeed + 3)) out.insert(out.end(), {t.NoL, t.NoV, t.LoV});
+  return out;
+}
+
+// (NoL, NoV, LoV, n, coef[, model]) on the grid triples x n.
+std::vector<float> brdf_inputs(bool with_model) {
+  const std::vector<cosine_triple> t = cosine_triples(kGridSide, kSeed + 4);
+  const std::vector<float> n = specularity_list(kGridSide, kGridNeighbours, kSeed + 5);
+  std::vector<float> out;
+  std::size_t i = 0;
+  for (float ni : n)
+    for (const cosine_triple& c : t) {
+      out.insert(out.end(), {c.NoL, c.NoV, c.LoV, ni, coefficient_for(i)});
+      if (with_model) out.push_back(float(i % model_count));
+      ++i;
+    }
+  return out;
+}
+
+// Random unit directions (double, rounded to float) and special configurations: the mirror
+// direction (R.V = 1), L = V, L = -V, grazing L, unnormalized N or L and V (lengths in
+// [0.25, 4]), zero L. Mirror: N, L only.
+std::vector<float> vec_inputs(bool with_model, bool mirror_only) {
+  std::mt19937 gen(kSeed + 6);
+  const std::vector<float> nlist = specularity_list(kGridSide, kGridNeighbours, kSeed + 7);
+  auto unit = [&gen]() {
+    for (;;) {
+      const double x = 2 * unit_random(gen) - 1, y = 2 * unit_random(gen) - 1, z = 2 * unit_random(gen) - 1;
+      const double l = std::sqrt(x * x + y * y + z * z);
+      if (l > 1e-3 && l <= 1) return glm::dvec3(x / l, y / l, z / l);
+    }
+  };
+  std::vector<float> out;
+  for (std::size_t i = 0; i < kInputs; ++i) {
+    glm::dvec3 N = unit(), L = unit(), V = unit();
+    switch (i % 10) {
+      case 0: L = 2.0 * glm::dot(N, V) * N - V; break;
+      case 1: L = V; break;
+      case 2: L = -V; break;
+      case 3: L = L - glm::dot(L, N) * N; break;
+      case 4: N = N * (0.25 + 3.75 * unit_random(gen)); break;
+      case 5:
+        L = L * (0.25 + 3.75 * unit_random(gen));
+        V = V * (0.25 + 3.75 * unit_random(gen));
+        break;
+      case 6:
+        if (i % 100 == 6) L = glm::dvec3(0);
+        break;
+      default: break;
+    }
+    for (const glm::dvec3& d : {N, L, V})
+      for (int c = 0; c < 3; ++c) out.push_back(float(d[c]));
+    if (mirror_only) {
+      out.resize(out.size() - 3);
+      continue;
+    }
+    out.push_back(nlist[i % kGridSide]);
+    out.push_back(coefficient_for(i / kGridSide));
+    if (with_model) out.push_back(float(i % model_count));
+  }
+  return out;
+}
+
+// (p[0..D], n, C, k, s0) for rational_moment<D>: the core's two configurations of that degree
+// alternating on the 1-D n list (so the switch points are dense), and on 1/8 of the inputs
+// random polynomials, C in [0.5, 3], k in {1, 2}, s0 in [0, 0.95] or 1/sqrt2.
+std::vector<float> moment_inputs(int D) {
+  std::mt19937 gen(kSeed + 8 + std::uint32_t(D));
+  const std::vector<float> n = specularity_list(kInputs, kNeighbours, kSeed + 9);
+  const float c = 1.25f, s_half = inv_sqrt2_v<float>;
+  std::vector<float> out;
+  for (std::size_t i = 0; i < kInputs; ++i) {
+    // The core clamps n into [1e-6, 1e10] before the moment; so does this list.
+    const float ni = std::min(std::max(n[i], specularity_min<float>), specularity_max<float>);
+    std::vector<float> p(std::size_t(D) + 1, 0.0f);
+    float C = 1.0f, s0 = 0.0f;
+    int k = 1;
+    if (i % 8 == 7) {
+      for (float& pi : p) pi = float(4 * unit_random(gen) - 2);
+      C = float(0.5 + 2.5 * unit_random(gen));
+      k = 1 + int(gen() % 2);
+      s0 = (gen() % 2) ? s_half : float(0.95 * unit_random(gen));
+    } else if (D == 2) {
+      if (i % 2 == 0) {  // modified_schlick_moment: P = 2u^2/c, C = c, k = 2
+        p[2] = 2.0f / c;
+        C = c;
+        k = 2;
+      } else {  // schlick_moment: P = u^2, C = 1, k = 1
+        p[2] = 1.0f;
+      }
+    } else {
+      s0 = s_half;
+      if (i % 2 == 0) {  // modified_schlick_half_moment: (4 s^4 - 2 s^2) / c
+        p[2] = -2.0f / c;
+        p[4] = 4.0f / c;
+        C = c;
+        k = 2;
+      } else {  // schlick_half_moment: 2 s^4 - s^2
+        p[2] = -1.0f;
+        p[4] = 2.0f;
+      }
+    }
+    out.insert(out.end(), p.begin(), p.end());
+    out.insert(out.end(), {ni, C, float(k), s0});
+  }
+  return out;
+}
+
+// (n, ratio numerator) in the series' domain: n >= 16 with 2 (reflect), n >= 64 with 8 (half).
+std::vector<float> dawson_inputs() {
+  std::mt19937 gen(kSeed + 10);
+  std::vector<float> n2 = {16.0f, 17.0f, 1e10f, 1e3f}, n8 = {64.0f, 65.0f, 1e10f, 1e3f};
+  add_log_strata(n2, 16, 1e10, int(kInputs / 2 - n2.size()), gen);
+  add_log_strata(n8, 64, 1e10, int(kInputs / 2 - n8.size()), gen);
+  std::vector<float> out;
+  for (std::size_t i = 0; i < kInputs / 2; ++i) out.insert(out.end(), {n2[i], 2.0f, n8[i], 8.0f});
+  return out;
+}
+
+// (n, freq, upper, panels) as gaussian_energy / gaussian_half_energy call it below their
+// series thresholds.
+std::vector<float> panel_inputs() {
+  std::mt19937 gen(kSeed + 11);
+  std::vector<float> a = {1e-6f, 1e-3f, 1.0f, 1.25f, std::nextafter(16.0f, 0.0f)};
+  std::vector<float> b = {1e-6f, 1e-3f, 1.0f, 1.25f, std::nextafter(64.0f, 0.0f)};
+  add_log_strata(a, 1e-6, 16, int(kInputs / 2 - a.size()), gen);
+  add_log_strata(b, 1e-6, 64, int(kInputs / 2 - b.size()), gen);
+  const float half_pi = 0.5f * pi_v<float>, quarter_pi = 0.25f * pi_v<float>;
+  std::vector<float> out;
+  for (std::size_t i = 0; i < kInputs / 2; ++i)
+    out.insert(out.end(), {a[i], 2.0f, half_pi, float(detail::gaussian_panels), b[i], 4.0f, quarter_pi,
+                           float(detail::gaussian_half_panels)});
+  return out;
+}
+
+// n followed by a model id (i mod model_count) or by every (model, method) pair in turn.
+std::vector<float> with_ids(const std::vector<float>& n, bool methods) {
+  std::vector<float> out;
+  for (std::size_t i = 0; i < n.size(); ++i) {
+    out.push_back(n[i]);
+    if (methods) {
+      const int combo = int(i % std::size_t(model_count * norm_method_count));
+      out.push_back(float(combo / norm_method_count));
+      out.push_back(float(combo % norm_method_count));
+    } else {
+      out.push_back(float(i % std::size_t(model_count)));
+    }
+  }
+  return out;
+}
+
+// One job over `count` inputs of `arity` floats: for the constants and probe shaders.
+std::vector<float> run_single(compute_runner& runner, const std::uint32_t* spv, std::size_t words, int fn,
+                              const std::vector<float>& in, int arity, std::size_t count) {
+  std::vector<float> out(count, std::numeric_limits<float>::quiet_NaN());
+  const std::vector<parity_job> jobs = {
+      {std::uint32_t(fn), std::uint32_t(arity), 1, std::uint32_t(count), 0, 0, 0, 0}};
+  runner.run(spv, words, {{0, in}, {1, out}, {2, jobs}}, nullptr, 0, schlickbrdf::gpu::test::groups_for(count), 1);
+  return out;
+}
+
+}  // namespace
+
+TEST_CASE("GLSL parity: common.glsl helpers and the rational moment", "[parity][vulkan]") {
+  const std::vector<float> xs = scalar_list(kInputs, kSeed);
+  std::vector<float> pw;
+  for (std::size_t i = 0; i < kInputs; ++i) pw.insert(pw.end(), {xs[i], float(i % 9)});
+  const input_set x = share(xs);
+  const input_set n = share(specularity_list(kInputs, kNeighbours, kSeed + 12));
+  const input_set t = share(triples_flat(kInputs));
+  const std::size_t edges = specularity_edge_block(kNeighbours);
+  run_cases({
+      make_case(SBRDF_PARITY_SATURATE, "saturate", group::common, 1, x),
+      make_case(SBRDF_PARITY_NONNEGATIVE, "nonnegative", group::common, 1, x),
+      make_case(SBRDF_PARITY_CLAMP_SPECULARITY, "clamp_specularity", group::common, 1, n),
+      make_case(SBRDF_PARITY_FLOOR_DENOMINATOR, "floor_denominator", group::common, 1, x),
+      make_case(SBRDF_PARITY_ACOS_POLY, "acos_poly", group::common, 1, x),
+      make_case(SBRDF_PARITY_LOBE_ACOS, "lobe_acos", group::common, 1, x),
+      make_case(SBRDF_PARITY_REFLECT_COSINE, "reflect_cosine", group::common, 3, t),
+      make_case(SBRDF_PARITY_HALF_COSINE, "half_cosine", group::common, 3, t),
+      make_case(SBRDF_PARITY_ABOVE_HORIZON, "above_horizon", group::common, 3, t),
+      make_case(SBRDF_PARITY_INTEGER_POWER, "detail::integer_power", group::common, 2, share(pw)),
+      make_case(SBRDF_PARITY_RATIONAL_MOMENT_2, "detail::rational_moment<T,2>", group::common, 7, share(moment_inputs(2)),
+                kLog, kMomentStride / 2, edges),
+      make_case(SBRDF_PARITY_RATIONAL_MOMENT_4, "detail::rational_moment<T,4>", group::common, 9, share(moment_inputs(4)),
+                kLog, kMomentStride / 2, edges),
+  });
+}
+
+TEST_CASE("GLSL parity: lobes", "[parity][vulkan]") {
+  const std::vector<float> g = grid_u_n();
+  const std::vector<float> tr = triples_flat(kInputs);
+  std::vector<float> lun, lc;
+  for (std::size_t i = 0; i < kInputs; ++i) lun.insert(lun.end(), {float(i % 4), g[2 * i], g[2 * i + 1]});
+  for (std::size_t i = 0; i < kInputs; ++i) lc.insert(lc.end(), {float(i % 2), tr[3 * i], tr[3 * i + 1], tr[3 * i + 2]});
+  const input_set un = share(g);
+  run_cases({
+      make_case(SBRDF_PARITY_MODIFIED_SCHLICK_LOBE, "modified_schlick_lobe", group::lobes, 2, un),
+      make_case(SBRDF_PARITY_SCHLICK_LOBE, "schlick_lobe", group::lobes, 2, un),
+      make_case(SBRDF_PARITY_COSINE_POWER_LOBE, "cosine_power_lobe", group::lobes, 2, un, kPow),
+      make_case(SBRDF_PARITY_GAUSSIAN_LOBE, "gaussian_lobe", group::lobes, 2, un, kExp),
+      make_case(SBRDF_PARITY_LOBE, "lobe(kind, u, n)", group::lobes, 3, share(lun), kAll),
+      make_case(SBRDF_PARITY_LOBE_COSINE, "lobe_cosine(param, ...)", group::lobes, 4, share(lc)),
+  });
+}
+
+TEST_CASE("GLSL parity: normalizations, moments and energies", "[parity][vulkan]") {
+  const std::vector<float> nv = specularity_list(kInputs, kNeighbours, kSeed + 13);
+  const input_set n = share(nv);
+  const std::size_t e = specularity_edge_block(kNeighbours);
+  const std::size_t g = specularity_edges().size();  // the neighbourhoods of 16, 64 are strided too
+  run_cases({
+      make_case(SBRDF_PARITY_MODIFIED_SCHLICK_MOMENT, "modified_schlick_moment", group::norms, 1, n, kLog, kMomentStride, e),
+      make_case(SBRDF_PARITY_MODIFIED_SCHLICK_NORM, "modified_schlick_norm", group::norms, 1, n, kLog, kMomentStride, e),
+      make_case(SBRDF_PARITY_MODIFIED_SCHLICK_NORM_PAPER, "modified_schlick_norm_paper", group::norms, 1, n),
+      make_case(SBRDF_PARITY_MODIFIED_SCHLICK_HALF_MOMENT, "modified_schlick_half_moment", group::norms, 1, n, kLog, kMomentStride, e),
+      make_case(SBRDF_PARITY_MODIFIED_SCHLICK_HALF_NORM, "modified_schlick_half_norm", group::norms, 1, n, kLog, kMomentStride, e),
+      make_case(SBRDF_PARITY_SCHLICK_MOMENT, "schlick_moment", group::norms, 1, n, kLog, kMomentStride, e),
+      make_case(SBRDF_PARITY_SCHLICK_NORM, "schlick_norm", group::norms, 1, n, kLog, kMomentStride, e),
+      make_case(SBRDF_PARITY_SCHLICK_HALF_MOMENT, "schlick_half_moment", group::norms, 1, n, kLog, kMomentStride, e),
+      make_case(SBRDF_PARITY_SCHLICK_HALF_NORM, "schlick_half_norm", group::norms, 1, n, kLog, kMomentStride, e),
+      make_case(SBRDF_PARITY_PHONG_NORM, "phong_norm", group::norms, 1, n),
+      make_case(SBRDF_PARITY_BLINN_PHONG_NORM, "blinn_phong_norm", group::norms, 1, n, kExp2),
+      make_case(SBRDF_PARITY_BLINN_PHONG_NORM_BLINN8, "blinn_phong_norm_blinn8", group::norms, 1, n),
+      make_case(SBRDF_PARITY_GAUSSIAN_ENERGY, "gaussian_energy", group::norms, 1, n, kExpSin, kGaussianStride, g),
+      make_case(SBRDF_PARITY_GAUSSIAN_HALF_ENERGY, "gaussian_half_energy", group::norms, 1, n, kExpSin, kGaussianStride, g),
+      make_case(SBRDF_PARITY_GAUSSIAN_NORM, "gaussian_norm", group::norms, 1, n, kExpSin, kGaussianStride, g),
+      make_case(SBRDF_PARITY_GAUSSIAN_HALF_NORM, "gaussian_half_norm", group::norms, 1, n, kExpSin, kGaussianStride, g),
+      make_case(SBRDF_PARITY_GAUSSIAN_DAWSON_SERIES, "detail::gaussian_dawson_series", group::norms, 2,
+                share(dawson_inputs())),
+      make_case(SBRDF_PARITY_GAUSSIAN_PANEL_INTEGRAL, "detail::gaussian_panel_integral", group::norms, 4,
+                share(panel_inputs()), kExpSin, kGaussianStride, 10),
+      make_case(SBRDF_PARITY_NORM, "norm(model, n)", group::norms, 2, share(with_ids(nv, false)), kAll, kDispatchStride, e),
+      make_case(SBRDF_PARITY_NORM_ANALYTIC, "norm_analytic(model, method, n)", group::norms, 3,
+                share(with_ids(nv, true)), kAll, kDispatchStride, e),
+  });
+}
+
+TEST_CASE("GLSL parity: BRDFs from the three cosines", "[parity][vulkan]") {
+  const input_set in = share(brdf_inputs(false));
+  run_cases({
+      make_case(SBRDF_PARITY_MODIFIED_SCHLICK_BRDF, "modified_schlick_brdf", group::brdf, 5, in),
+      make_case(SBRDF_PARITY_MODIFIED_SCHLICK_HALF_BRDF, "modified_schlick_half_brdf", group::brdf, 5, in),
+      make_case(SBRDF_PARITY_SCHLICK_BRDF, "schlick_brdf", group::brdf, 5, in),
+      make_case(SBRDF_PARITY_SCHLICK_HALF_BRDF, "schlick_half_brdf", group::brdf, 5, in),
+      make_case(SBRDF_PARITY_PHONG_BRDF, "phong_brdf", group::brdf, 5, in, kPow),
+      make_case(SBRDF_PARITY_BLINN_PHONG_BRDF, "blinn_phong_brdf", group::brdf, 5, in, kPow),
+      make_case(SBRDF_PARITY_GAUSSIAN_BRDF, "gaussian_brdf", group::brdf, 5, in, kExp),
+      make_case(SBRDF_PARITY_GAUSSIAN_HALF_BRDF, "gaussian_half_brdf", group::brdf, 5, in, kExp),
+      make_case(SBRDF_PARITY_BRDF, "brdf(model, ...)", group::brdf, 6, share(brdf_inputs(true)), kAll),
+  });
+}
+
+TEST_CASE("GLSL parity: vector wrappers", "[parity][vulkan]") {
+  const input_set in = share(vec_inputs(false, false));
+  run_cases({
+      make_case(SBRDF_PARITY_BRDF_VEC, "brdf(model, N, L, V, ...)", group::vec, 12, share(vec_inputs(true, false)), kAll),
+      make_case(SBRDF_PARITY_MODIFIED_SCHLICK_BRDF_VEC, "brdf<modified_schlick>(N, L, V, ...)", group::vec, 11, in),
+      make_case(SBRDF_PARITY_MODIFIED_SCHLICK_HALF_BRDF_VEC, "brdf<modified_schlick_half>(N, L, V, ...)", group::vec, 11, in),
+      make_case(SBRDF_PARITY_SCHLICK_BRDF_VEC, "brdf<schlick>(N, L, V, ...)", group::vec, 11, in),
+      make_case(SBRDF_PARITY_SCHLICK_HALF_BRDF_VEC, "brdf<schlick_half>(N, L, V, ...)", group::vec, 11, in),
+      make_case(SBRDF_PARITY_PHONG_BRDF_VEC, "brdf<phong>(N, L, V, ...)", group::vec, 11, in, kPow),
+      make_case(SBRDF_PARITY_BLINN_PHONG_BRDF_VEC, "brdf<blinn_phong>(N, L, V, ...)", group::vec, 11, in, kPow),
+      make_case(SBRDF_PARITY_GAUSSIAN_BRDF_VEC, "brdf<gaussian>(N, L, V, ...)", group::vec, 11, in, kExp),
+      make_case(SBRDF_PARITY_GAUSSIAN_HALF_BRDF_VEC, "brdf<gaussian_half>(N, L, V, ...)", group::vec, 11, in, kExp),
+      make_case(SBRDF_PARITY_MIRROR, "mirror(N, L)", group::vec, 6, share(vec_inputs(false, true)), kExact, 1, 0, 3),
+  });
+}
+
+#ifdef SBRDF_PARITY_HAVE_FAST_NORM
+TEST_CASE("GLSL parity: fast normalizations", "[parity][vulkan]") {
+  const input_set n = share(specularity_list(kInputs, kNeighbours, kSeed + 14));
+  run_cases({
+      make_case(SBRDF_PARITY_MODIFIED_SCHLICK_NORM_FAST, "modified_schlick_norm_fast", group::fast_norm, 1, n, kLog),
+      make_case(SBRDF_PARITY_MODIFIED_SCHLICK_HALF_NORM_FAST, "modified_schlick_half_norm_fast", group::fast_norm, 1, n, kLog),
+      make_case(SBRDF_PARITY_SCHLICK_NORM_FAST, "schlick_norm_fast", group::fast_norm, 1, n, kLog),
+      make_case(SBRDF_PARITY_SCHLICK_HALF_NORM_FAST, "schlick_half_norm_fast", group::fast_norm, 1, n, kLog),
+      make_case(SBRDF_PARITY_GAUSSIAN_NORM_FAST, "gaussian_norm_fast", group::fast_norm, 1, n),
+      make_case(SBRDF_PARITY_GAUSSIAN_HALF_NORM_FAST, "gaussian_half_norm_fast", group::fast_norm, 1, n),
+  });
+}
+#endif
+
+
+TEST_CASE("GLSL parity: constants, ids and the supports table agree bit for bit", "[parity][vulkan]") {
+  SBRDF_VK_RUNNER_OR_SKIP(runner);
+  using table = detail::gk15_table<float>;
+  // In the order of tests/vulkan/shaders/parity_constants.comp.
+  std::vector<std::pair<const char*, float>> expected = {
+      {"pi_v", pi_v<float>},
+      {"numeric_limits<float>::min", std::numeric_limits<float>::min()},
+      {"numeric_limits<float>::epsilon", std::numeric_limits<float>::epsilon()},
+      {"specularity_min", specularity_min<float>},
+      {"specularity_max", specularity_max<float>},
+      {"inv_sqrt2_v", inv_sqrt2_v<float>},
+      {"modified_schlick_c", modified_schlick_c<float>},
+      {"detail::rational_moment_series_limit", detail::rational_moment_series_limit<float>},
+      {"detail::rational_moment_max_terms", float(detail::rational_moment_max_terms)},
+      {"detail::gaussian_series_min_n", detail::gaussian_series_min_n<float>},
+      {"detail::gaussian_half_series_min_n", detail::gaussian_half_series_min_n<float>},
+      {"detail::gaussian_panels", float(detail::gaussian_panels)},
+      {"detail::gaussian_half_panels", float(detail::gaussian_half_panels)},
+      {"detail::gaussian_series_max_terms", float(detail::gaussian_series_max_terms)},
+  };
+  for (int i = 0; i < 8; ++i) expected.push_back({"gk15_table::xgk", table::xgk[std::size_t(i)]});
+  for (int i = 0; i < 8; ++i) expected.push_back({"gk15_table::wgk", table::wgk[std::size_t(i)]});
+  for (int m = 0; m < model_count; ++m) expected.push_back({model_table[std::size_t(m)].name, float(int(model_table[std::size_t(m)].id))});
+  expected.push_back({"model_count", float(model_count)});
+  for (lobe_kind l : {lobe_kind::modified_schlick, lobe_kind::schlick, lobe_kind::cosine_power, lobe_kind::gaussian})
+    expected.push_back({lobe_name(l), float(int(l))});
+  for (parametrization p : {parametrization::reflect, parametrization::half})
+    expected.push_back({parametrization_name(p), float(int(p))});
+  for (int m = 0; m < norm_method_count; ++m)
+    expected.push_back({norm_method_name(norm_method(m)), float(m)});
+  expected.push_back({"norm_method_count", float(norm_method_count)});
+  for (int m = 0; m < model_count; ++m)
+    for (int k = 0; k < norm_method_count; ++k)
+      expected.push_back({"supports(model, method)", supports(model(m), norm_method(k)) ? 1.0f : 0.0f});
+  for (int k = 0; k < norm_method_count; ++k) expected.push_back({"method_bit", float(method_bit(norm_method(k)))});
+
+  const std::vector<float> dummy(1, 0.0f);  // parity_io.glsl's input binding
+  const std::vector<float> gpu =
+      run_single(*runner, parity_constants_comp_spv, parity_constants_comp_spv_words, 0, dummy, 0, expected.size());
+  std::size_t mismatches = 0;
+  for (std::size_t i = 0; i < expected.size(); ++i) {
+    INFO("entry " << i << " (" << expected[i].first << "): GLSL " << gpu[i] << ", C++ " << expected[i].second);
+    CHECK(ulp_distance(gpu[i], expected[i].second) == 0);
+    mismatches += ulp_distance(gpu[i], expected[i].second) != 0;
+  }
+  std::printf("parity: constants, ids and supports table: %zu entries, %zu mismatches\n", expected.size(), mismatches);
+  SBRDF_CHECK_NO_VALIDATION_MESSAGES(runner);
+}
+
+// The driver model behind check 1 (parity_interval.hpp, lavapipe_model): the built-ins alone,
+// on their ranges in the core, against double. Fails when the device is not lavapipe 22.3.6 as
+// measured; then the check-1 results of the transcendental functions do not apply either.
+TEST_CASE("GLSL parity: the driver's exp, exp2, log, log2, pow, sin, cos fit the lavapipe model", "[parity][vulkan]") {
+  SBRDF_VK_RUNNER_OR_SKIP(runner);
+  struct probe {
+    int id;
+    const char* name;
+  };
+  const probe probes[] = {{SBRDF_PARITY_PROBE_EXP, "exp"},   {SBRDF_PARITY_PROBE_EXP2, "exp2"},
+                          {SBRDF_PARITY_PROBE_LOG, "log"},   {SBRDF_PARITY_PROBE_LOG2, "log2"},
+                          {SBRDF_PARITY_PROBE_POW, "pow"},   {SBRDF_PARITY_PROBE_SIN, "sin"},
+                          {SBRDF_PARITY_PROBE_COS, "cos"}};
+  constexpr std::size_t count = std::size_t(1) << 20;
+  for (const probe& p : probes) {
+    std::mt19937 gen(kSeed + std::uint32_t(p.id));
+    std::vector<float> in;
+    in.reserve(2 * count);
+    for (std::size_t i = 0; i < count; ++i) {
+      const double r = unit_random(gen), r2 = unit_random(gen);
+      double x = 0, y = 0;
+      switch (p.id) {
+        case SBRDF_PARITY_PROBE_EXP: x = -87 + 175 * r; break;    // normal results
+        case SBRDF_PARITY_PROBE_EXP2: x = -126 + 253 * r; break;  // normal results
+        case SBRDF_PARITY_PROBE_LOG:
+        case SBRDF_PARITY_PROBE_LOG2:  // all normal floats, [0.25, 4], and 1 +- 1e-3
+          x = i % 3 == 0 ? std::pow(2.0, -126 + 254 * r) : i % 3 == 1 ? 0.25 + 3.75 * r : 1 + (r - 0.5) * 2e-3;
+          break;
+        case SBRDF_PARITY_PROBE_POW:  // the cosine-power lobe's domain: u in (0, 1], n in [1e-6, 1e10]
+          x = i % 2 ? 1 - std::pow(10.0, -8 * r) : std::pow(10.0, -12 * r);
+          y = std::pow(10.0, -6 + 16 * r2);
+          break;
+        default: x = -3.14159265 + 6.2831853 * r; break;  // [-pi, pi]
+      }
+      in.push_back(float(x));
+      in.push_back(float(y));
+    }
+    const std::vector<float> gpu = run_single(*runner, parity_probe_comp_spv, parity_probe_comp_spv_words, p.id, in, 2, count);
+    std::size_t outside = 0, worst_at = 0;
+    double max_ulp_exact = 0, max_abs_inside = 0;  // log, log2: absolute error on [0.5, 2]
+    for (std::size_t i = 0; i < count; ++i) {
+      const float xf = in[2 * i], yf = in[2 * i + 1];
+      const lvp_float x = lvp_float::input(xf), y = lvp_float::input(yf);
+      double exact = 0;
+      lvp_float m;
+      switch (p.id) {
+        case SBRDF_PARITY_PROBE_EXP: exact = std::exp(double(xf)); m = parity::exp(x); break;
+        case SBRDF_PARITY_PROBE_EXP2: exact = std::exp2(double(xf)); m = parity::exp2(x); break;
+        case SBRDF_PARITY_PROBE_LOG: exact = std::log(double(xf)); m = parity::log(x); break;
+        case SBRDF_PARITY_PROBE_LOG2: exact = std::log2(double(xf)); m = parity::log2(x); break;
+        case SBRDF_PARITY_PROBE_POW: exact = std::pow(double(xf), double(yf)); m = parity::pow(x, y); break;
+        case SBRDF_PARITY_PROBE_SIN: exact = std::sin(double(xf)); m = parity::sin(x); break;
+        default: exact = std::cos(double(xf)); m = parity::cos(x); break;
+      }
+      const bool is_log = p.id == SBRDF_PARITY_PROBE_LOG || p.id == SBRDF_PARITY_PROBE_LOG2;
+      if (is_log && xf >= 0.5f && xf <= 2.0f)
+        max_abs_inside = std::max(max_abs_inside, std::fabs(double(gpu[i]) - exact));
+      else if (exact >= FLT_MIN || exact <= -FLT_MIN)
+        max_ulp_exact = std::max(max_ulp_exact, std::fabs(double(gpu[i]) - exact) / interval_detail::ulpf(exact));
+      if (!m.contains(double(gpu[i]))) {
+        if (outside == 0) worst_at = i;
+        ++outside;
+      }
+    }
+    std::printf("parity: probe %s: %zu inputs, max %.3g ulp from the exact value (normal results%s), ", p.name, count,
+                max_ulp_exact, max_abs_inside > 0 ? ", x outside [0.5, 2]" : "");
+    if (max_abs_inside > 0) std::printf("max absolute error %.3g on [0.5, 2], ", max_abs_inside);
+    std::printf("%zu outside the lavapipe model\n", outside);
+    INFO(p.name << "(" << in[2 * worst_at] << ", " << in[2 * worst_at + 1] << ") = " << gpu[worst_at]
+                << " is outside the lavapipe model (parity_interval.hpp lavapipe_model); device: "
+                << runner->driver_info());
+    CHECK(outside == 0);
+  }
+  SBRDF_CHECK_NO_VALIDATION_MESSAGES(runner);
+}
