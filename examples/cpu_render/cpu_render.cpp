@@ -122,11 +122,48 @@ estimate furnace_brdf(const glm::dvec3& N, double n, double coef, int spp, std::
   }
   return stats.result();
 }
+
+// One-sample multiple importance sampling (Veach and Guibas 1995, "Optimally Combining Sampling
+// Techniques for Monte Carlo Rendering"), balance heuristic: each sample picks cosine or brdf
+// sampling with probability 1/2 and is weighted by f (N.L) / (pdf_cos / 2 + pdf_brdf / 2), so
+// it keeps the low variance of cosine sampling where the lobe is wide (half models at small n)
+// and that of brdf sampling where it is narrow.
+template <sb::model M>
+estimate furnace_mis(const glm::dvec3& N, double n, double coef, int spp, std::uint64_t seed) {
+  const glm::dvec3 V(0.0, 0.0, 1.0);
+  glm::dvec3 t, b;
+  basis(N, t, b);
+  pcg32 rng(seed);
+  running_stats stats;
+  for (int i = 0; i < spp; ++i) {
+    const bool cosine = rng.next() < 0x80000000u;
+    const double xi1 = rng.uniform();
+    const double xi2 = rng.uniform();
+    glm::dvec3 L;
+    if (cosine) {
+      const double r = std::sqrt(xi1);
+      const double phi = 2.0 * sb::pi_v<double> * xi2;
+      L = r * std::cos(phi) * t + r * std::sin(phi) * b + std::sqrt(1.0 - xi1) * N;
+    } else {
+      L = sb::sample<M>(N, V, n, coef, xi1, xi2).L;
+    }
+    const double NoL = glm::dot(N, L);
+    const double f = sb::brdf<M>(N, L, V, n, coef);
+    const double p = 0.5 * (NoL > 0.0 ? NoL / sb::pi_v<double> : 0.0) + 0.5 * sb::pdf<M>(N, V, L, n);
+    // f > 0 needs N.L > 0, where the cosine density alone is > 0: no 0/0.
+    stats.add(f > 0.0 ? f * NoL / p : 0.0);
+  }
+  return stats.result();
+}
 #endif
 
 }  // namespace
 
 bool have_brdf_sampling() { return CPU_RENDER_HAVE_SAMPLING != 0; }
+
+const char* sampling_name(sampling s) {
+  return s == sampling::brdf ? "brdf" : s == sampling::mis ? "mis" : "cosine";
+}
 
 sampling default_sampling() { return have_brdf_sampling() ? sampling::brdf : sampling::cosine; }
 
@@ -156,8 +193,8 @@ std::string check_options(const options& o) {
   if (!(o.exposure > 0.0f) || o.exposure > 1e6f) return "exposure must be in (0, 1e6]";
   if (o.spp < 2 || o.spp > 100000000) return "spp must be in [2, 1e8] (the standard error needs two samples)";
   if (o.threads < 1 || o.threads > 256) return "threads must be in [1, 256]";
-  if (o.sampler == sampling::brdf && !have_brdf_sampling())
-    return "--sampling brdf needs include/schlickbrdf/sampling.hpp, which this build does not have";
+  if (o.sampler != sampling::cosine && !have_brdf_sampling())
+    return "--sampling brdf and mis need include/schlickbrdf/sampling.hpp, which this build does not have";
   if (!(o.false_color_range > 0.0f) || !std::isfinite(o.false_color_range)) return "false colour range must be > 0";
   return {};
 }
@@ -239,6 +276,7 @@ estimate furnace_pixel(sb::model m, const glm::dvec3& N, double n, double coef, 
     constexpr sb::model M = decltype(tag)::value;
 #if CPU_RENDER_HAVE_SAMPLING
     if (s == sampling::brdf) return furnace_brdf<M>(N, n, coef, spp, seed);
+    if (s == sampling::mis) return furnace_mis<M>(N, n, coef, spp, seed);
 #endif
     (void)s;  // without sampling.hpp only cosine sampling exists (check_options rejects brdf)
     return furnace_cosine<M>(N, n, coef, spp, seed);
@@ -285,11 +323,11 @@ std::string caption(const options& o, const glm::vec3& L) {
                   static_cast<double>(L.x), static_cast<double>(L.y), static_cast<double>(L.z),
                   static_cast<double>(o.exposure));
   } else if (o.false_color) {
-    std::snprintf(buf, sizeof buf, "white furnace, %d spp %s: blue loss, red gain, full at %g",
-                  o.spp, o.sampler == sampling::brdf ? "brdf" : "cosine", static_cast<double>(o.false_color_range));
+    std::snprintf(buf, sizeof buf, "furnace, %d spp %s: blue loss, red gain, full at %g",
+                  o.spp, sampling_name(o.sampler), static_cast<double>(o.false_color_range));
   } else {
-    std::snprintf(buf, sizeof buf, "white furnace: sky 1, albedo 1, %d spp %s, exposure %g, Reinhard",
-                  o.spp, o.sampler == sampling::brdf ? "brdf" : "cosine", static_cast<double>(o.exposure));
+    std::snprintf(buf, sizeof buf, "furnace: sky 1, albedo 1, %d spp %s, exposure %g, Reinhard",
+                  o.spp, sampling_name(o.sampler), static_cast<double>(o.exposure));
   }
   return buf;
 }

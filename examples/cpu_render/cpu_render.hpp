@@ -40,8 +40,11 @@ namespace sb = schlickbrdf;
 enum class scene { spheres, furnace };
 // How the furnace picks the direction L of each sample.
 //  cosine: cosine-weighted over the hemisphere of N, pdf = N.L / pi (weight = pi f);
-//  brdf:   the library's importance sampling (include/schlickbrdf/sampling.hpp), when present.
-enum class sampling { cosine, brdf };
+//  brdf:   the library's importance sampling (include/schlickbrdf/sampling.hpp), when present;
+//  mis:    one sample of either, chosen with probability 1/2, balance heuristic (needs sampling.hpp).
+enum class sampling { cosine, brdf, mis };
+// "cosine", "brdf", "mis".
+const char* sampling_name(sampling s);
 
 // True when this build has the library's importance sampling (sampling.hpp).
 bool have_brdf_sampling();

@@ -91,14 +91,21 @@ int run(int argc, char** argv) {
                                    "(default -0.5,0.6,1)");
   app.add_option("--exposure", exposure, "Radiance scale before the Reinhard tone map (default 1)");
   app.add_flag("--no-labels", no_labels, "No model names, n values and caption");
-  app.add_option("--norm", method, "Normalization where the model has it: exact|series|paper|blinn8|numeric "
-                                   "(default: each model's accurate one)")
-      ->check(CLI::IsMember({"exact", "series", "paper", "blinn8", "numeric"}));
+  std::vector<std::string> methods;  // every method of the table, so a new one needs no edit here
+  std::string method_list;
+  for (int i = 0; i < sb::norm_method_count; ++i) {
+    methods.push_back(sb::norm_method_name(static_cast<sb::norm_method>(i)));
+    method_list += (i ? "|" : "") + methods.back();
+  }
+  app.add_option("--norm", method,
+                 "Normalization where the model has it: " + method_list + " (default: each model's accurate one)")
+      ->check(CLI::IsMember(methods));
   app.add_option("--spp", o.spp, "Furnace: samples per pixel (default 256)");
   app.add_option("--seed", o.seed, "Furnace: seed of the per-pixel generators (default 1)");
   app.add_option("--sampling", sampler,
-                 "Furnace: brdf (the library's importance sampling) or cosine (hemisphere); default " + sampler)
-      ->check(CLI::IsMember({"cosine", "brdf"}));
+                 "Furnace: brdf (the library's importance sampling), cosine (hemisphere) or mis (one of "
+                 "the two per sample, balance heuristic); default " + sampler)
+      ->check(CLI::IsMember({"cosine", "brdf", "mis"}));
   app.add_flag("--check", o.check, "Furnace: compare every pixel with the quadrature albedo; table on stdout");
   app.add_flag("--false-color", o.false_color, "Furnace: blue = loss, white = 1, red = gain, instead of grey");
   app.add_option("--false-color-range", o.false_color_range, "Furnace: |radiance - 1| of full colour (default 0.25)");
@@ -150,7 +157,9 @@ int run(int argc, char** argv) {
   if (!exposure.empty()) o.exposure = static_cast<float>(parse_number("--exposure", exposure));
   o.labels = !no_labels;
   o.method = *sb::find_method(method);
-  o.sampler = sampler == "brdf" ? cpu_render::sampling::brdf : cpu_render::sampling::cosine;
+  o.sampler = sampler == "brdf" ? cpu_render::sampling::brdf
+              : sampler == "mis" ? cpu_render::sampling::mis
+                                 : cpu_render::sampling::cosine;
   if (out.empty()) out = furnace ? "white_furnace.png" : "cpu_spheres.png";
   o = cpu_render::with_defaults(o);
   if (std::string why = cpu_render::check_options(o); !why.empty()) throw bad_input{why};

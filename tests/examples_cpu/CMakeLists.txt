@@ -1,14 +1,5 @@
-# Tests of examples/cpu_render (added from examples/cpu_render/CMakeLists.txt).
-# The top-level CMakeLists.txt calls enable_testing() after add_subdirectory(examples), so no
-# CTestTestfile would be written here and ctest would never see these tests. Until testing is
-# enabled before the examples, enable it here and have the top-level CTestTestfile include this
-# folder's one (what tests/examples/enable_tests_here.cmake does for render_spheres). Once
-# CMAKE_TESTING_ENABLED is inherited from above, this does nothing: no test is listed twice.
-if(NOT CMAKE_TESTING_ENABLED)
-  enable_testing()
-  set_property(DIRECTORY "${PROJECT_SOURCE_DIR}" APPEND PROPERTY TEST_INCLUDE_FILES
-               "${CMAKE_CURRENT_BINARY_DIR}/CTestTestfile.cmake")
-endif()
+# Tests of examples/cpu_render (added from examples/cpu_render/CMakeLists.txt; the top-level
+# CMakeLists.txt enables testing before the examples).
 
 find_package(Catch2 2 REQUIRED)
 include(Catch)
@@ -32,14 +23,15 @@ add_test(NAME cpu_render.cli_threads_identical
                  -P "${CMAKE_CURRENT_SOURCE_DIR}/cli_threads.cmake")
 
 # Against the GPU example, when it is in the build: same flags, same picture. Bounds per 8-bit
-# channel: max 2 levels (1 is a rounding tie of the last bit, as in render_spheres' own pixel
-# check; 1 more for a driver's pow/exp), mean 0.02 levels (lavapipe measured 1e-5: a handful of
-# 1-level ties per million channels).
+# channel: at most 2 levels (1 is a rounding tie of the last bit, as in render_spheres' own pixel
+# check; 1 more for a driver's pow/exp) except for 1e-4 of the channels (a silhouette pixel may
+# change sides on a driver whose division is not correctly rounded, which Vulkan allows); mean
+# 0.02 levels. Measured on lavapipe: mean 5e-6, max 1, no outlier.
 if(TARGET render_spheres)
   add_test(NAME cpu_render.matches_render_spheres
            COMMAND "${CMAKE_COMMAND}" -DRENDER=$<TARGET_FILE:render_spheres> -DCPU=$<TARGET_FILE:cpu_render>
                    -DCOMPARE=$<TARGET_FILE:cpu_render_compare_png> "-DWORK_DIR=${_work}"
-                   "-DICD=${SCHLICKBRDF_EXAMPLES_VK_ICD}" -DMAX_MEAN=0.02 -DMAX_DIFF=2
+                   "-DICD=${SCHLICKBRDF_EXAMPLES_VK_ICD}" -DMAX_MEAN=0.02 -DMAX_DIFF=2 -DMAX_OUTLIERS=1e-4
                    -P "${CMAKE_CURRENT_SOURCE_DIR}/match_render_spheres.cmake")
   set_tests_properties(cpu_render.matches_render_spheres PROPERTIES
     LABELS "examples;vulkan" SKIP_REGULAR_EXPRESSION "SKIPPED:" TIMEOUT 120)

@@ -1,8 +1,9 @@
 # ctest cpu_render.matches_render_spheres: render_spheres (Vulkan; lavapipe by default) and
 # cpu_render draw the same grids with the same flags (labels off: their text is no BRDF), and
-# compare_png bounds the difference per 8-bit channel: mean <= MAX_MEAN, max <= MAX_DIFF.
+# compare_png bounds the difference per 8-bit channel: mean <= MAX_MEAN, and at most a fraction
+# MAX_OUTLIERS of the channels differ by more than MAX_DIFF.
 #   cmake -DRENDER=... -DCPU=... -DCOMPARE=... -DWORK_DIR=... -DICD=... -DMAX_MEAN=... -DMAX_DIFF=...
-#         -P match_render_spheres.cmake
+#         -DMAX_OUTLIERS=... -P match_render_spheres.cmake
 # The driver: the ICD given (lavapipe) unless the user chose a device or a driver.
 if(NOT ICD STREQUAL "" AND "$ENV{SCHLICKBRDF_VK_DEVICE}" STREQUAL "" AND "$ENV{VK_DRIVER_FILES}" STREQUAL ""
    AND "$ENV{VK_ICD_FILENAMES}" STREQUAL "")
@@ -38,10 +39,21 @@ foreach(_case IN LISTS _cases)
   if(NOT _rc EQUAL 0)
     message(FATAL_ERROR "cpu_render ${_args}: exit status ${_rc}: ${_err}")
   endif()
-  execute_process(COMMAND "${COMPARE}" "${_gpu}" "${_cpu}" "${MAX_MEAN}" "${MAX_DIFF}" RESULT_VARIABLE _rc
+  execute_process(COMMAND "${COMPARE}" "${_gpu}" "${_cpu}" "${MAX_MEAN}" "${MAX_DIFF}" "${MAX_OUTLIERS}" RESULT_VARIABLE _rc
                   OUTPUT_VARIABLE _out ERROR_VARIABLE _err)
   message("case ${_i} (${_args}): ${_out}${_err}")
   if(NOT _rc EQUAL 0)
-    message(FATAL_ERROR "cpu_render differs from render_spheres beyond mean ${MAX_MEAN} / max ${MAX_DIFF} levels")
+    message(FATAL_ERROR "cpu_render differs from render_spheres beyond mean ${MAX_MEAN} levels or more than "
+                        "${MAX_OUTLIERS} of the channels by more than ${MAX_DIFF}")
   endif()
 endforeach()
+
+# The comparison can fail: cpu_render at a 5% different exposure must be rejected.
+execute_process(COMMAND "${CPU}" --size 320x400 --exposure 1.05 --no-labels --out "${WORK_DIR}/match_off.png"
+                RESULT_VARIABLE _rc ERROR_VARIABLE _err)
+execute_process(COMMAND "${COMPARE}" "${WORK_DIR}/match_1_gpu.png" "${WORK_DIR}/match_off.png" "${MAX_MEAN}" "${MAX_DIFF}"
+                        "${MAX_OUTLIERS}" RESULT_VARIABLE _rc OUTPUT_VARIABLE _out)
+message("exposure 1.05 (expected to fail): ${_out}")
+if(NOT _rc EQUAL 1)
+  message(FATAL_ERROR "the comparison accepted cpu_render at another exposure (exit status ${_rc})")
+endif()

@@ -73,7 +73,7 @@ void check_furnace(cr::options o) {
   const cr::image img = cr::render(o, {});
   const cr::grid_layout g = cr::make_layout(o);
   REQUIRE(g.cell > 0);
-  const char* sampler = o.sampler == cr::sampling::brdf ? "brdf" : "cosine";
+  const char* sampler = cr::sampling_name(o.sampler);
 
   // Offsets in radii: the centre (theta 0), half way (~30 degrees) and near the rim (~64 degrees).
   const float offsets[3][2] = {{0.0f, 0.0f}, {0.35f, 0.35f}, {-0.9f, 0.0f}};
@@ -144,6 +144,18 @@ TEST_CASE("furnace pixels agree with the quadrature albedo, brdf sampling", "[cp
   cr::options o = small_grid(cr::scene::furnace, {}, {250.0, 1000.0}, 200, 330);  // cells of 35 pixels, 877 on each sphere
   o.spp = furnace_spp;
   o.sampler = cr::sampling::brdf;
+  check_furnace(o);
+}
+
+TEST_CASE("furnace pixels agree with the quadrature albedo, mis sampling", "[cpu_render][furnace][sampling]") {
+  if (!cr::have_brdf_sampling()) {
+    WARN("include/schlickbrdf/sampling.hpp is not in this build: mis sampling not tested");
+    return;
+  }
+  // Every model from a wide lobe to a narrow one: the mixture must converge at both ends.
+  cr::options o = small_grid(cr::scene::furnace, {}, {2.0, 50.0, 1000.0}, 300, 330);
+  o.spp = furnace_spp;
+  o.sampler = cr::sampling::mis;
   check_furnace(o);
 }
 
