@@ -8,10 +8,12 @@
 set -euo pipefail
 bin="${1:-build/bin/schlickbrdf_bench}"
 status=0
-for fn in brdf_batch lobe_batch; do
-  sym=$(nm "$bin" | awk -v f="$fn" '$3 ~ ("^_ZN11schlickbrdf" length(f) f "ILNS_5modelE0EfEEv") {print $3}' | head -n 1)
+# model ids: 0 modified_schlick, 2 schlick (for comparison; bench/cpu_vector.cpp instantiates both)
+for case in brdf_batch:0:modified_schlick lobe_batch:0:modified_schlick brdf_batch:2:schlick; do
+  IFS=: read -r fn id name <<<"$case"
+  sym=$(nm "$bin" | awk -v f="$fn" -v id="$id" '$3 ~ ("^_ZN11schlickbrdf" length(f) f "ILNS_5modelE" id "EfEEv") {print $3}' | head -n 1)
   if [ -z "$sym" ]; then
-    echo "$fn<modified_schlick, float>: symbol not found in $bin" >&2
+    echo "$fn<$name, float>: symbol not found in $bin" >&2
     exit 1
   fi
   asm=$(objdump -d --no-show-raw-insn "--disassemble=$sym" "$bin")
@@ -20,8 +22,10 @@ for fn in brdf_batch lobe_batch; do
   fma=$(grep -cE 'vf(n)?m(add|sub)[0-9]+ps.*%[yz]mm' <<<"$asm" || true)
   scalar_div=$(grep -cE 'vdivss' <<<"$asm" || true)
   calls=$(grep -cE '\bcall' <<<"$asm" || true)
-  echo "$fn<modified_schlick, float>: packed vdivps ${div}, vmulps ${mul}, FMA ${fma} on ymm/zmm;" \
-       "scalar vdivss ${scalar_div} (remainder loop); calls ${calls}"
-  [ "$fn" = brdf_batch ] && [ "$div" -eq 0 ] && status=1
+  # The main vector loop: the instructions between the first packed load and its backward jump.
+  body=$(awk '/vmovups \(.*%[yz]mm/ && !start {start=1} start {n++} start && /[[:space:]]j(ne|nz|b)[[:space:]]/ {print n; exit}' <<<"$asm")
+  echo "$fn<$name, float>: packed vdivps ${div}, vmulps ${mul}, FMA ${fma} on ymm/zmm;" \
+       "scalar vdivss ${scalar_div} (remainder loop); calls ${calls}; main loop ${body:-?} instructions"
+  [ "$fn" = brdf_batch ] && [ "$id" = 0 ] && [ "$div" -eq 0 ] && status=1
 done
 exit $status

@@ -104,15 +104,29 @@ inline T hand_phong_lobe(T u, T n) {
   return uc > T(0) ? v : T(0);
 }
 
+// modified_schlick_half is the modified Schlick lobe at u = N.H: for L and V above the horizon
+// N.H > 0 always, so its rows time the same lobe code with a branch that never changes
+// direction (modified_schlick's R.V is <= 0 for a third of the inputs, in no pattern).
+template <int ID>
+constexpr bool is_modified_schlick_lobe =
+    ID == static_cast<int>(model::modified_schlick) || ID == static_cast<int>(model::modified_schlick_half);
+
 template <int ID, class T>
 inline T hand_lobe(T u, T n) {
-  if constexpr (ID == static_cast<int>(model::modified_schlick)) return hand_modified_schlick_lobe(u, n);
+  if constexpr (is_modified_schlick_lobe<ID>) return hand_modified_schlick_lobe(u, n);
   else return hand_phong_lobe(u, n);
 }
 
 template <int ID, class T>
 inline T hand_brdf(T NoL, T NoV, T LoV, T n, T coef) {
-  T u = T(2) * NoL * NoV - LoV;
+  T u;
+  if constexpr (ID == static_cast<int>(model::modified_schlick_half)) {
+    T len2 = T(2) + T(2) * LoV;
+    len2 = len2 > std::numeric_limits<T>::min() ? len2 : std::numeric_limits<T>::min();
+    u = (NoL + NoV) / std::sqrt(len2);
+  } else {
+    u = T(2) * NoL * NoV - LoV;
+  }
   T f = coef * hand_lobe<ID>(u, n);
   return NoL > T(0) && NoV > T(0) ? f : T(0);
 }
@@ -144,7 +158,7 @@ void hand_lobe_loop(const T* __restrict u, material<T> m, T* __restrict out, std
 
 // Models with a hand-written twin in the abstraction table.
 template <int ID>
-constexpr bool has_hand_version = ID == static_cast<int>(model::modified_schlick) || ID == static_cast<int>(model::phong);
+constexpr bool has_hand_version = is_modified_schlick_lobe<ID> || ID == static_cast<int>(model::phong);
 
 template <int ID, class T>
 const std::vector<T>& lobe_inputs() {

@@ -10,6 +10,10 @@ template void schlickbrdf::brdf_batch<schlickbrdf::model::modified_schlick, floa
     std::size_t);
 template void schlickbrdf::lobe_batch<schlickbrdf::model::modified_schlick, float>(const float* __restrict, float,
                                                                                      float* __restrict, std::size_t);
+// The original Schlick lobe's loop, for the comparison in docs/performance.md.
+template void schlickbrdf::brdf_batch<schlickbrdf::model::schlick, float>(
+    const float* __restrict, const float* __restrict, const float* __restrict, float, float, float* __restrict,
+    std::size_t);
 
 namespace schlickbrdf::bench {
 namespace {

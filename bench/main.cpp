@@ -2,10 +2,12 @@
 // shown as a ratio to the pow-based Phong BRDF measured in the same run. docs/performance.md
 // explains the cases and records one full run.
 //
-//   schlickbrdf_bench [--quick] [--json] [--n N] [--no-vulkan] [--vk-device NAME] [--benchmark_...]
+//   schlickbrdf_bench [--quick] [--json] [--json-out FILE] [--n N] [--no-vulkan] [--vk-device NAME]
+//                     [--benchmark_...]
 //
 // --quick: a run of a few seconds (short minimum time, one repetition, a smaller dispatch).
-// --json: one JSON document on stdout instead of the tables. Google Benchmark's own flags
+// --json: one JSON document on stdout instead of the tables; --json-out FILE: the tables on
+// stdout and the same run's JSON document in FILE (docs/bench/). Google Benchmark's own flags
 // (--benchmark_filter=REGEX, ...) are passed through; its console output is not printed.
 #include <cstdlib>
 #include <cstring>
@@ -23,9 +25,11 @@
 namespace {
 
 constexpr const char* usage =
-    "usage: schlickbrdf_bench [--quick] [--json] [--n N] [--no-vulkan] [--vk-device NAME] [--benchmark_...]\n"
+    "usage: schlickbrdf_bench [--quick] [--json] [--json-out FILE] [--n N] [--no-vulkan] [--vk-device NAME]\n"
+    "                         [--benchmark_...]\n"
     "  --quick            a run of a few seconds (fewer repetitions, shorter minimum time)\n"
     "  --json             print one JSON document instead of the tables\n"
+    "  --json-out FILE    also write the run's JSON document to FILE\n"
     "  --n N              specularity of the evaluation benchmarks (default 50)\n"
     "  --no-vulkan        skip the Vulkan section\n"
     "  --vk-device NAME   use the first Vulkan device whose name contains NAME (any case)\n"
@@ -58,6 +62,8 @@ int main(int argc, char** argv) {
       cfg.quick = true;
     } else if (a == "--json") {
       cfg.json = true;
+    } else if (a == "--json-out") {
+      cfg.json_out = value("--json-out");
     } else if (a == "--no-vulkan") {
       cfg.vulkan = false;
     } else if (a == "--vk-device") {
@@ -103,6 +109,9 @@ int main(int argc, char** argv) {
   end_run(run);
   benchmark::Shutdown();
 
-  print_report(std::cout, cfg, reporter, vk, run);
+  if (!print_report(std::cout, cfg, reporter, vk, run)) {
+    std::cerr << "schlickbrdf_bench: cannot write " << cfg.json_out << "\n";
+    return 1;
+  }
   return 0;
 }

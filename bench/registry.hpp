@@ -22,6 +22,7 @@ struct config {
   double min_time_s = 0.1;     // Google Benchmark's minimum time per repetition
   int repetitions = 3;         // the tables show the fastest repetition
   std::string vk_device;       // --vk-device: substring of the device name
+  std::string json_out;        // --json-out: also write the JSON document to this file
 };
 
 // A value the compiler cannot see through, for floating-point parameters (n, coef) that must not

@@ -181,7 +181,7 @@ json build_document(const config& cfg, const collector& col, const vulkan_status
   // Abstraction: the public API against the same formula written by hand.
   json abst = json::array();
   for (const char* type : {"float", "double"}) {
-    for (const char* m : {"modified_schlick", "phong"}) {
+    for (const char* m : {"modified_schlick", "modified_schlick_half", "phong"}) {
       for (const column& c : cpu_columns) {
         const double hand = L.ns("abstraction", c.id, type, m, "hand");
         if (!std::isfinite(hand)) continue;
@@ -323,6 +323,24 @@ json build_document(const config& cfg, const collector& col, const vulkan_status
                        {"where", where},
                        {"required", "<= 1.05 (5% measurement margin)"},
                        {"met", !abst.empty() && worst <= 1 + target_abstraction_margin}});
+    // The same lobe where its branches always go the same way (u = N.H > 0 for every input):
+    // what is left is the abstraction itself, without the branch mispredictions whose cost
+    // depends on how the compiler lays out each copy (docs/performance.md).
+    double worst_pred = 0;
+    std::string where_pred;
+    for (const json& a : abst) {
+      const double r = get(a, "api_over_hand");
+      if (a["model"] == "modified_schlick_half" && std::isfinite(r) && r > worst_pred) {
+        worst_pred = r;
+        where_pred = a["column"].get<std::string>() + " " + a["type"].get<std::string>();
+      }
+    }
+    targets.push_back({{"id", "scalar_api_vs_hand_predictable"},
+                       {"what", "the same, modified Schlick lobe at u = N.H > 0 (branches predictable; worst API/hand)"},
+                       {"measured", num(worst_pred > 0 ? worst_pred : nan_v)},
+                       {"where", where_pred},
+                       {"required", "<= 1.05 (5% measurement margin)"},
+                       {"met", worst_pred > 0 && worst_pred <= 1 + target_abstraction_margin}});
   }
   if (vk.available) {
     const double ms = L.ns("vulkan", "generated", "float", "modified_schlick");
@@ -427,11 +445,11 @@ void print_text(std::ostream& os, const json& doc, const config& cfg) {
   os << "  ggx = Filament's D_GGX * V_SmithGGXCorrelated (bench/ggx.hpp), alpha = sqrt(2 / (n + 2)); its lobe is D.\n\n";
 
   os << "Abstraction: public API vs the same formula written by hand, ns per evaluation\n";
-  os << pad("column", 17, true) << pad("type", 8, true) << pad("model", 18, true) << pad("API", 9) << pad("hand", 9)
+  os << pad("column", 17, true) << pad("type", 8, true) << pad("model", 23, true) << pad("API", 9) << pad("hand", 9)
      << pad("API/hand", 10) << "\n";
   for (const json& a : doc["abstraction"]) {
     os << pad(a["column"].get<std::string>(), 17, true) << pad(a["type"].get<std::string>(), 8, true)
-       << pad(a["model"].get<std::string>(), 18, true) << pad(fmt_ns(get(a, "api_ns_per_eval")), 9)
+       << pad(a["model"].get<std::string>(), 23, true) << pad(fmt_ns(get(a, "api_ns_per_eval")), 9)
        << pad(fmt_ns(get(a, "hand_ns_per_eval")), 9) << pad(fmt("%.3f", get(a, "api_over_hand")), 10) << "\n";
   }
   os << "\n";
@@ -535,7 +553,7 @@ void end_run(run_context& run) {
   run.seconds = (now - run.seconds) * std::chrono::steady_clock::period::num / std::chrono::steady_clock::period::den;
 }
 
-void print_report(std::ostream& os, const config& cfg, const collector& results, const vulkan_status& vk,
+bool print_report(std::ostream& os, const config& cfg, const collector& results, const vulkan_status& vk,
                   const run_context& run) {
   const json doc = build_document(cfg, results, vk, run);
   if (cfg.json) {
@@ -543,6 +561,10 @@ void print_report(std::ostream& os, const config& cfg, const collector& results,
   } else {
     print_text(os, doc, cfg);
   }
+  if (cfg.json_out.empty()) return true;
+  std::ofstream f(cfg.json_out);
+  f << doc.dump(2) << "\n";
+  return static_cast<bool>(f.flush());
 }
 
 }  // namespace schlickbrdf::bench

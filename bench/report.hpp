@@ -21,7 +21,9 @@ struct run_context {
 run_context begin_run();
 void end_run(run_context& run);
 
-void print_report(std::ostream& os, const config& cfg, const collector& results, const vulkan_status& vk,
+// The tables (or, with cfg.json, the JSON document) on os; with cfg.json_out also the JSON
+// document into that file. False when the file cannot be written.
+bool print_report(std::ostream& os, const config& cfg, const collector& results, const vulkan_status& vk,
                   const run_context& run);
 
 }  // namespace schlickbrdf::bench
