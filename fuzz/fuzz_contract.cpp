@@ -5,7 +5,14 @@
 //   - each function stays within its stated bound (lobe maxima below, coef > 0);
 //   - a BRDF is 0 unless N.L > 0 and N.V > 0, and f(L, V) == f(V, L) bitwise;
 //   - the batch API equals the scalar API;
-//   - non-finite input never crashes or hangs (its value is not checked).
+//   - non-finite input never crashes or hangs; lobes, and BRDFs with the library's coef, stay
+//     finite even then (n = +infinity acts as the largest finite n, NaN cosines give 0);
+//   - fast normalizations within their stated error on [1, 1e4]; the quadrature and albedo
+//     results finite, converged only within tolerance; validation accepts exactly its domain.
+// Covered: lobe, norm, norm_analytic (exact, series, paper, blinn8, fast), brdf from cosines,
+// brdf_batch and lobe_batch, brdf and brdf<M> from vectors, mirror, acos_poly,
+// clamp_specularity, the moments and Gaussian energies, directional_albedo, the numeric
+// normalization, integrate, check_specularity and check_incidence_deg (docs/fuzzing.md).
 // Usage: schlickbrdf_fuzz [--seconds S] [--count N] [--seed K]. The short run inside
 // scripts/test.sh uses --seconds; the long run for the record uses --count 100000000.
 #include <chrono>
@@ -18,6 +25,9 @@
 #include <limits>
 #include <random>
 #include <string>
+
+#include <glm/geometric.hpp>
+#include <glm/vec3.hpp>
 
 #include <schlickbrdf/schlickbrdf.hpp>
 
@@ -65,8 +75,10 @@ struct generator {
       case 1: {
         const T edges[] = {T(0), -T(0), T(1), T(-1), std::numeric_limits<T>::denorm_min(),
                            std::numeric_limits<T>::min(), T(1) - std::numeric_limits<T>::epsilon(),
-                           T(1) + std::numeric_limits<T>::epsilon()};
-        return edges[rng() % 8];
+                           T(1) + std::numeric_limits<T>::epsilon(), std::numeric_limits<T>::quiet_NaN(),
+                           std::numeric_limits<T>::infinity(), -std::numeric_limits<T>::infinity(),
+                           std::numeric_limits<T>::max()};
+        return edges[rng() % 12];
       }
       default: return uniform(T(-1.2), T(1.2));
     }
@@ -78,8 +90,10 @@ struct generator {
       case 1: return -std::pow(T(10), uniform(T(-8), T(12)));
       case 2: {
         const T edges[] = {T(0), T(1), T(1.25), sb::specularity_min<T>, sb::specularity_max<T>,
-                           std::numeric_limits<T>::denorm_min(), std::numeric_limits<T>::max(), T(1.25) + T(1e-7)};
-        return edges[rng() % 8];
+                           std::numeric_limits<T>::denorm_min(), std::numeric_limits<T>::max(), T(1.25) + T(1e-7),
+                           std::numeric_limits<T>::infinity(), -std::numeric_limits<T>::infinity(),
+                           std::numeric_limits<T>::quiet_NaN(), T(-1)};
+        return edges[rng() % 12];
       }
       default: return std::pow(T(10), uniform(T(-8), T(12)));
     }
@@ -106,8 +120,24 @@ T lobe_bound(sb::lobe_kind l, T n) {
 template <class T>
 constexpr T bound_slack = T(1) + T(16) * std::numeric_limits<T>::epsilon();
 
+// Stated relative-error bound of each fast normalization against the exact one on n in [1, 1e4]
+// (fast_norm.hpp's table; 0 for the models without a fast normalization), plus 1% for points
+// between the 12001 grid points the bounds were measured on.
+inline double fast_norm_bound(sb::model m) {
+  switch (m) {
+    case sb::model::modified_schlick: return 3.3e-5 * 1.01;
+    case sb::model::modified_schlick_half: return 2.2e-5 * 1.01;
+    case sb::model::schlick: return 4.1e-5 * 1.01;
+    case sb::model::schlick_half: return 4.1e-5 * 1.01;
+    case sb::model::gaussian: return 4.5e-5 * 1.01;
+    case sb::model::gaussian_half: return 3.2e-5 * 1.01;
+    default: return 0;
+  }
+}
+
+// Lobes, every analytic normalization, the BRDF from cosines, reciprocity, the helpers.
 template <class T>
-void check_one(generator<T>& g, stats& s) {
+void check_scalar(generator<T>& g, stats& s) {
   const T u = g.cosine(), n = g.specularity();
   const T NoL = g.cosine(), NoV = g.cosine(), LoV = g.cosine();
   for (const sb::model_info& mi : sb::model_table) {
@@ -119,16 +149,29 @@ void check_one(generator<T>& g, stats& s) {
       if (!(u > 0) && l != 0) fail(s, "lobe not 0 at u <= 0", mi.name, u, n, T(0), T(0), l);
       if (n > 0 && l > lobe_bound(mi.lobe, n) * bound_slack<T>) fail(s, "lobe above its bound", mi.name, u, n, T(0), T(0), l);
     }
-    // Normalizations (every analytic method the model has).
+    if (std::isnan(u) && l != 0) fail(s, "lobe not 0 at u = NaN", mi.name, u, n, T(0), T(0), l);
+    // Since lobe_specularity, also infinite and NaN u and n give a finite lobe within its bound.
+    if (!std::isfinite(l) || l < 0 || l > T(2) / std::numeric_limits<T>::min())
+      fail(s, "lobe not finite for non-finite input", mi.name, u, n, T(0), T(0), l);
+    // Normalizations: the accurate one and every analytic method the model has (fast included).
     T coef = sb::norm(mi.id, n);
     ++s.inputs;
     if (!std::isfinite(coef) || !(coef > 0)) fail(s, "coef not finite and > 0", mi.name, n, T(0), T(0), T(0), coef);
     for (int k = 0; k < sb::norm_method_count; ++k) {
       auto meth = static_cast<sb::norm_method>(k);
-      if (!sb::supports(mi.id, meth) || meth == sb::norm_method::numeric) continue;
       T cm = sb::norm_analytic(mi.id, meth, n);
       ++s.inputs;
+      if (!sb::supports(mi.id, meth) || meth == sb::norm_method::numeric) {
+        if (cm != 0) fail(s, "unsupported method coef not 0", mi.name, n, T(k), T(0), T(0), cm);
+        continue;
+      }
       if (!std::isfinite(cm) || !(cm > 0)) fail(s, "method coef not finite and > 0", mi.name, n, T(k), T(0), T(0), cm);
+      // The fast normalizations within their stated relative error of the exact one (double).
+      if (meth == sb::norm_method::fast && n >= T(1) && n <= T(1e4)) {
+        double exact = sb::norm(mi.id, double(n));
+        double rel = std::abs(double(cm) / exact - 1);
+        if (!(rel <= fast_norm_bound(mi.id))) fail(s, "fast norm outside its stated error", mi.name, n, T(0), T(0), T(0), T(rel));
+      }
     }
     // BRDF from cosines with the library's coef.
     T f = sb::brdf(mi.id, NoL, NoV, LoV, n, coef);
@@ -136,23 +179,180 @@ void check_one(generator<T>& g, stats& s) {
     s.inputs += 2;
     if (finite_all(NoL, NoV, LoV, n)) {
       if (!std::isfinite(f) || f < 0) fail(s, "brdf not finite or negative", mi.name, NoL, NoV, LoV, n, f);
-      if (!(NoL > 0 && NoV > 0) && f != 0) fail(s, "brdf not 0 below the horizon", mi.name, NoL, NoV, LoV, n, f);
       if (n > 0 && f > coef * lobe_bound(mi.lobe, n) * bound_slack<T>) fail(s, "brdf above coef * lobe bound", mi.name, NoL, NoV, LoV, n, f);
       if (!(f == r)) fail(s, "brdf not reciprocal", mi.name, NoL, NoV, LoV, n, f - r);
-      // Batch of one equals the scalar call.
-      T out = T(-1);
-      sb::brdf_batch(mi.id, &NoL, &NoV, &LoV, n, coef, &out, 1);
-      ++s.inputs;
-      if (!(out == f)) fail(s, "batch != scalar", mi.name, NoL, NoV, LoV, n, out - f);
     }
+    // With the library's coef (finite for every n) the BRDF is finite for every input.
+    if (!std::isfinite(f) || f < 0) fail(s, "brdf not finite for non-finite input", mi.name, NoL, NoV, LoV, n, f);
+    // Below the horizon, or with any NaN cosine, the BRDF is 0 for any n.
+    if ((!(NoL > 0 && NoV > 0) || std::isnan(LoV)) && f != 0) fail(s, "brdf not 0 below the horizon or with a NaN cosine", mi.name, NoL, NoV, LoV, n, f);
   }
   // Helpers with a stated range.
   T a = sb::acos_poly(u);
   ++s.inputs;
   if (std::isfinite(u) && !(a >= 0 && a <= sb::pi_v<T> * bound_slack<T>)) fail(s, "acos_poly outside [0, pi]", "acos_poly", u, T(0), T(0), T(0), a);
+  if (u >= T(-1) && u <= T(1) && !(std::abs(double(a) - std::acos(double(u))) <= 2.2e-8 + 4 * double(std::numeric_limits<T>::epsilon())))
+    fail(s, "acos_poly off acos by more than 2.2e-8 + rounding", "acos_poly", u, T(0), T(0), T(0), a);
   T cl = sb::clamp_specularity(n);
   ++s.inputs;
   if (!(cl >= sb::specularity_min<T> && cl <= sb::specularity_max<T>)) fail(s, "clamp outside the domain", "clamp_specularity", n, T(0), T(0), T(0), cl);
+  // The cheap energy functions (moments of the closed forms, the Gaussian energies): finite and
+  // > 0 for every n, NaN and infinities included (they clamp n).
+  const T moments[6] = {sb::modified_schlick_moment(n), sb::modified_schlick_half_moment(n), sb::schlick_moment(n),
+                        sb::schlick_half_moment(n), sb::gaussian_energy(n), sb::gaussian_half_energy(n)};
+  const char* moment_names[6] = {"modified_schlick_moment", "modified_schlick_half_moment", "schlick_moment",
+                                 "schlick_half_moment", "gaussian_energy", "gaussian_half_energy"};
+  for (int k = 0; k < 6; ++k) {
+    ++s.inputs;
+    if (!std::isfinite(moments[k]) || !(moments[k] > 0)) fail(s, "energy not finite and > 0", moment_names[k], n, T(0), T(0), T(0), moments[k]);
+  }
+}
+
+// Same value, or both NaN (bitwise comparison would distinguish NaN payloads).
+template <class T>
+bool same(T a, T b) {
+  return a == b || (std::isnan(a) && std::isnan(b));
+}
+
+// The batch API equals the scalar API element by element, for any input (NaN included), at a
+// length that exercises the vectorized body and the remainder loop.
+template <class T>
+void check_batch(generator<T>& g, stats& s) {
+  constexpr std::size_t len = 19;
+  T NoL[len], NoV[len], LoV[len], u[len], out[len], lout[len];
+  for (std::size_t i = 0; i < len; ++i) {
+    NoL[i] = g.cosine();
+    NoV[i] = g.cosine();
+    LoV[i] = g.cosine();
+    u[i] = g.cosine();
+  }
+  const T n = g.specularity();
+  for (const sb::model_info& mi : sb::model_table) {
+    const T coef = sb::norm(mi.id, n);
+    sb::brdf_batch(mi.id, NoL, NoV, LoV, n, coef, out, len);
+    sb::lobe_batch(mi.id, u, n, lout, len);
+    s.inputs += 2 * len;
+    for (std::size_t i = 0; i < len; ++i) {
+      T f = sb::brdf(mi.id, NoL[i], NoV[i], LoV[i], n, coef);
+      if (!same(out[i], f)) fail(s, "brdf_batch != brdf", mi.name, NoL[i], NoV[i], LoV[i], n, out[i] - f);
+      T l = sb::lobe(mi.lobe, u[i], n);
+      if (!same(lout[i], l)) fail(s, "lobe_batch != lobe", mi.name, u[i], n, T(0), T(0), lout[i] - l);
+    }
+  }
+}
+
+// A direction for the vector API: unit (most), unnormalized (scaled over 40 decades), zero,
+// or raw bits per component.
+template <class T>
+glm::vec<3, T> direction(generator<T>& g) {
+  glm::vec<3, T> v(g.uniform(T(-1), T(1)), g.uniform(T(-1), T(1)), g.uniform(T(-1), T(1)));
+  switch (g.rng() % 8) {
+    case 0: return glm::vec<3, T>(g.bits(), g.bits(), g.bits());
+    case 1: return glm::vec<3, T>(T(0));
+    case 2: return v * std::pow(T(10), g.uniform(T(-20), T(20)));
+    default: {
+      T len = glm::length(v);
+      return len > T(1e-3) ? v / len : glm::vec<3, T>(T(0), T(0), T(1));
+    }
+  }
+}
+
+template <class T>
+bool finite_vec(const glm::vec<3, T>& v) {
+  return std::isfinite(v.x) && std::isfinite(v.y) && std::isfinite(v.z);
+}
+
+// vector.hpp: the BRDF from N, L, V equals the BRDF of the three dot products (runtime and
+// compile-time model), is finite and >= 0 for finite vectors of any length, 0 with L or V below
+// the horizon, symmetric in L and V; mirror() keeps N.R = N.L for unit vectors.
+template <class T>
+void check_vectors(generator<T>& g, stats& s) {
+  const glm::vec<3, T> N = direction(g), L = direction(g), V = direction(g);
+  const T n = g.specularity();
+  const bool finite_in = finite_vec(N) && finite_vec(L) && finite_vec(V) && std::isfinite(n);
+  const T NoL = glm::dot(N, L), NoV = glm::dot(N, V), LoV = glm::dot(L, V);
+  sb::for_each_model([&](auto tag) {
+    constexpr sb::model M = decltype(tag)::value;
+    const char* name = sb::info(M).name;
+    const T coef = sb::norm(M, n);
+    T f = sb::brdf(M, N, L, V, n, coef);
+    T fc = sb::brdf<M>(N, L, V, n, coef);
+    T r = sb::brdf(M, N, V, L, n, coef);
+    s.inputs += 3;
+    T ref = sb::brdf(M, NoL, NoV, LoV, n, coef);
+    if (!same(f, ref)) fail(s, "brdf(vectors) != brdf(dot products)", name, NoL, NoV, LoV, n, f - ref);
+    if (!same(fc, f)) fail(s, "brdf<M>(vectors) != brdf(m, vectors)", name, NoL, NoV, LoV, n, fc - f);
+    if (finite_in) {
+      if (!std::isfinite(f) || f < 0) fail(s, "brdf(vectors) not finite or negative", name, NoL, NoV, LoV, n, f);
+      if (!(f == r)) fail(s, "brdf(vectors) not reciprocal", name, NoL, NoV, LoV, n, f - r);
+    }
+    if (!(NoL > 0 && NoV > 0) && f != 0) fail(s, "brdf(vectors) not 0 below the horizon", name, NoL, NoV, LoV, n, f);
+  });
+  // mirror(): for unit N, L the mirror R has N.R = N.L up to rounding and |R| = 1.
+  const T lN = glm::length(N), lL = glm::length(L);
+  if (std::abs(lN - T(1)) < T(1e-6) && std::abs(lL - T(1)) < T(1e-6)) {
+    glm::vec<3, T> R = sb::mirror(N, L);
+    ++s.inputs;
+    const T tol = T(16) * std::numeric_limits<T>::epsilon();
+    if (!(std::abs(glm::dot(N, R) - NoL) <= tol) || !(std::abs(glm::length(R) - T(1)) <= tol))
+      fail(s, "mirror not a unit reflection", "mirror", NoL, glm::dot(N, R), glm::length(R), T(0), glm::length(R) - T(1));
+  }
+}
+
+// The expensive C++-only energy functions, a few per round: directional_albedo, the numeric
+// normalization and integrate() on a lobe. Contract: finite value and error, error >= 0, value
+// >= 0 for a non-negative integrand, converged implies error <= max(abs_tol, rel_tol |value|),
+// swapping the limits negates the value.
+template <class T>
+void check_energy(generator<T>& g, stats& s) {
+  const sb::model_info& mi = sb::model_table[g.rng() % sb::model_count];
+  // n over the stated domain [1e-3, 1e8], sometimes any bit pattern.
+  const T n = g.rng() % 4 == 0 ? g.specularity() : std::pow(T(10), g.uniform(T(-3), T(8)));
+  const T theta = g.uniform(T(0), T(0.5) * sb::pi_v<T>) * (T(1) - std::numeric_limits<T>::epsilon());
+  const T coef = sb::norm(mi.id, n);
+  const T tol = std::is_same<T, float>::value ? T(1e-5) : T(1e-9);
+  sb::albedo_result<T> a = sb::directional_albedo(mi.id, n, coef, theta, tol);
+  ++s.inputs;
+  if (!std::isfinite(a.value) || !(a.value >= 0) || !std::isfinite(a.error) || !(a.error >= 0))
+    fail(s, "albedo not finite and >= 0", mi.name, n, theta, a.error, T(a.converged), a.value);
+  if (a.converged && !(a.error <= tol * std::abs(a.value))) fail(s, "albedo converged above its tolerance", mi.name, n, theta, a.error, T(0), a.value);
+  T cn = sb::normalization(mi.id, sb::norm_method::numeric, n);
+  ++s.inputs;
+  if (!std::isfinite(cn) || !(cn > 0)) fail(s, "numeric normalization not finite and > 0", mi.name, n, T(0), T(0), T(0), cn);
+  // integrate() on [lo, hi] inside [-2, 2] of the lobe (0 below u = 0) and back.
+  T lo = g.uniform(T(-2), T(2)), hi = g.uniform(T(-2), T(2));
+  auto f = [&](T x) { return sb::lobe(mi.lobe, x, n); };
+  sb::integration_result<T> q = sb::integrate(f, lo, hi, T(0), tol, 200);
+  sb::integration_result<T> qr = sb::integrate(f, hi, lo, T(0), tol, 200);
+  s.inputs += 2;
+  if (!std::isfinite(q.value) || !std::isfinite(q.error) || !(q.error >= 0))
+    fail(s, "integrate not finite", mi.name, lo, hi, n, q.error, q.value);
+  if (lo <= hi && !(q.value >= 0)) fail(s, "integrate of a lobe negative", mi.name, lo, hi, n, q.error, q.value);
+  if (q.converged && !(q.error <= tol * std::abs(q.value))) fail(s, "integrate converged above its tolerance", mi.name, lo, hi, n, q.error, q.value);
+  if (!(qr.value == -q.value) || !(qr.error == q.error)) fail(s, "integrate(b, a) != -integrate(a, b)", mi.name, lo, hi, n, qr.error, qr.value + q.value);
+}
+
+// validate.hpp: check_specularity and check_incidence_deg accept exactly their stated domains,
+// and a rejection is one non-empty line.
+void check_validation(generator<double>& g, stats& s) {
+  const double n = g.specularity();
+  std::string e = sb::check_specularity(n);
+  ++s.inputs;
+  bool valid = std::isfinite(n) && n >= sb::specularity_min<double> && n <= sb::specularity_max<double>;
+  if (e.empty() != valid || e.find('\n') != std::string::npos) fail(s, "check_specularity disagrees with its domain", "check_specularity", n, 0.0, 0.0, 0.0, double(e.size()));
+  const double th = g.rng() % 4 == 0 ? g.bits() : g.uniform(-10, 100);
+  e = sb::check_incidence_deg(th);
+  ++s.inputs;
+  valid = std::isfinite(th) && th >= 0 && th < 90;
+  if (e.empty() != valid || e.find('\n') != std::string::npos) fail(s, "check_incidence_deg disagrees with its domain", "check_incidence_deg", th, 0.0, 0.0, 0.0, double(e.size()));
+}
+
+template <class T>
+void check_one(generator<T>& g, stats& s, std::uint64_t round) {
+  check_scalar(g, s);
+  if (round % 4 == 0) check_batch(g, s);
+  check_vectors(g, s);
+  if (round % 4096 == 0) check_energy(g, s);
 }
 
 }  // namespace
@@ -185,8 +385,9 @@ int main(int argc, char** argv) {
   std::uint64_t rounds = 0;
   for (;;) {
     for (int k = 0; k < 256; ++k) {
-      check_one(gf, s);
-      check_one(gd, s);
+      check_one(gf, s, rounds + k);
+      check_one(gd, s, rounds + k);
+      check_validation(gd, s);
     }
     rounds += 256;
     double elapsed = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();

@@ -51,6 +51,18 @@ SBRDF_FUNC T nonnegative(T x) {
   return x > T(0) ? x : T(0);
 }
 
+// The specularity as a lobe uses it: max(n, 0) capped at the largest finite value, as selects.
+// NaN and n < 0 behave like n = 0; n = +infinity behaves like the largest finite n, so the lobe
+// tends to its n -> infinity limit (a peak of lobe(1, n) at u = 1, 0 elsewhere) instead of
+// forming infinity * 0 = NaN at u = 1 (the fuzzer found lobe(1, inf) = NaN for the Gaussian and
+// 1.7e38 instead of 1.024 for the modified Schlick lobe).
+template <class T>
+SBRDF_FUNC T lobe_specularity(T n) {
+  check_floating<T>();
+  T m = n > T(0) ? n : T(0);
+  return m < std::numeric_limits<T>::max() ? m : std::numeric_limits<T>::max();
+}
+
 // Domain of the specularity n in which every normalization is accurate and finite in float
 // and double. The closed forms are stated and tested on [1e-3, 1e8]; the wider domain keeps
 // their intermediate powers finite in float (x^3 with x = w / (C - n), b^2 with b ~ n).
@@ -134,12 +146,18 @@ SBRDF_FUNC T reflect_cosine(T NoL, T NoV, T LoV) {
 
 // Lobe cosine of the half-vector parametrization: u = N.H with H = (L+V)/|L+V|;
 // |L+V| = sqrt(2 + 2 L.V) for unit L and V. Blinn 1977 uses this one.
-// The squared length is floored (floor_denominator): L = -V gives |L+V| = 0, and then
-// N.L + N.V = 0 too, so the floor turns 0/0 into 0 instead of NaN.
+// The squared length is floored at the smallest normal number: L = -V gives |L+V| = 0, and then
+// N.L + N.V = 0 too, so the floor turns 0/0 into 0 instead of NaN. The floor is written
+// `len2 < min ? min : len2`, not floor_denominator, so that a NaN L.V stays NaN and the lobe
+// reads it as 0 like every other NaN cosine (floor_denominator maps NaN to the floor, which made
+// u huge and the half models return their peak for L.V = NaN; found by the edge experiments).
 template <class T>
 SBRDF_FUNC T half_cosine(T NoL, T NoV, T LoV) {
   check_floating<T>();
-  return (NoL + NoV) / std::sqrt(floor_denominator(T(2) + T(2) * LoV));
+  const T lo = std::numeric_limits<T>::min();
+  T len2 = T(2) + T(2) * LoV;
+  len2 = len2 < lo ? lo : len2;
+  return (NoL + NoV) / std::sqrt(len2);
 }
 
 // True when both directions are strictly above the horizon; a BRDF is 0 otherwise.

@@ -16,7 +16,8 @@
 //
 // Parameters: u in [0, 1]; n >= 0 (n = 0 is Lambert's lobe), stated accuracy on [1e-3, 1e8].
 // Edges: u <= 0 (or NaN) gives 0 (also for n = 0, where pow(0, 0) would be 1); u > 1 is
-// treated as 1; n < 0 or NaN behaves like n = 0. n -> infinity: a delta at u = 1.
+// treated as 1; n < 0 or NaN behaves like n = 0. n -> infinity: a delta at u = 1 (n = +infinity:
+// 1 at u = 1, 0 below).
 
 #include <cmath>
 
@@ -28,7 +29,7 @@ template <class T>
 SBRDF_FUNC T cosine_power_lobe(T u, T n) {
   check_floating<T>();
   T uc = saturate(u);
-  T value = std::pow(uc, nonnegative(n));
+  T value = std::pow(uc, lobe_specularity(n));
   return uc > T(0) ? value : T(0);
 }
 

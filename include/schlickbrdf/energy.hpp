@@ -123,9 +123,11 @@ albedo_result<T> directional_albedo(model m, T n, T coef, T theta_i, T rel_tol) 
 }
 
 // Normal-incidence energy E(n) of the un-normalized lobe by quadrature (method `numeric`).
+// n is clamped into [specularity_min, specularity_max] like every other normalization (without
+// it n = +infinity gave E = 0, so coef = infinity in double and NaN in float).
 template <class T>
 albedo_result<T> numeric_energy(model m, T n) {
-  return directional_albedo(m, n, T(1), T(0), detail::numeric_norm_rel_tol<T>);
+  return directional_albedo(m, clamp_specularity(n), T(1), T(0), detail::numeric_norm_rel_tol<T>);
 }
 
 // Normalization by any method, `numeric` included (1 / numeric_energy).

@@ -9,7 +9,8 @@
 // GLSL twin: shaders/schlickbrdf/gaussian.glsl
 //
 // Parameters: u in [0, 1]; n > 0 (n ~ 1/m^2 for a slope width m), stated accuracy on [1e-3, 1e8].
-// Edges: u <= 0 (or NaN) gives 0; u > 1 is treated as 1; n < 0 or NaN behaves like n = 0
+// Edges: u <= 0 (or NaN) gives 0; u > 1 is treated as 1; n = +infinity like the largest finite n
+// (1 at u = 1, 0 below; it was NaN before lobe_specularity); n < 0 or NaN behaves like n = 0
 // (lobe 1 for u > 0). The float twin uses acos_poly (error 2.2e-8 absolute, see common.hpp), so
 // float lobes differ from double by up to 2 n alpha * 2.2e-8 relative.
 // Normalization: no elementary closed form. With alpha the lobe angle,
@@ -36,7 +37,7 @@ SBRDF_FUNC T gaussian_lobe(T u, T n) {
   check_floating<T>();
   T uc = saturate(u);
   T alpha = lobe_acos(uc);
-  T value = std::exp(-nonnegative(n) * alpha * alpha);
+  T value = std::exp(-lobe_specularity(n) * alpha * alpha);
   return uc > T(0) ? value : T(0);
 }
 

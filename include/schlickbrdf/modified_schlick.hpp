@@ -13,7 +13,8 @@
 // meaningful in [0, 1]; n = specularity, n > 0, stated accuracy on [1e-3, 1e8].
 // Edges: u <= 0 (or NaN) gives 0; u > 1 is treated as 1 (rounding of unit vectors); n <= 0 or
 // NaN behaves like n = 0 in the lobe, which then is 2/(c^3 u), finite for every u > 0 thanks to
-// floor_denominator. Peak lobe(1, n) = 2/c^3 = 1.024 for every n. n -> infinity: a delta at u = 1
+// floor_denominator. Peak lobe(1, n) = 2/c^3 = 1.024 for every n; n = +infinity behaves like
+// the largest finite n (lobe_specularity): 1.024 at u = 1, 0 below. n -> infinity: a delta at u = 1
 // with coef ~ (n - 3.75 + 2.5 ln(0.8 n)) / (2.56 pi).
 // Normalizations: exact (closed form with a series around the removable singularity n = c),
 // paper (the paper's fitted formula, kept to reproduce it; it does not conserve energy).
@@ -33,7 +34,7 @@ SBRDF_FUNC T modified_schlick_lobe(T u, T n) {
   check_floating<T>();
   const T c = modified_schlick_c<T>;
   T uc = saturate(u);
-  T nc = nonnegative(n);
+  T nc = lobe_specularity(n);
   // n (1 - u) + c u, not n - n u + c u: the latter loses 1e-8 relative at n = 1e8 near u = 1.
   T d = nc * (T(1) - uc) + c * uc;
   T value = T(2) * uc / floor_denominator(c * d * d);

@@ -10,7 +10,8 @@
 // Parameters: u = lobe cosine (R.V for `schlick`, N.H for `schlick_half`), meaningful in [0, 1];
 // n = specularity, n > 0, stated accuracy on [1e-3, 1e8].
 // Edges: u <= 0 (or NaN) gives 0; u > 1 is treated as 1; the lobe is in [0, 1] with lobe(1) = 1.
-// n <= 0 or NaN behaves like n = 0 (lobe 1 for u > 0). Its tail is heavy, ~ 1/(n (1 - u)), so
+// n <= 0 or NaN behaves like n = 0 (lobe 1 for u > 0); n = +infinity like the largest finite n
+// (1 at u = 1, 0 below). Its tail is heavy, ~ 1/(n (1 - u)), so
 // Phong's normalization over-brightens it by 1.6x at n = 10 and 7.7x at n = 1e4: it needs its own.
 // n -> infinity: coef ~ n / (2 pi (ln n - 3/2)) grows more slowly than Phong's (n + 2) / (2 pi).
 
@@ -23,7 +24,7 @@ template <class T>
 SBRDF_FUNC T schlick_lobe(T u, T n) {
   check_floating<T>();
   T uc = saturate(u);
-  T nc = nonnegative(n);
+  T nc = lobe_specularity(n);
   // Same stable form as the modified lobe; d >= u, so the quotient is at most 1.
   T d = nc * (T(1) - uc) + uc;
   T value = uc / floor_denominator(d);

@@ -55,6 +55,19 @@ float sbrdf_nonnegative(float x) {
   return x > 0.0 ? x : 0.0;
 }
 
+// The largest finite float, FLT_MAX = (2 - 2^-23) 2^127; 9 significant digits round to it exactly.
+const float sbrdf_float_max = 3.40282347e38;
+
+// The specularity as a lobe uses it: max(n, 0) capped at the largest finite value, as selects.
+// NaN and n < 0 behave like n = 0; n = +infinity behaves like the largest finite n, so the lobe
+// tends to its n -> infinity limit instead of forming infinity * 0 = NaN at u = 1. (A driver
+// that does not preserve Inf and NaN, i.e. without SignedZeroInfNanPreserve, may do anything with
+// them; C++ guarantees this, GLSL only where the driver keeps infinities.)
+float sbrdf_lobe_specularity(float n) {
+  float m = n > 0.0 ? n : 0.0;
+  return m < sbrdf_float_max ? m : sbrdf_float_max;
+}
+
 // Domain of the specularity n in which every normalization is accurate and finite in float
 // and double. The closed forms are stated and tested on [1e-3, 1e8]; the wider domain keeps
 // their intermediate powers finite in float (x^3 with x = w / (C - n), b^2 with b ~ n).
@@ -123,11 +136,13 @@ float sbrdf_reflect_cosine(float NoL, float NoV, float LoV) {
 
 // Lobe cosine of the half-vector parametrization: u = N.H with H = (L+V)/|L+V|;
 // |L+V| = sqrt(2 + 2 L.V) for unit L and V. Blinn 1977 uses this one.
-// The squared length is floored (floor_denominator): L = -V gives |L+V| = 0, and then
-// N.L + N.V = 0 too, so the floor turns 0/0 into 0 instead of NaN.
+// The squared length is floored at the smallest normal number: L = -V gives |L+V| = 0, and then
+// N.L + N.V = 0 too, so the floor turns 0/0 into 0 instead of NaN. Written `len2 < min ? min :
+// len2` (not floor_denominator) so that a NaN L.V stays NaN and reads as 0 in the lobe, as in C++.
 float sbrdf_half_cosine(float NoL, float NoV, float LoV) {
   SBRDF_PRECISE float len2 = 2.0 + 2.0 * LoV;
-  SBRDF_PRECISE float u = (NoL + NoV) / sqrt(sbrdf_floor_denominator(len2));
+  float len2f = len2 < sbrdf_float_min ? sbrdf_float_min : len2;
+  SBRDF_PRECISE float u = (NoL + NoV) / sqrt(len2f);
   return u;
 }
 

@@ -27,7 +27,7 @@
 
 float sbrdf_cosine_power_lobe(float u, float n) {
   float uc = sbrdf_saturate(u);
-  float value = pow(uc, sbrdf_nonnegative(n));
+  float value = pow(uc, sbrdf_lobe_specularity(n));
   return uc > 0.0 ? value : 0.0;
 }
 

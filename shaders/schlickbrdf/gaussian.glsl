@@ -32,7 +32,7 @@
 float sbrdf_gaussian_lobe(float u, float n) {
   float uc = sbrdf_saturate(u);
   float alpha = sbrdf_lobe_acos(uc);
-  SBRDF_PRECISE float value = exp(-sbrdf_nonnegative(n) * alpha * alpha);
+  SBRDF_PRECISE float value = exp(-sbrdf_lobe_specularity(n) * alpha * alpha);
   return uc > 0.0 ? value : 0.0;
 }
 

@@ -29,7 +29,7 @@ const float sbrdf_modified_schlick_c = 1.25;
 float sbrdf_modified_schlick_lobe(float u, float n) {
   const float c = sbrdf_modified_schlick_c;
   float uc = sbrdf_saturate(u);
-  float nc = sbrdf_nonnegative(n);
+  float nc = sbrdf_lobe_specularity(n);
   // n (1 - u) + c u, not n - n u + c u: the latter loses 1e-8 relative at n = 1e8 near u = 1.
   SBRDF_PRECISE float d = nc * (1.0 - uc) + c * uc;
   SBRDF_PRECISE float value = 2.0 * uc / sbrdf_floor_denominator(c * d * d);

@@ -20,7 +20,7 @@
 
 float sbrdf_schlick_lobe(float u, float n) {
   float uc = sbrdf_saturate(u);
-  float nc = sbrdf_nonnegative(n);
+  float nc = sbrdf_lobe_specularity(n);
   // Same stable form as the modified lobe; d >= u, so the quotient is at most 1.
   SBRDF_PRECISE float d = nc * (1.0 - uc) + uc;
   SBRDF_PRECISE float value = uc / sbrdf_floor_denominator(d);

@@ -16,7 +16,7 @@ float sbrdf_test_call_all(vec3 N, vec3 L, vec3 V, float n) {
   // common.glsl
   s += sbrdf_pi_v + sbrdf_float_min + sbrdf_float_epsilon + sbrdf_inv_sqrt2_v;
   s += sbrdf_specularity_min + sbrdf_specularity_max;
-  s += sbrdf_saturate(u) + sbrdf_nonnegative(u) + sbrdf_clamp_specularity(n);
+  s += sbrdf_saturate(u) + sbrdf_nonnegative(u) + sbrdf_lobe_specularity(n) + sbrdf_clamp_specularity(n);
   s += sbrdf_floor_denominator(u) + sbrdf_acos_poly(u) + sbrdf_lobe_acos(u);
   s += sbrdf_reflect_cosine(NoL, NoV, LoV) + sbrdf_half_cosine(NoL, NoV, LoV);
   s += sbrdf_above_horizon(NoL, NoV) ? 1.0 : 0.0;
