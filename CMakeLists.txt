@@ -41,9 +41,9 @@ if(SCHLICKBRDF_TOPLEVEL)
   endif()
 endif()
 
-# Strict warnings for our own targets (never on the INTERFACE target users consume).
-add_library(schlickbrdf_warnings INTERFACE)
-target_compile_options(schlickbrdf_warnings INTERFACE -Wall -Wextra -Wpedantic -Werror)
+# Strict warnings for our own targets (never on the INTERFACE target users consume); the check
+# at the end fails the configure step if one of our targets does not link them.
+include(cmake/SchlickbrdfWarnings.cmake)
 
 # Before the examples: their folders register ctests too.
 if(SCHLICKBRDF_BUILD_TESTS)
@@ -66,6 +66,10 @@ endif()
 # GLSL twins: the amalgamation schlickbrdf_all.glsl (installed with the shaders) and, with the
 # tests, their compile tests (shaders/CMakeLists.txt).
 add_subdirectory(shaders)
+
+if(SCHLICKBRDF_TOPLEVEL)
+  schlickbrdf_check_warnings()
+endif()
 
 if(SCHLICKBRDF_INSTALL)
   include(CMakePackageConfigHelpers)
