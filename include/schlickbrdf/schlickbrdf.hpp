@@ -15,3 +15,4 @@
 #include "validate.hpp"
 #include "vector.hpp"
 #include "batch.hpp"
+#include "sampling.hpp"

@@ -77,6 +77,46 @@ float sbrdf_test_call_all(vec3 N, vec3 L, vec3 V, float n) {
   s += sbrdf_phong_brdf_vec(N, L, V, n, 1.0) + sbrdf_blinn_phong_brdf_vec(N, L, V, n, 1.0);
   s += sbrdf_gaussian_brdf_vec(N, L, V, n, 1.0) + sbrdf_gaussian_half_brdf_vec(N, L, V, n, 1.0);
   s += dot(sbrdf_mirror(N, L), V);
+
+  // sampling.glsl
+  s += sbrdf_exprel(u) + sbrdf_atanh_series(0.25 * u) + sbrdf_log_ratio(u + 1.0, 2.0) + sbrdf_dot3(N, L);
+  vec3 b1, b2;
+  sbrdf_orthonormal_basis(N, b1, b2);
+  s += dot(b1, b2);
+  sbrdf_unit_draw ud = sbrdf_linear_warp(u, 0.5);
+  s += ud.v + ud.omv + sbrdf_linear_warp_density(u, 0.5);
+  sbrdf_proposal_draw pd = sbrdf_inverse_square_draw(ud.v, ud.omv, n, 1.25);
+  s += pd.u + pd.omu + pd.w + pd.k;
+  pd = sbrdf_inverse_linear_draw(ud.v, ud.omv, n, 1.0, sbrdf_log_ratio(1.0, n));
+  s += pd.u + sbrdf_modified_schlick_warp_lambda(n) + sbrdf_schlick_warp_lambda(n, log(n));
+  sbrdf_lobe_sample ls = sbrdf_finish_lobe_sample(u, 1.0 - u, 1.0, 1.0);
+  s += ls.cos_theta + ls.sin_theta + ls.density + ls.ratio;
+  ls = sbrdf_modified_schlick_sample_lobe(u, n);
+  s += ls.cos_theta + sbrdf_modified_schlick_lobe_pdf(u, n);
+  ls = sbrdf_schlick_sample_lobe(u, n);
+  s += ls.cos_theta + sbrdf_schlick_lobe_pdf(u, n);
+  ls = sbrdf_cosine_power_sample_lobe(u, n);
+  s += ls.cos_theta + sbrdf_cosine_power_lobe_pdf(u, n);
+  ls = sbrdf_gaussian_sample_lobe(u, n);
+  s += ls.cos_theta + sbrdf_gaussian_lobe_pdf(u, n);
+  sbrdf_sample_result sr = sbrdf_sample_reflect(N, V, ls, 1.0, u);
+  s += sr.pdf + sbrdf_sample_half(N, V, ls, 1.0, u).weight;
+  s += sbrdf_reflect_pdf(u) + sbrdf_half_vh(LoV) + sbrdf_half_abs_cosine(NoL, NoV, LoV) + sbrdf_half_pdf(u, LoV);
+  s += sbrdf_modified_schlick_sample(N, V, n, 1.0, u, u).weight + sbrdf_modified_schlick_half_sample(N, V, n, 1.0, u, u).weight;
+  s += sbrdf_schlick_sample(N, V, n, 1.0, u, u).weight + sbrdf_schlick_half_sample(N, V, n, 1.0, u, u).weight;
+  s += sbrdf_phong_sample(N, V, n, 1.0, u, u).weight + sbrdf_blinn_phong_sample(N, V, n, 1.0, u, u).weight;
+  s += sbrdf_gaussian_sample(N, V, n, 1.0, u, u).weight + sbrdf_gaussian_half_sample(N, V, n, 1.0, u, u).weight;
+  s += sbrdf_modified_schlick_pdf(NoL, NoV, LoV, n) + sbrdf_modified_schlick_half_pdf(NoL, NoV, LoV, n);
+  s += sbrdf_schlick_pdf(NoL, NoV, LoV, n) + sbrdf_schlick_half_pdf(NoL, NoV, LoV, n);
+  s += sbrdf_phong_pdf(NoL, NoV, LoV, n) + sbrdf_blinn_phong_pdf(NoL, NoV, LoV, n);
+  s += sbrdf_gaussian_pdf(NoL, NoV, LoV, n) + sbrdf_gaussian_half_pdf(NoL, NoV, LoV, n);
+  for (int m = 0; m < SBRDF_MODEL_COUNT; ++m) {
+    sr = sbrdf_sample(m, N, V, n, 1.0, u, u);
+    s += sr.weight + (sr.valid ? 1.0 : 0.0) + dot(sr.L, N) + sbrdf_pdf(m, NoL, NoV, LoV, n);
+    s += sbrdf_pdf_vec(m, N, V, L, n) + sbrdf_half_pdf_vec(m, N, V, L, n) + sbrdf_lobe_pdf(m, u, n);
+    s += sbrdf_sample_lobe(m, u, n).ratio + float(sbrdf_model_lobe(m) + sbrdf_model_parametrization(m));
+  }
+  s += sbrdf_half_pdf_vh_floor + sbrdf_quarter_pi_squared_v;
   return s;
 }
 

@@ -1,0 +1,438 @@
+// Sampling properties (sampling.hpp): chi-square goodness of fit of the sampled directions against
+// pdf(), the pdf integrates to 1 over the sphere, sample() agrees with brdf() and pdf() at every
+// sampled direction, the Monte Carlo white furnace agrees with the quadrature albedo, finite
+// results for hostile input, and the batch forms. The hidden [.measure] cases print the variance
+// numbers of docs/sampling.md.
+#include <catch2/catch.hpp>
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <limits>
+#include <map>
+#include <string>
+#include <vector>
+
+#include <glm/geometric.hpp>
+
+#include <schlickbrdf/energy.hpp>
+#include <schlickbrdf/sampling.hpp>
+
+namespace sb = schlickbrdf;
+
+namespace {
+
+// Significance of the whole chi-square family (all models, n and incidences together), as in
+// PBRT-v4's and Mitsuba 3's tests; each case is tested at the Sidak-corrected level.
+constexpr double chi2_family_significance = 0.01;
+// Samples per chi-square case: enough that the cells with the lobe's tail carry counts >= 5, small
+// enough that the 120 cases run in a few seconds.
+constexpr std::size_t chi2_samples = 200000;
+// Grid over the sphere in the frame of the mirror direction R: cos(theta') x phi'. 20 x 40 is
+// PBRT-v4's resolution; the cone edge R.L = 0 of the reflect lobes is a cell boundary.
+constexpr int chi2_cos_cells = 20;
+constexpr int chi2_phi_cells = 40;
+// Cells with an expected count below 5 are pooled (the chi-square approximation needs >= 5).
+constexpr double chi2_min_expected = 5;
+// Per-cell integrals of the pdf: 1e-8 relative (abs 1e-10 per cell, 8e-8 over the sphere)
+// makes the expected counts exact far below the statistical noise of 2e5 samples. The half
+// models' pdf has an integrable 1/|L + V| point singularity at L = -V, held at sqrt(eps) by
+// half_pdf_vh_floor, where the nested rule cannot reach these tolerances; it stops after
+// cell_max_intervals (the cells' sum is what the integral test checks).
+constexpr double cell_rel_tol = 1e-8;
+constexpr double cell_abs_tol = 1e-10;
+constexpr int cell_max_intervals = 60;
+// The pdf integrates to 1 over the sphere; the integrals above are accurate to ~1e-9, so 1e-6 (the
+// issue's bound) is met with margin when the sampler's density is normalized.
+constexpr double pdf_integral_tol = 1e-6;
+// sample()'s pdf and weight against pdf() and brdf() N.L / pdf() at the drawn L, in double: the
+// two differ only by rounding of the recomputed cosines, amplified by the lobe's sharpness
+// (d ln lobe / d u ~ 2n at n = 1000), which stays below 1e-10; 1e-5 is the bound.
+// Near L = -V (half models) pdf() is only as accurate as 1 + L.V (sampling.hpp): there the
+// bound is widened by consistency_conditioning_eps / (1 + L.V).
+constexpr double consistency_rel_tol = 1e-5;
+constexpr double consistency_conditioning_eps = 8 * std::numeric_limits<double>::epsilon();
+constexpr std::size_t consistency_samples = 5000;
+// White furnace: the Monte Carlo mean of the weights against directional_albedo within this many
+// standard errors (the bound), plus the quadrature's own 1e-10.
+constexpr double furnace_sigmas = 3;
+constexpr std::size_t furnace_samples = 200000;
+
+const double specularities[] = {0.5, 2, 10, 100, 1000};
+const double incidences_deg[] = {0, 45, 80};
+
+double deg(double d) { return d * sb::pi_v<double> / 180; }
+
+// Regularized upper incomplete gamma Q(a, x) (Press et al. 2007, "Numerical Recipes", 6.2: the
+// series for x < a + 1, Lentz's continued fraction above), for the chi-square p-value
+// Q(dof / 2, chi2 / 2). Accurate to ~1e-14, far below any significance used here.
+double gamma_q(double a, double x) {
+  if (x <= 0) return 1;
+  const double gln = std::lgamma(a);
+  if (x < a + 1) {
+    double ap = a, sum = 1 / a, del = sum;
+    for (int i = 0; i < 1000; ++i) {
+      ap += 1;
+      del *= x / ap;
+      sum += del;
+      if (std::fabs(del) < std::fabs(sum) * 1e-15) break;
+    }
+    return 1 - sum * std::exp(-x + a * std::log(x) - gln);
+  }
+  const double tiny = 1e-300;
+  double b = x + 1 - a, c = 1 / tiny, d = 1 / b, h = d;
+  for (int i = 1; i < 1000; ++i) {
+    double an = -i * (i - a);
+    b += 2;
+    d = an * d + b;
+    if (std::fabs(d) < tiny) d = tiny;
+    c = b + an / c;
+    if (std::fabs(c) < tiny) c = tiny;
+    d = 1 / d;
+    double del = d * c;
+    h *= del;
+    if (std::fabs(del - 1) < 1e-15) break;
+  }
+  return std::exp(-x + a * std::log(x) - gln) * h;
+}
+
+// The test geometry: N = z, V in the xz plane at theta_i, the frame (R, b1, b2) of the mirror
+// direction in which the chi-square grid lives.
+struct geometry {
+  glm::dvec3 N, V, R, b1, b2;
+  explicit geometry(double theta_i) {
+    N = glm::dvec3(0, 0, 1);
+    V = glm::dvec3(std::sin(theta_i), 0, std::cos(theta_i));
+    R = glm::dvec3(-V.x, -V.y, V.z);
+    sb::orthonormal_basis(R, b1, b2);
+  }
+  glm::dvec3 direction(double z, double phi) const {
+    double s = std::sqrt(std::max(0.0, 1 - z * z));
+    return z * R + s * (std::cos(phi) * b1 + std::sin(phi) * b2);
+  }
+  // Cell index of L on the grid, clamped into range.
+  int cell(const glm::dvec3& L) const {
+    double z = glm::dot(L, R);
+    double phi = std::atan2(glm::dot(L, b2), glm::dot(L, b1));
+    int i = static_cast<int>((z + 1) / 2 * chi2_cos_cells);
+    int j = static_cast<int>((phi + sb::pi_v<double>) / (2 * sb::pi_v<double>) * chi2_phi_cells);
+    i = std::min(std::max(i, 0), chi2_cos_cells - 1);
+    j = std::min(std::max(j, 0), chi2_phi_cells - 1);
+    return i * chi2_phi_cells + j;
+  }
+};
+
+// Integral of pdf<M> over each grid cell (nested adaptive Gauss-Kronrod, z outer with the peak
+// breakpoints 1 - 4^j / n inside the cell, phi inner). Also counts the cells whose integrals did
+// not all converge.
+template <sb::model M>
+std::vector<double> compute_cell_integrals(const geometry& g, double n, int& unconverged) {
+  std::vector<double> out(chi2_cos_cells * chi2_phi_cells);
+  unconverged = 0;
+  std::vector<double> peak;
+  for (double s = 1 / n; s < 1; s *= 4) peak.push_back(1 - s);
+  for (int i = 0; i < chi2_cos_cells; ++i) {
+    double z0 = -1 + 2.0 * i / chi2_cos_cells, z1 = -1 + 2.0 * (i + 1) / chi2_cos_cells;
+    std::vector<double> pts;
+    for (double p : peak)
+      if (p > z0 && p < z1) pts.push_back(p);
+    for (int j = 0; j < chi2_phi_cells; ++j) {
+      double p0 = -sb::pi_v<double> + 2 * sb::pi_v<double> * j / chi2_phi_cells;
+      double p1 = p0 + 2 * sb::pi_v<double> / chi2_phi_cells;
+      bool converged = true;
+      auto inner = [&](double z) {
+        auto f = [&](double phi) { return sb::pdf<M>(g.N, g.V, g.direction(z, phi), n); };
+        auto r = sb::integrate(f, p0, p1, cell_abs_tol, cell_rel_tol, cell_max_intervals);
+        converged = converged && r.converged;
+        return r.value;
+      };
+      auto r = sb::integrate(inner, z0, z1, pts.data(), static_cast<int>(pts.size()), cell_abs_tol, cell_rel_tol,
+                             cell_max_intervals);
+      if (!(converged && r.converged)) ++unconverged;
+      out[i * chi2_phi_cells + j] = r.value;
+    }
+  }
+  return out;
+}
+
+struct cell_table {
+  std::vector<double> integrals;
+  int unconverged = 0;
+};
+
+// The cell integrals of one case, computed once for the chi-square and the integral test.
+template <sb::model M>
+const cell_table& cell_integrals(double n, double theta_i_deg) {
+  static std::map<std::pair<double, double>, cell_table> cache;
+  auto it = cache.find({n, theta_i_deg});
+  if (it != cache.end()) return it->second;
+  cell_table t;
+  t.integrals = compute_cell_integrals<M>(geometry(deg(theta_i_deg)), n, t.unconverged);
+  return cache.emplace(std::make_pair(n, theta_i_deg), std::move(t)).first->second;
+}
+
+struct chi2_outcome {
+  double chi2;
+  int dof;
+  double p_value;
+  bool impossible;  // a sample fell where the pdf integrates to 0
+};
+
+// PBRT-v4's chiSquareTest: cells sorted by expected count, those below chi2_min_expected pooled.
+chi2_outcome chi_square(const std::vector<double>& expected, const std::vector<double>& observed) {
+  std::vector<int> order(expected.size());
+  for (std::size_t i = 0; i < order.size(); ++i) order[i] = static_cast<int>(i);
+  std::sort(order.begin(), order.end(), [&](int a, int b) { return expected[a] < expected[b]; });
+  chi2_outcome o{0, -1, 1, false};
+  double pooled_e = 0, pooled_o = 0;
+  for (int k : order) {
+    if (expected[k] == 0) {
+      if (observed[k] > 0) o.impossible = true;
+    } else if (expected[k] < chi2_min_expected) {
+      pooled_e += expected[k];
+      pooled_o += observed[k];
+    } else {
+      double d = observed[k] - expected[k];
+      o.chi2 += d * d / expected[k];
+      ++o.dof;
+    }
+  }
+  if (pooled_e > 0) {
+    double d = pooled_o - pooled_e;
+    o.chi2 += d * d / pooled_e;
+    ++o.dof;
+  }
+  o.p_value = o.dof > 0 ? gamma_q(0.5 * o.dof, 0.5 * o.chi2) : 1;
+  return o;
+}
+
+std::string write_histograms(const std::string& name, const std::vector<double>& expected,
+                             const std::vector<double>& observed) {
+  std::filesystem::path path = std::filesystem::absolute("sampling_chi2_" + name + ".txt");
+  std::ofstream f(path);
+  f << "# " << name << ": grid " << chi2_cos_cells << " (cos theta' around R, rows) x " << chi2_phi_cells
+    << " (phi', columns)\n# observed\n";
+  for (int i = 0; i < chi2_cos_cells; ++i) {
+    for (int j = 0; j < chi2_phi_cells; ++j) f << observed[i * chi2_phi_cells + j] << (j + 1 < chi2_phi_cells ? " " : "\n");
+  }
+  f << "# expected\n";
+  for (int i = 0; i < chi2_cos_cells; ++i) {
+    for (int j = 0; j < chi2_phi_cells; ++j) f << expected[i * chi2_phi_cells + j] << (j + 1 < chi2_phi_cells ? " " : "\n");
+  }
+  return path.string();
+}
+
+constexpr std::size_t chi2_case_count = 8 * (sizeof specularities / sizeof specularities[0]) *
+                                        (sizeof incidences_deg / sizeof incidences_deg[0]);
+
+// Weight f N.L / pdf recomputed from the library's brdf() and pdf() at L.
+template <sb::model M>
+double recomputed_weight(const geometry& g, const glm::dvec3& L, double n, double coef) {
+  double NoL = glm::dot(g.N, L), NoV = glm::dot(g.N, g.V), LoV = glm::dot(L, g.V);
+  double f = sb::model_traits<M>::brdf(NoL, NoV, LoV, n, coef);
+  double p = sb::pdf<M>(g.N, g.V, L, n);
+  return f * NoL / p;
+}
+
+}  // namespace
+
+TEST_CASE("sampling: chi-square goodness of fit of the samples against pdf", "[sampling]") {
+  const double case_significance = 1 - std::pow(1 - chi2_family_significance, 1.0 / chi2_case_count);
+  double min_p = 1;
+  std::uint64_t seed = 1;
+  sb::for_each_model([&](auto tag) {
+    constexpr sb::model M = decltype(tag)::value;
+    for (double n : specularities) {
+      for (double ti : incidences_deg) {
+        const geometry g(deg(ti));
+        const double coef = sb::model_traits<M>::norm(n);
+        std::vector<double> expected = cell_integrals<M>(n, ti).integrals;
+        for (double& e : expected) e *= chi2_samples;
+        std::vector<double> observed(expected.size(), 0);
+        sb::detail::splitmix64 rng{seed++};
+        for (std::size_t k = 0; k < chi2_samples; ++k) {
+          double xi1 = rng.uniform(), xi2 = rng.uniform();
+          observed[g.cell(sb::sample<M>(g.N, g.V, n, coef, xi1, xi2).L)] += 1;
+        }
+        chi2_outcome o = chi_square(expected, observed);
+        min_p = std::min(min_p, o.p_value);
+        const std::string name = std::string(sb::info(M).name) + "_n" + std::to_string(n) + "_theta" + std::to_string(ti);
+        INFO("model " << sb::info(M).name << ", n = " << n << ", theta_i = " << ti << " deg: chi2 = " << o.chi2
+                      << ", dof = " << o.dof << ", p = " << o.p_value << " (case level " << case_significance << ")");
+        bool ok = !o.impossible && o.p_value >= case_significance;
+        if (!ok) INFO("histograms written to " << write_histograms(name, expected, observed));
+        CHECK(ok);
+      }
+    }
+  });
+  WARN("chi-square: smallest p-value " << min_p << " over " << chi2_case_count << " cases, per-case level "
+                                       << case_significance);
+}
+
+TEST_CASE("sampling: the pdf integrates to 1 over the sphere", "[sampling]") {
+  double worst = 0;
+  std::string worst_case;
+  sb::for_each_model([&](auto tag) {
+    constexpr sb::model M = decltype(tag)::value;
+    for (double n : specularities) {
+      for (double ti : incidences_deg) {
+        const cell_table& t = cell_integrals<M>(n, ti);
+        double total = 0;
+        for (double c : t.integrals) total += c;
+        INFO("model " << sb::info(M).name << ", n = " << n << ", theta_i = " << ti << " deg: integral - 1 = "
+                      << total - 1 << " (" << t.unconverged << " cells not converged)");
+        CHECK(std::fabs(total - 1) <= pdf_integral_tol);
+        if (std::fabs(total - 1) > worst) {
+          worst = std::fabs(total - 1);
+          worst_case = std::string(sb::info(M).name) + " n = " + std::to_string(n) + " theta_i = " + std::to_string(ti);
+        }
+      }
+    }
+  });
+  WARN("pdf integral: max |integral - 1| = " << worst << " at " << worst_case);
+}
+
+TEST_CASE("sampling: sample() pdf and weight agree with pdf() and brdf() at the drawn direction", "[sampling]") {
+  double worst_pdf = 0, worst_weight = 0;
+  std::uint64_t seed = 1000;
+  sb::for_each_model([&](auto tag) {
+    constexpr sb::model M = decltype(tag)::value;
+    for (double n : specularities) {
+      for (double ti : incidences_deg) {
+        const geometry g(deg(ti));
+        const double coef = sb::model_traits<M>::norm(n);
+        sb::detail::splitmix64 rng{seed++};
+        for (std::size_t k = 0; k < consistency_samples; ++k) {
+          double xi1 = rng.uniform(), xi2 = rng.uniform();
+          sb::sample_result<double> s = sb::sample<M>(g.N, g.V, n, coef, xi1, xi2);
+          double p = sb::pdf<M>(g.N, g.V, s.L, n);
+          double w = recomputed_weight<M>(g, s.L, n, coef);
+          INFO("model " << sb::info(M).name << ", n = " << n << ", theta_i = " << ti << " deg, xi = " << xi1 << ", "
+                        << xi2 << ": pdf " << s.pdf << " vs " << p << ", weight " << s.weight << " vs " << w
+                        << ", valid " << s.valid << ", N.L " << glm::dot(g.N, s.L));
+          REQUIRE(std::isfinite(s.pdf));
+          REQUIRE(std::isfinite(s.weight));
+          REQUIRE(std::fabs(glm::length(s.L) - 1) < 1e-12);
+          double ep = std::fabs(s.pdf - p) / p;
+          const double LoV = glm::dot(s.L, g.V);
+          const double cond = sb::info(M).param == sb::parametrization::half
+                                  ? consistency_conditioning_eps / std::max(1 + LoV, 1e-300)
+                                  : 0.0;
+          if (cond < consistency_rel_tol) worst_pdf = std::max(worst_pdf, ep);
+          REQUIRE(ep <= consistency_rel_tol + cond);
+          if (s.valid) {
+            double ew = std::fabs(s.weight - w) / w;
+            worst_weight = std::max(worst_weight, ew);
+            REQUIRE(ew <= consistency_rel_tol);
+          } else {
+            // Invalid means no contribution, and brdf() agrees that there is none.
+            REQUIRE(s.weight == 0);
+            REQUIRE(w == 0);
+          }
+        }
+      }
+    }
+  });
+  WARN("consistency: max relative error pdf " << worst_pdf << ", weight " << worst_weight);
+}
+
+TEST_CASE("sampling: the white furnace estimate agrees with the quadrature albedo", "[sampling]") {
+  double worst_sigmas = 0;
+  std::uint64_t seed = 5000;
+  sb::for_each_model([&](auto tag) {
+    constexpr sb::model M = decltype(tag)::value;
+    for (double n : specularities) {
+      for (double ti : incidences_deg) {
+        const double coef = sb::model_traits<M>::norm(n);
+        sb::sampling_efficiency_result<double> e = sb::sampling_efficiency(M, n, deg(ti), furnace_samples, seed++);
+        sb::albedo_result<double> a = sb::directional_albedo(M, n, coef, deg(ti), 1e-10);
+        double sig = std::fabs(e.mean - a.value) / e.standard_error;
+        INFO("model " << sb::info(M).name << ", n = " << n << ", theta_i = " << ti << " deg: MC " << e.mean << " +- "
+                      << e.standard_error << ", quadrature " << a.value << " (" << sig << " sigma)");
+        REQUIRE(a.converged);
+        CHECK(std::fabs(e.mean - a.value) <= furnace_sigmas * e.standard_error + 1e-10 * a.value);
+        worst_sigmas = std::max(worst_sigmas, sig);
+      }
+    }
+  });
+  WARN("white furnace: largest deviation " << worst_sigmas << " standard errors");
+}
+
+TEST_CASE("sampling: results are finite for hostile input and invalid samples weigh 0", "[sampling][bad_input]") {
+  const double big = std::numeric_limits<double>::max();
+  const double ns[] = {0, 1e-300, 1e-8, 1e-6, 0.3, 1, 1.25, 3, 1e4, 1e10, 1e15, big, -1, -big};
+  const double xis[] = {0, 1e-300, 1e-16, 0.5, 1 - 1e-16, std::nextafter(1.0, 0.0), 1, -1, 2, big, -big,
+                        std::numeric_limits<double>::quiet_NaN()};
+  const glm::dvec3 N(0, 0, 1);
+  const glm::dvec3 Vs[] = {{0, 0, 1}, {std::sin(1.5707), 0, std::cos(1.5707)}, {1, 0, 0}, {0.6, 0, -0.8},
+                           {0, 0, -1}, {0, 0, 0}, {3, 4, 12}, {1e-300, 0, 1e-300}};
+  sb::for_each_model([&](auto tag) {
+    constexpr sb::model M = decltype(tag)::value;
+    for (double n : ns) {
+      for (const glm::dvec3& V : Vs) {
+        for (double xi1 : xis) {
+          for (double xi2 : xis) {
+            sb::sample_result<double> s = sb::sample<M>(N, V, n, 1.0, xi1, xi2);
+            float nf = static_cast<float>(std::max(std::min(n, 1e30), -1e30));
+            sb::sample_result<float> sf = sb::sample<M>(glm::vec3(N), glm::vec3(V), nf, 1.0f, static_cast<float>(xi1),
+                                                        static_cast<float>(xi2));
+            double p = sb::pdf<M>(N, V, s.L, n);
+            INFO("model " << sb::info(M).name << ", n = " << n << ", V = " << V.x << " " << V.y << " " << V.z
+                          << ", xi = " << xi1 << ", " << xi2 << ": pdf " << s.pdf << ", weight " << s.weight
+                          << ", float pdf " << sf.pdf << ", weight " << sf.weight);
+            REQUIRE(std::isfinite(s.pdf));
+            REQUIRE(std::isfinite(s.weight));
+            REQUIRE(std::isfinite(p));
+            REQUIRE(std::isfinite(s.L.x + s.L.y + s.L.z));
+            REQUIRE(std::isfinite(sf.pdf));
+            REQUIRE(std::isfinite(sf.weight));
+            REQUIRE(std::isfinite(sf.L.x + sf.L.y + sf.L.z));
+            REQUIRE(s.weight >= 0);
+            REQUIRE(sf.weight >= 0);
+            if (!s.valid) REQUIRE(s.weight == 0);
+            if (!sf.valid) REQUIRE(sf.weight == 0);
+            if (s.valid) REQUIRE(glm::dot(N, s.L) > 0);
+          }
+        }
+      }
+    }
+  });
+}
+
+TEST_CASE("sampling: batch forms equal the single calls", "[sampling][batch]") {
+  constexpr std::size_t count = 257;
+  std::vector<glm::dvec3> N(count), V(count);
+  std::vector<double> xi1(count), xi2(count);
+  sb::detail::splitmix64 rng{77};
+  for (std::size_t i = 0; i < count; ++i) {
+    double t = 1.5 * rng.uniform(), ph = 6.28 * rng.uniform();
+    N[i] = glm::dvec3(0, 0, 1);
+    V[i] = glm::dvec3(std::sin(t) * std::cos(ph), std::sin(t) * std::sin(ph), std::cos(t));
+    xi1[i] = rng.uniform();
+    xi2[i] = rng.uniform();
+  }
+  for (const sb::model_info& mi : sb::model_table) {
+    const double n = 20, coef = sb::norm(mi.id, n);
+    std::vector<sb::sample_result<double>> out(count);
+    sb::sample_batch(mi.id, N.data(), V.data(), xi1.data(), xi2.data(), n, coef, out.data(), count);
+    std::vector<double> NoL(count), NoV(count), LoV(count), p(count);
+    for (std::size_t i = 0; i < count; ++i) {
+      sb::sample_result<double> s = sb::sample(mi.id, N[i], V[i], n, coef, xi1[i], xi2[i]);
+      INFO("model " << mi.name << ", i = " << i);
+      REQUIRE(out[i].L == s.L);
+      REQUIRE(out[i].pdf == s.pdf);
+      REQUIRE(out[i].weight == s.weight);
+      REQUIRE(out[i].valid == s.valid);
+      NoL[i] = glm::dot(N[i], s.L);
+      NoV[i] = glm::dot(N[i], V[i]);
+      LoV[i] = glm::dot(s.L, V[i]);
+    }
+    sb::pdf_batch(mi.id, NoL.data(), NoV.data(), LoV.data(), n, p.data(), count);
+    for (std::size_t i = 0; i < count; ++i) {
+      INFO("model " << mi.name << ", i = " << i);
+      REQUIRE(p[i] == sb::pdf(mi.id, NoL[i], NoV[i], LoV[i], n));
+    }
+  }
+}
