@@ -1,8 +1,12 @@
 // `schlickbrdf report`: the paper's table and error curve next to the exact normalization,
-// then energy, albedo, maximum albedo and reciprocity of every model. Markdown + gnuplot PNGs.
+// then energy, albedo, maximum albedo, reciprocity and sampling efficiency of every model.
+// Markdown + gnuplot PNGs.
 #include "report.hpp"
 
 #include <algorithm>
+#include <chrono>
+#include <cstdint>
+#include <limits>
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
@@ -44,6 +48,33 @@ const std::vector<double> table_n = {0.01, 0.1, 1, 2, 10, 100, 1000, 1e4};
 // Reciprocity: seeded random direction pairs per model.
 constexpr int reciprocity_pairs = 100000;
 constexpr unsigned reciprocity_seed = 20261213u;
+// Sampling efficiency: white-furnace samples per (model, n, theta_i) and sampler. 20000 gives the
+// relative standard deviation to about 1% (its own relative error is ~ sqrt(kurtosis / 2N)) and
+// keeps the section near 1 s; seeded so the table reproduces.
+constexpr std::size_t efficiency_samples = 20000;
+constexpr std::uint64_t efficiency_seed = 20261215u;
+const std::vector<double> efficiency_n = {2, 10, 100, 1000};
+const std::vector<double> efficiency_angles = {0, 60};
+
+// Relative standard deviation per sample of the white-furnace estimator with cosine-weighted
+// hemisphere sampling (pdf N.L / pi, weight pi f): the baseline the library's sampling beats.
+double cosine_relative_std(sb::model m, double n, double theta_i, std::size_t samples, std::uint64_t seed) {
+  const glm::dvec3 N(0, 0, 1);
+  const glm::dvec3 V(std::sin(theta_i), 0, std::cos(theta_i));
+  const double coef = sb::norm(m, n);
+  sb::detail::splitmix64 rng{seed};
+  double mean = 0, m2 = 0;
+  for (std::size_t i = 0; i < samples; ++i) {
+    double r = std::sqrt(rng.uniform()), phi = 2 * sb::pi_v<double> * rng.uniform();
+    glm::dvec3 L(r * std::cos(phi), r * std::sin(phi), std::sqrt(std::max(0.0, 1 - r * r)));
+    double w = sb::pi_v<double> * sb::brdf(m, N, L, V, n, coef);
+    double d = w - mean;
+    mean += d / double(i + 1);
+    m2 += d * (w - mean);
+  }
+  double sd = std::sqrt(m2 / double(samples - 1));
+  return mean > 0 ? sd / mean : std::numeric_limits<double>::infinity();
+}
 
 std::string fmt(const char* f, double x) {
   char buf[64];
@@ -108,7 +139,7 @@ int write_report(const report_options& options, std::ostream& out, std::ostream&
   }
   std::ostringstream md;
   int step = 0;
-  const int steps = 6;
+  const int steps = 7;
   auto stage = [&](const std::string& what) { progress << "[" << ++step << "/" << steps << "] " << what << "\n" << std::flush; };
 
   md << "# schlickbrdf report\n\n"
@@ -296,6 +327,40 @@ int write_report(const report_options& options, std::ostream& out, std::ostream&
   }
   md << "\n";
 
+  // 7. Sampling efficiency.
+  stage("sampling efficiency");
+  const auto efficiency_start = std::chrono::steady_clock::now();
+  md << "## 7. Sampling efficiency\n\n"
+     << "Relative standard deviation per sample (std / mean of one sample's weight f N.L / pdf) of the white-furnace "
+        "estimate of rho(theta_i), "
+     << efficiency_samples << " seeded samples each: `brdf` is the library's sampling (sampling.hpp), `cos` cosine-"
+        "weighted hemisphere sampling. A value s means (100 s)^2 samples for a 1% estimate; the exact inversion of the "
+        "lobe would leave only the N.L factor (docs/sampling.md).\n\n"
+     << "| model | theta_i |";
+  for (double n : efficiency_n) md << " n=" << n << " brdf | n=" << n << " cos |";
+  md << "\n|---|---|";
+  for (std::size_t k = 0; k < efficiency_n.size(); ++k) md << "---|---|";
+  md << "\n";
+  double worst_efficiency = 0;
+  std::uint64_t seed = efficiency_seed;
+  for (const sb::model_info& mi : sb::model_table) {
+    for (double deg : efficiency_angles) {
+      const double ti = deg * sb::pi_v<double> / 180;
+      md << "| " << mi.name << " | " << deg << " |";
+      for (double n : efficiency_n) {
+        auto e = sb::sampling_efficiency(mi.id, n, ti, efficiency_samples, seed++);
+        double c = cosine_relative_std(mi.id, n, ti, efficiency_samples, seed++);
+        worst_efficiency = std::max(worst_efficiency, e.relative_std);
+        md << " " << fmt("%.3f", e.relative_std) << " | " << fmt("%.3f", c) << " |";
+      }
+      md << "\n";
+    }
+  }
+  const double efficiency_seconds =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - efficiency_start).count();
+  md << "\nLargest relative standard deviation with the library's sampling: " << fmt("%.3f", worst_efficiency)
+     << ".\n\n";
+
   std::ofstream report(dir / "report.md");
   report << md.str();
   report.close();
@@ -340,7 +405,9 @@ int write_report(const report_options& options, std::ostream& out, std::ostream&
       << "; " << fmt("%+.4f", at1) << " at n = 1\n"
       << "exact normalization vs quadrature: max " << e3(worst_exact) << " on [1,1000]\n"
       << "energy violations (max albedo > 1 + " << e3(violation_tol) << "): " << violations.size() << "\n"
-      << "reciprocity: max relative residual " << e3(worst_recip) << "\n";
+      << "reciprocity: max relative residual " << e3(worst_recip) << "\n"
+      << "sampling efficiency: max relative std per sample " << fmt("%.3f", worst_efficiency) << " ("
+      << fmt("%.2f", efficiency_seconds) << " s)\n";
   return 0;
 }
 
