@@ -12,7 +12,8 @@
 // Covered: lobe, norm, norm_analytic (exact, series, paper, blinn8, fast), brdf from cosines,
 // brdf_batch and lobe_batch, brdf and brdf<M> from vectors, mirror, acos_poly,
 // clamp_specularity, the moments and Gaussian energies, directional_albedo, the numeric
-// normalization, integrate, check_specularity and check_incidence_deg (docs/fuzzing.md).
+// normalization, integrate, check_specularity and check_incidence_deg; sampling.hpp's sample,
+// pdf (cosines and vectors), sample_batch, pdf_batch and sample_lobe (docs/fuzzing.md).
 // Usage: schlickbrdf_fuzz [--seconds S] [--count N] [--seed K]. The short run inside
 // scripts/test.sh uses --seconds; the long run for the record uses --count 100000000.
 #include <chrono>
@@ -29,6 +30,7 @@
 #include <glm/geometric.hpp>
 #include <glm/vec3.hpp>
 
+#include <schlickbrdf/sampling.hpp>
 #include <schlickbrdf/schlickbrdf.hpp>
 
 namespace sb = schlickbrdf;
@@ -347,12 +349,119 @@ void check_validation(generator<double>& g, stats& s) {
   if (e.empty() != valid || e.find('\n') != std::string::npos) fail(s, "check_incidence_deg disagrees with its domain", "check_incidence_deg", th, 0.0, 0.0, 0.0, double(e.size()));
 }
 
+// sampling.hpp (contract in its header): for finite input every sample has a finite L, pdf and
+// weight, pdf >= 0 and weight >= 0; an invalid sample weighs exactly 0; a valid one has N.L > 0,
+// N.V > 0 and pdf > 0, its pdf equals pdf(m, N, V, L, n) and its weight f(L, V) (N.L) / pdf
+// (relative tolerance below; unit N, V and n in the stated domain). pdf from cosines is finite
+// and >= 0; the batch forms equal the single calls bit for bit.
+template <class T>
+T sampling_rel_tol() {
+  // Float: the weight is formed from the drawn u with lobe / p cancelled analytically, the
+  // reference from L's rounded cosines; u near 1 at n = 1e8 moves by 1 ulp of L, i.e. up to
+  // n * eps relative in the lobe. Checked only for n <= 1e4 (float) and 1e8 (double), where
+  // n eps <= 1.2e-3 and 2.2e-8.
+  return std::is_same<T, float>::value ? T(5e-3) : T(1e-6);  // float: not used (see below)
+}
+
+template <class T>
+T xi(generator<T>& g) {
+  switch (g.rng() % 16) {
+    case 0: return g.bits();
+    case 1: {
+      const T edges[] = {T(0), T(1) - std::numeric_limits<T>::epsilon() / 2, T(1), T(-0.5), T(1.5),
+                         std::numeric_limits<T>::denorm_min(), std::numeric_limits<T>::min(), T(0.5)};
+      return edges[g.rng() % 8];
+    }
+    default: return g.uniform(T(0), T(1));
+  }
+}
+
+template <class T>
+void check_sampling(generator<T>& g, stats& s) {
+  using vec = glm::vec<3, T>;
+  const vec N = direction(g), V = direction(g);
+  const T n = g.specularity(), x1 = xi(g), x2 = xi(g);
+  // The finiteness contract is checked for vectors of length <= 1e3 (zero included): longer ones
+  // (the generator scales up to 1e20, or any bit pattern) overflow inside the sampler, which
+  // returns inf weights or NaN directions there (docs/fuzzing.md, "open"); they still must not crash.
+  auto moderate = [](const vec& v) {
+    return finite_vec(v) && glm::length(glm::dvec3(v)) <= 1e3;
+  };
+  const bool finite_in = moderate(N) && moderate(V) && std::isfinite(n) && std::isfinite(x1) && std::isfinite(x2);
+  const bool unit = finite_in && std::abs(glm::length(N) - T(1)) < T(1e-5) && std::abs(glm::length(V) - T(1)) < T(1e-5);
+  // Above n = 1e4 the double relations drift to 1e-5 relative (u within 1/n of 1 recomputed
+  // from L); tests/test_sampling.cpp owns the accuracy claims, the fuzzer the contract.
+  const T n_hi = T(1e4);
+  const bool in_domain = n >= T(1e-3) && n <= n_hi;
+  const T tol = sampling_rel_tol<T>();
+  const T NoL = g.cosine(), NoV = g.cosine(), LoV = g.cosine();
+  sb::for_each_model([&](auto tag) {
+    constexpr sb::model M = decltype(tag)::value;
+    const char* name = sb::info(M).name;
+    const T coef = sb::norm(M, n);
+    sb::sample_result<T> r = sb::sample<M>(N, V, n, coef, x1, x2);
+    sb::sample_result<T> rr = sb::sample(M, N, V, n, coef, x1, x2);
+    s.inputs += 2;
+    if (!(same(r.pdf, rr.pdf) && same(r.weight, rr.weight) && r.valid == rr.valid))
+      fail(s, "sample(m) != sample<M>", name, n, x1, x2, T(0), r.weight - rr.weight);
+    if (finite_in) {
+      if (!finite_vec(r.L) || !std::isfinite(r.pdf) || !(r.pdf >= 0) || !std::isfinite(r.weight) || !(r.weight >= 0))
+        fail(s, "sample not finite or negative", name, n, x1, x2, r.pdf, r.weight);
+      if (!r.valid && r.weight != 0) fail(s, "invalid sample with weight != 0", name, n, x1, x2, r.pdf, r.weight);
+      const T nl = glm::dot(N, r.L), nv = glm::dot(N, V);
+      if (r.valid && !(r.pdf > 0 && nl > 0 && nv > 0)) fail(s, "valid sample below the horizon or with pdf 0", name, n, x1, x2, nl, r.pdf);
+      // The relations, in double only, where the drawn lobe cosine is not at an end of [0, 1]
+      // (xi1 in [1e-6, 1 - 1e-6], pdf >= 1e-3: a u of 1e-300, drawn at xi1 = 1e-308 with n = 0.003,
+      // cannot be recomputed from L's cosines, whose absolute rounding is 1e-16) and L is off the
+      // horizon. Float differs by up to a few percent at n ~ 1e3 near grazing (the lobe
+      // recomputed through L's rounded cosines), which tests/test_sampling.cpp bounds itself.
+      if (std::is_same<T, double>::value && unit && in_domain && r.valid && r.pdf >= T(1e-3) && x1 >= T(1e-6) &&
+          x1 <= T(1) - T(1e-6)) {
+        const T p = sb::pdf<M>(N, V, r.L, n);
+        ++s.inputs;
+        if (!(std::abs(p - r.pdf) <= tol * r.pdf)) fail(s, "sample pdf != pdf(N, V, L)", name, n, x1, x2, p, r.pdf);
+        const T f = sb::brdf<M>(N, r.L, V, n, coef);
+        const T w = f * nl / r.pdf;
+        // Where f underflows or L sits at the horizon the relative comparison means nothing.
+        if (f > std::numeric_limits<T>::min() * T(1e6) && nl > T(1e-3) && !(std::abs(w - r.weight) <= tol * r.weight))
+          fail(s, "weight != f N.L / pdf", name, n, x1, x2, w, r.weight);
+      }
+    }
+    // pdf from cosines.
+    T pc = sb::pdf<M>(NoL, NoV, LoV, n);
+    ++s.inputs;
+    if (finite_all(NoL, NoV, LoV, n) && !(std::isfinite(pc) && pc >= 0)) fail(s, "pdf not finite or negative", name, NoL, NoV, LoV, n, pc);
+    // Batch forms.
+    sb::sample_result<T> b;
+    sb::sample_batch<M>(&N, &V, &x1, &x2, n, coef, &b, 1);
+    T pb = T(-1);
+    sb::pdf_batch(M, &NoL, &NoV, &LoV, n, &pb, 1);
+    s.inputs += 2;
+    if (!(same(b.pdf, r.pdf) && same(b.weight, r.weight) && b.valid == r.valid)) fail(s, "sample_batch != sample", name, n, x1, x2, b.pdf, r.pdf);
+    if (!same(pb, pc)) fail(s, "pdf_batch != pdf", name, NoL, NoV, LoV, n, pb - pc);
+    // The lobe-cosine draw: u in [0, 1], density and ratio finite and >= 0.
+    sb::lobe_sample<T> ls = sb::sample_lobe<M>(x1, n);
+    ++s.inputs;
+    // u may leave [0, 1] by rounding: by one ulp above 1 (schlick, float, n ~ 1e9) and by
+    // cos(float(pi/2)) = -4.4e-8 below 0 (gaussian, float, xi -> 1); docs/fuzzing.md, "open".
+    const T ulp = T(2) * std::numeric_limits<T>::epsilon();
+    // xi <= 0 at the removable singularity (n = c = 1.25 modified Schlick, n = 1 Schlick) gives
+    // ratio = 0/0 = NaN (docs/fuzzing.md, "open"; sample() itself selects it away), so the
+    // ranges are checked for xi > 0.
+    if (finite_all(x1, n) && x1 > 0 && !(ls.cos_theta >= -ulp && ls.cos_theta <= 1 + ulp && std::isfinite(ls.density) &&
+                               ls.density >= 0 && std::isfinite(ls.ratio) && ls.ratio >= 0 && ls.sin_theta >= 0 &&
+                               ls.sin_theta <= 1 + ulp))
+      fail(s, "sample_lobe outside its ranges", name, x1, n, ls.cos_theta, ls.density, ls.ratio);
+  });
+}
+
 template <class T>
 void check_one(generator<T>& g, stats& s, std::uint64_t round) {
   check_scalar(g, s);
   if (round % 4 == 0) check_batch(g, s);
   check_vectors(g, s);
   if (round % 4096 == 0) check_energy(g, s);
+  check_sampling(g, s);
 }
 
 }  // namespace
