@@ -436,3 +436,142 @@ TEST_CASE("sampling: batch forms equal the single calls", "[sampling][batch]") {
     }
   }
 }
+
+// ---------------------------------------------------------------------------------------------
+// Measurements for docs/sampling.md (hidden: run with `schlickbrdf_tests "[.measure]"`). Relative
+// standard deviation per sample of the white-furnace estimator for alternative draws of the lobe
+// cosine u, every other step (azimuth, mirror, weight) being the library's.
+
+namespace {
+
+constexpr std::size_t measure_samples = 400000;
+
+// A draw of u with its exact density p(u) per du.
+struct u_draw {
+  double u, omu, p;
+};
+
+// MATH.md section 6's cheap proposal alone: q = n c / w^2 for n >= c, uniform below.
+u_draw cheap_modified_schlick(double xi, double n) {
+  const double c = sb::modified_schlick_c<double>;
+  if (n < c) return {xi, 1 - xi, 1};
+  double d = c * (1 - xi) + xi * n;
+  double u = xi * n / d, omu = c * (1 - xi) / d;
+  double w = n * omu + c * u;
+  return {u, omu, n * c / (w * w)};
+}
+
+// Exact inversion of the modified Schlick lobe 2u / (c w^2), w = n + b u, b = c - n, by
+// safeguarded Newton on its closed-form CDF G(u) / G(1),
+// G(u) = 2 / (c b^2) [log1p(b u / n) - b u / w] (n != c).
+u_draw exact_modified_schlick(double xi, double n) {
+  const double c = sb::modified_schlick_c<double>, b = c - n;
+  auto G = [&](double u) { return 2 / (c * b * b) * (std::log1p(b * u / n) - b * u / (n + b * u)); };
+  const double G1 = G(1);
+  double lo = 0, hi = 1, u = 0.5;
+  for (int it = 0; it < 100; ++it) {
+    double F = G(u) / G1 - xi;
+    if (F > 0) hi = u; else lo = u;
+    double dens = sb::modified_schlick_lobe(u, n) / G1;
+    double next = dens > 0 ? u - F / dens : 0.5 * (lo + hi);
+    if (!(next > lo && next < hi)) next = 0.5 * (lo + hi);
+    if (std::fabs(next - u) < 1e-15) { u = next; break; }
+    u = next;
+  }
+  return {u, 1 - u, sb::modified_schlick_lobe(u, n) / G1};
+}
+
+// Tabulated inversion of any lobe: segments with nodes 1 - u geometric from 1 down to 1e-8 / n
+// (plus [1 - 1e-8 / n, 1]), masses by the adaptive integrator, piecewise-constant density.
+struct table_sampler {
+  std::vector<double> nodes, cdf, mass;
+  double total = 0;
+  template <class Lobe>
+  table_sampler(Lobe lobe, double n, int segments) {
+    double tmin = 1e-8 / std::max(n, 1.0);
+    nodes.push_back(0);
+    for (int k = 1; k < segments; ++k) nodes.push_back(1 - std::pow(tmin, double(k) / segments));
+    nodes.push_back(1);
+    cdf.push_back(0);
+    for (std::size_t k = 0; k + 1 < nodes.size(); ++k) {
+      double m = sb::integrate(lobe, nodes[k], nodes[k + 1], 0.0, 1e-12, 200).value;
+      mass.push_back(m);
+      total += m;
+      cdf.push_back(total);
+    }
+  }
+  u_draw draw(double xi) const {
+    double t = xi * total;
+    std::size_t k = std::upper_bound(cdf.begin(), cdf.end(), t) - cdf.begin();
+    k = std::min(std::max<std::size_t>(k, 1), mass.size()) - 1;
+    double f = mass[k] > 0 ? (t - cdf[k]) / mass[k] : 0.5;
+    double width = nodes[k + 1] - nodes[k];
+    double u = nodes[k] + f * width;
+    return {u, 1 - u, mass[k] / (total * width)};
+  }
+};
+
+template <sb::model M, class Draw>
+double measured_relative_std(double n, double theta_i, Draw draw, std::uint64_t seed) {
+  const geometry g(theta_i);
+  const double coef = sb::model_traits<M>::norm(n);
+  sb::detail::splitmix64 rng{seed};
+  double mean = 0, m2 = 0;
+  for (std::size_t i = 0; i < measure_samples; ++i) {
+    double xi1 = rng.uniform(), xi2 = rng.uniform();
+    u_draw d = draw(xi1);
+    sb::lobe_sample<double> ls{d.u, std::sqrt(d.omu * (1 + d.u)), d.p,
+                               d.p > 0 ? sb::model_traits<M>::lobe(d.u, n) / d.p : 0.0};
+    sb::sample_result<double> s = sb::info(M).param == sb::parametrization::reflect
+                                      ? sb::detail::sample_reflect(g.N, g.V, ls, coef, xi2)
+                                      : sb::detail::sample_half(g.N, g.V, ls, coef, xi2);
+    double dd = s.weight - mean;
+    mean += dd / double(i + 1);
+    m2 += dd * (s.weight - mean);
+  }
+  return std::sqrt(m2 / double(measure_samples - 1)) / mean;
+}
+
+}  // namespace
+
+TEST_CASE("sampling: measured variance of alternative lobe draws", "[.measure]") {
+  std::uint64_t seed = 90000;
+  std::printf("model theta_i n | library cheap exact_newton table64 table4096 | cosine\n");
+  sb::for_each_model([&](auto tag) {
+    constexpr sb::model M = decltype(tag)::value;
+    for (double ti : {0.0, 60.0}) {
+      for (double n : {0.5, 2.0, 10.0, 100.0, 1000.0}) {
+        auto lobe = [n](double u) { return sb::model_traits<M>::lobe(u, n); };
+        table_sampler t64(lobe, n, 64), t4096(lobe, n, 4096);
+        double lib = measured_relative_std<M>(n, deg(ti), [n](double xi) {
+          sb::lobe_sample<double> l = sb::sample_lobe<M>(xi, n);
+          double u = l.cos_theta;
+          return u_draw{u, l.sin_theta * l.sin_theta / (1 + u), l.density};
+        }, seed++);
+        double cheap = -1, exact = -1;
+        if constexpr (sb::info(M).lobe == sb::lobe_kind::modified_schlick) {
+          cheap = measured_relative_std<M>(n, deg(ti), [n](double xi) { return cheap_modified_schlick(xi, n); }, seed++);
+          exact = measured_relative_std<M>(n, deg(ti), [n](double xi) { return exact_modified_schlick(xi, n); }, seed++);
+        }
+        double r64 = measured_relative_std<M>(n, deg(ti), [&](double xi) { return t64.draw(xi); }, seed++);
+        double r4096 = measured_relative_std<M>(n, deg(ti), [&](double xi) { return t4096.draw(xi); }, seed++);
+        // Cosine sampling of L about N: u from L's cosines, weight pi f.
+        const geometry g(deg(ti));
+        const double coef = sb::model_traits<M>::norm(n);
+        sb::detail::splitmix64 rng{seed++};
+        double mean = 0, m2 = 0;
+        for (std::size_t i = 0; i < measure_samples; ++i) {
+          double r = std::sqrt(rng.uniform()), phi = 2 * sb::pi_v<double> * rng.uniform();
+          glm::dvec3 L(r * std::cos(phi), r * std::sin(phi), std::sqrt(std::max(0.0, 1 - r * r)));
+          double w = sb::pi_v<double> * sb::model_traits<M>::brdf(L.z, g.V.z, glm::dot(L, g.V), n, coef);
+          double d = w - mean;
+          mean += d / double(i + 1);
+          m2 += d * (w - mean);
+        }
+        double cosine = std::sqrt(m2 / double(measure_samples - 1)) / mean;
+        std::printf("%s %g %g | %.4f %.4f %.4f %.4f %.4f | %.4f\n", sb::info(M).name, ti, n, lib, cheap, exact, r64,
+                    r4096, cosine);
+      }
+    }
+  });
+}
