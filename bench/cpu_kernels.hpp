@@ -93,7 +93,7 @@ inline T hand_modified_schlick_lobe(T u, T n) {
   T den = T(1.25) * d * d;
   den = den > std::numeric_limits<T>::min() ? den : std::numeric_limits<T>::min();
   T v = T(2) * uc / den;
-  return uc > T(0) ? v : T(0);
+  return u > T(0) ? v : T(0);
 }
 
 template <class T>

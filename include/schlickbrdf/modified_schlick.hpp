@@ -38,7 +38,10 @@ SBRDF_FUNC T modified_schlick_lobe(T u, T n) {
   // n (1 - u) + c u, not n - n u + c u: the latter loses 1e-8 relative at n = 1e8 near u = 1.
   T d = nc * (T(1) - uc) + c * uc;
   T value = T(2) * uc / floor_denominator(c * d * d);
-  return uc > T(0) ? value : T(0);
+  // The select tests u, not uc: the same outcome (uc > 0 exactly when u > 0; NaN fails both), but
+  // GCC 12 no longer threads it through saturate's selects, which made it vectorize three masked
+  // copies of the loop body (docs/performance.md: batch 0.49 -> 0.35 ns).
+  return u > T(0) ? value : T(0);
 }
 
 // Int(n) = integral_0^1 lobe(u, n) u du  (normal incidence, reflection parametrization).

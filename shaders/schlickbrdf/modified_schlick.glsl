@@ -33,7 +33,8 @@ float sbrdf_modified_schlick_lobe(float u, float n) {
   // n (1 - u) + c u, not n - n u + c u: the latter loses 1e-8 relative at n = 1e8 near u = 1.
   SBRDF_PRECISE float d = nc * (1.0 - uc) + c * uc;
   SBRDF_PRECISE float value = 2.0 * uc / sbrdf_floor_denominator(c * d * d);
-  return uc > 0.0 ? value : 0.0;
+  // u, not uc (as in the C++ twin, where it vectorizes better): uc > 0 exactly when u > 0.
+  return u > 0.0 ? value : 0.0;
 }
 
 // Int(n) = integral_0^1 lobe(u, n) u du  (normal incidence, reflection parametrization).
