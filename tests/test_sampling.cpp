@@ -363,6 +363,26 @@ TEST_CASE("sampling: the white furnace estimate agrees with the quadrature albed
 TEST_CASE("sampling: results are finite for hostile input and invalid samples weigh 0", "[sampling][bad_input]") {
   const double big = std::numeric_limits<double>::max();
   const double ns[] = {0, 1e-300, 1e-8, 1e-6, 0.3, 1, 1.25, 3, 1e4, 1e10, 1e15, big, -1, -big};
+  // The lobe draws themselves (n = 1 and n = c have lambda = 0, where xi = 0 gave 0/0 in lobe / p).
+  for (double n : ns) {
+    for (double xi : {0.0, 1e-300, 0.5, 1.0, -1.0}) {
+      for (int l = 0; l < 4; ++l) {
+        sb::lobe_sample<double> d = l == 0   ? sb::modified_schlick_sample_lobe(xi, n)
+                                    : l == 1 ? sb::schlick_sample_lobe(xi, n)
+                                    : l == 2 ? sb::cosine_power_sample_lobe(xi, n)
+                                             : sb::gaussian_sample_lobe(xi, n);
+        sb::lobe_sample<float> f = l == 0   ? sb::modified_schlick_sample_lobe(float(xi), float(n))
+                                   : l == 1 ? sb::schlick_sample_lobe(float(xi), float(n))
+                                   : l == 2 ? sb::cosine_power_sample_lobe(float(xi), float(n))
+                                            : sb::gaussian_sample_lobe(float(xi), float(n));
+        INFO("lobe draw " << l << ", xi = " << xi << ", n = " << n << ": " << d.cos_theta << " " << d.sin_theta << " "
+                          << d.density << " " << d.ratio << " (float " << f.cos_theta << " " << f.sin_theta << " "
+                          << f.density << " " << f.ratio << ")");
+        REQUIRE(std::isfinite(d.cos_theta + d.sin_theta + d.density + d.ratio));
+        REQUIRE(std::isfinite(f.cos_theta + f.sin_theta + f.density + f.ratio));
+      }
+    }
+  }
   const double xis[] = {0, 1e-300, 1e-16, 0.5, 1 - 1e-16, std::nextafter(1.0, 0.0), 1, -1, 2, big, -big,
                         std::numeric_limits<double>::quiet_NaN()};
   const glm::dvec3 N(0, 0, 1);

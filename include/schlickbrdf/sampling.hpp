@@ -81,14 +81,16 @@ namespace detail {
 
 // The series below are used for |argument| < 1/2: there exp(x) - 1 and ln(1 + x) lose up to all
 // their digits to cancellation, while the series converge at least like 2^-k (exprel) and 4^-k
-// (atanh) and stop at eps/8 of the sum: exprel needs at most 14 terms in double at |x| = 1/2
-// (8 in float), atanh_series 25 (11). Outside, exp(x) - 1 loses at most a factor
-// 1 / (1 - e^-1/2) = 2.5 of relative accuracy and log(p/q) has |result| >= ln 3.
+// (atanh). Each sums a fixed number of terms, the first whose remainder at |argument| = 1/2 is
+// below eps/8 of the sum: exprel 0.5^k / (k+1)! < eps/8 needs k < 9 in float, 16 in double, 18 in
+// long double; atanh 0.25^k / (2k+1) < eps/8 needs k < 12, 26, 32. A fixed count (no early exit)
+// gives the GPU a loop without divergence and both twins the same operations for every input.
+// Outside, exp(x) - 1 loses at most a factor 1 / (1 - e^-1/2) = 2.5 of relative accuracy and
+// log(p/q) has |result| >= ln 3.
 template <class T>
 constexpr T sampling_series_limit = T(0.5);
-// Caps on the series loops (never reached: see above).
-constexpr int exprel_max_terms = 30;
-constexpr int atanh_series_max_terms = 60;
+constexpr int exprel_terms(int digits) { return digits <= 24 ? 9 : digits <= 53 ? 16 : 18; }
+constexpr int atanh_series_terms(int digits) { return digits <= 24 ? 12 : digits <= 53 ? 26 : 32; }
 
 // exprel(x) = (exp(x) - 1) / x, 1 at x = 0: the Taylor series sum_k x^k / (k+1)! for |x| < 1/2,
 // (exp(x) - 1) / x elsewhere. Finite for every x below ln(FLT_MAX) = 88.7.
@@ -99,12 +101,9 @@ SBRDF_FUNC T exprel(T x) {
   if (ax < sampling_series_limit<T>) {
     T term = T(1);
     T sum = T(1);
-    T stop = std::numeric_limits<T>::epsilon() * T(0.125);
-    for (int k = 1; k < exprel_max_terms; ++k) {
+    for (int k = 1; k < exprel_terms(std::numeric_limits<T>::digits); ++k) {
       term = term * x / T(k + 1);
       sum = sum + term;
-      T at = term < T(0) ? -term : term;
-      if (at < stop * sum) break;
     }
     return sum;
   }
@@ -118,12 +117,10 @@ SBRDF_FUNC T atanh_series(T z) {
   T z2 = z * z;
   T power = T(1);
   T sum = T(1);
-  T stop = std::numeric_limits<T>::epsilon() * T(0.125);
-  for (int k = 1; k < atanh_series_max_terms; ++k) {
+  for (int k = 1; k < atanh_series_terms(std::numeric_limits<T>::digits); ++k) {
     power = power * z2;
     T term = power / T(2 * k + 1);
     sum = sum + term;
-    if (term < stop * sum) break;
   }
   return sum;
 }
@@ -186,11 +183,12 @@ struct sample_result {
 };
 
 namespace detail {
-// The largest power of two whose square is <= epsilon: 2^-12 for float, 2^-26 for double.
-template <class T>
-constexpr T sqrt_epsilon_power_of_two() {
-  T x = T(1);
-  while (x * x > std::numeric_limits<T>::epsilon()) x = x * T(0.5);
+// 2^-(digits / 2), the largest power of two whose square is <= epsilon = 2^(1 - digits): 2^-12 for
+// float, 2^-26 for double. Computed in double from numeric_limits<T>::digits, so it is a constant
+// expression also for the parity suite's interval types (whose digits are float's).
+constexpr double sqrt_epsilon_power_of_two(int digits) {
+  double x = 1;
+  for (int k = 0; k < digits / 2; ++k) x *= 0.5;
   return x;
 }
 }  // namespace detail
@@ -206,7 +204,7 @@ constexpr T sqrt_epsilon_power_of_two() {
 // double for n <= 1e3, and such L are below the horizon unless V is within 2 sqrt(eps) of it, so
 // no valid sample's weight changes. The float pdf stays <= 2e10 / (8 pi 2^-12) < 4e12.
 template <class T>
-constexpr T half_pdf_vh_floor = detail::sqrt_epsilon_power_of_two<T>();
+constexpr T half_pdf_vh_floor = T(detail::sqrt_epsilon_power_of_two(std::numeric_limits<T>::digits));
 
 namespace detail {
 
@@ -325,10 +323,12 @@ SBRDF_FUNC lobe_sample<T> modified_schlick_sample_lobe(T xi, T n) {
     detail::proposal_draw<T> d = detail::inverse_square_draw(dv.v, dv.omv, nc, c);
     T density = pv * d.k / (d.w * d.w);
     T ratio = T(2) * d.u / (c * d.k * pv);
+    ratio = pv > T(0) ? ratio : T(0);  // pv = 0 only at v = u = 0 for lambda = 0 (n = c): 0/0
     return detail::finish_lobe_sample(d.u, d.omu, density, ratio);
   }
   T w = nc * dv.omv + c * dv.v;  // >= n > 0
   T ratio = T(2) * dv.v / (c * w * w * pv);
+  ratio = pv > T(0) ? ratio : T(0);
   return detail::finish_lobe_sample(dv.v, dv.omv, pv, ratio);
 }
 
@@ -365,6 +365,7 @@ SBRDF_FUNC lobe_sample<T> schlick_sample_lobe(T xi, T n) {
     detail::proposal_draw<T> d = detail::inverse_linear_draw(dv.v, dv.omv, nc, T(1), l);
     T density = pv * d.k / d.w;
     T ratio = d.u / (d.k * pv);
+    ratio = pv > T(0) ? ratio : T(0);
     return detail::finish_lobe_sample(d.u, d.omu, density, ratio);
   }
   T lambda = detail::schlick_warp_lambda(nc, T(0));
@@ -372,6 +373,7 @@ SBRDF_FUNC lobe_sample<T> schlick_sample_lobe(T xi, T n) {
   T pv = detail::linear_warp_density(dv.v, lambda);
   T w = nc * dv.omv + dv.v;  // >= n > 0
   T ratio = dv.v / (w * pv);
+  ratio = pv > T(0) ? ratio : T(0);  // pv = 0 only at v = u = 0 for lambda = 0 (n = 1): 0/0
   return detail::finish_lobe_sample(dv.v, dv.omv, pv, ratio);
 }
 
@@ -478,7 +480,7 @@ SBRDF_FUNC sample_result<T, Q> sample_reflect(const glm::vec<3, T, Q>& N, const 
   T NoV = dot3(N, V);
   T k = T(2) * NoV;
   glm::vec<3, T, Q> R = k * N - V;
-  glm::vec<3, T, Q> b1, b2;
+  glm::vec<3, T, Q> b1(T(0), T(0), T(0)), b2(T(0), T(0), T(0));  // initialized: glm::vec has no default constructor for some T
   orthonormal_basis(R, b1, b2);
   T phi = pi_v<T> * (T(2) * saturate(xi2) - T(1));
   T cp = std::cos(phi);
@@ -496,7 +498,7 @@ template <class T, glm::qualifier Q>
 SBRDF_FUNC sample_result<T, Q> sample_half(const glm::vec<3, T, Q>& N, const glm::vec<3, T, Q>& V,
                                            const lobe_sample<T>& ls, T coef, T xi2) {
   T NoV = dot3(N, V);
-  glm::vec<3, T, Q> b1, b2;
+  glm::vec<3, T, Q> b1(T(0), T(0), T(0)), b2(T(0), T(0), T(0));  // initialized: glm::vec has no default constructor for some T
   orthonormal_basis(N, b1, b2);
   T phi = pi_v<T> * (T(2) * saturate(xi2) - T(1));
   T cp = std::cos(phi);

@@ -32,9 +32,10 @@
 
 // |argument| below which the series replace exp(x) - 1 and ln(1 + x) (see sampling.hpp).
 const float sbrdf_sampling_series_limit = 0.5;
-// Caps on the series loops (never reached: at most 8 and 11 terms in float).
-const int sbrdf_exprel_max_terms = 30;
-const int sbrdf_atanh_series_max_terms = 60;
+// Fixed term counts of the series for float (C++ exprel_terms(24), atanh_series_terms(24)): the
+// remainder at |argument| = 1/2 is below eps/8 of the sum.
+const int sbrdf_exprel_terms = 9;
+const int sbrdf_atanh_series_terms = 12;
 
 // (exp(x) - 1) / x, 1 at x = 0.
 float sbrdf_exprel(float x) {
@@ -42,12 +43,9 @@ float sbrdf_exprel(float x) {
   if (ax < sbrdf_sampling_series_limit) {
     SBRDF_PRECISE float term = 1.0;
     SBRDF_PRECISE float sum = 1.0;
-    SBRDF_PRECISE float stop = sbrdf_float_epsilon * 0.125;
-    for (int k = 1; k < sbrdf_exprel_max_terms; ++k) {
+    for (int k = 1; k < sbrdf_exprel_terms; ++k) {
       term = term * x / float(k + 1);
       sum = sum + term;
-      float at = term < 0.0 ? -term : term;
-      if (at < stop * sum) break;
     }
     return sum;
   }
@@ -60,12 +58,10 @@ float sbrdf_atanh_series(float z) {
   SBRDF_PRECISE float z2 = z * z;
   SBRDF_PRECISE float power = 1.0;
   SBRDF_PRECISE float sum = 1.0;
-  SBRDF_PRECISE float stop = sbrdf_float_epsilon * 0.125;
-  for (int k = 1; k < sbrdf_atanh_series_max_terms; ++k) {
+  for (int k = 1; k < sbrdf_atanh_series_terms; ++k) {
     power = power * z2;
     SBRDF_PRECISE float term = power / float(2 * k + 1);
     sum = sum + term;
-    if (term < stop * sum) break;
   }
   return sum;
 }
@@ -209,11 +205,11 @@ sbrdf_lobe_sample sbrdf_modified_schlick_sample_lobe(float xi, float n) {
     sbrdf_proposal_draw d = sbrdf_inverse_square_draw(dv.v, dv.omv, nc, c);
     SBRDF_PRECISE float density = pv * d.k / (d.w * d.w);
     SBRDF_PRECISE float ratio = 2.0 * d.u / (c * d.k * pv);
-    return sbrdf_finish_lobe_sample(d.u, d.omu, density, ratio);
+    return sbrdf_finish_lobe_sample(d.u, d.omu, density, pv > 0.0 ? ratio : 0.0);  // 0/0 at n = c, v = 0
   }
   SBRDF_PRECISE float w = nc * dv.omv + c * dv.v;
   SBRDF_PRECISE float ratio = 2.0 * dv.v / (c * w * w * pv);
-  return sbrdf_finish_lobe_sample(dv.v, dv.omv, pv, ratio);
+  return sbrdf_finish_lobe_sample(dv.v, dv.omv, pv, pv > 0.0 ? ratio : 0.0);
 }
 
 float sbrdf_modified_schlick_lobe_pdf(float u, float n) {
@@ -244,14 +240,14 @@ sbrdf_lobe_sample sbrdf_schlick_sample_lobe(float xi, float n) {
     sbrdf_proposal_draw d = sbrdf_inverse_linear_draw(dv.v, dv.omv, nc, 1.0, l);
     SBRDF_PRECISE float density = pv * d.k / d.w;
     SBRDF_PRECISE float ratio = d.u / (d.k * pv);
-    return sbrdf_finish_lobe_sample(d.u, d.omu, density, ratio);
+    return sbrdf_finish_lobe_sample(d.u, d.omu, density, pv > 0.0 ? ratio : 0.0);
   }
   float lambda = sbrdf_schlick_warp_lambda(nc, 0.0);
   sbrdf_unit_draw dv = sbrdf_linear_warp(x, lambda);
   float pv = sbrdf_linear_warp_density(dv.v, lambda);
   SBRDF_PRECISE float w = nc * dv.omv + dv.v;
   SBRDF_PRECISE float ratio = dv.v / (w * pv);
-  return sbrdf_finish_lobe_sample(dv.v, dv.omv, pv, ratio);
+  return sbrdf_finish_lobe_sample(dv.v, dv.omv, pv, pv > 0.0 ? ratio : 0.0);  // 0/0 at n = 1, v = 0
 }
 
 float sbrdf_schlick_lobe_pdf(float u, float n) {

@@ -41,6 +41,10 @@ gk15_result<basic_vk_float<R>> gauss_kronrod15(F&& f, basic_vk_float<R> a, basic
 #include "schlickbrdf/modified_schlick.hpp"
 #include "schlickbrdf/schlick.hpp"
 #include "schlickbrdf/vector.hpp"
+#if __has_include("schlickbrdf/sampling.hpp")
+#include "schlickbrdf/sampling.hpp"
+#define SBRDF_PARITY_HAVE_SAMPLING 1
+#endif
 #if __has_include("schlickbrdf/fast_norm.hpp")
 #include "schlickbrdf/fast_norm.hpp"
 #define SBRDF_PARITY_HAVE_FAST_NORM 1
@@ -216,6 +220,51 @@ T parity_eval_fast_norm(int fn, const float* a) {
     case SBRDF_PARITY_SCHLICK_HALF_NORM_FAST: return schlick_half_norm_fast(n);
     case SBRDF_PARITY_GAUSSIAN_NORM_FAST: return gaussian_norm_fast(n);
     case SBRDF_PARITY_GAUSSIAN_HALF_NORM_FAST: return gaussian_half_norm_fast(n);
+    default: break;
+  }
+  return T(std::numeric_limits<double>::quiet_NaN());
+}
+#endif
+
+#ifdef SBRDF_PARITY_HAVE_SAMPLING
+// Twin of parity_sampling.comp: component c of the result of id fn.
+template <class T>
+T parity_eval_sampling(int fn, int c, const float* a) {
+  auto x = [a](int k) { return as_input<T>(a[k]); };
+  auto lobe_component = [c](const lobe_sample<T>& s) {
+    return c == 0 ? s.cos_theta : c == 1 ? s.sin_theta : c == 2 ? s.density : s.ratio;
+  };
+  switch (fn) {
+    case SBRDF_PARITY_EXPREL: return detail::exprel(x(0));
+    case SBRDF_PARITY_LOG_RATIO: return detail::log_ratio(x(0), x(1));
+    case SBRDF_PARITY_ORTHONORMAL_BASIS: {
+      glm::vec<3, T> b1(T(0), T(0), T(0)), b2(T(0), T(0), T(0));
+      orthonormal_basis(as_vec3<T>(a), b1, b2);
+      return c < 3 ? b1[c] : b2[c - 3];
+    }
+    case SBRDF_PARITY_LINEAR_WARP: {
+      detail::unit_draw<T> d = detail::linear_warp(x(0), x(1));
+      return c == 0 ? d.v : d.omv;
+    }
+    case SBRDF_PARITY_MODIFIED_SCHLICK_SAMPLE_LOBE: return lobe_component(modified_schlick_sample_lobe(x(0), x(1)));
+    case SBRDF_PARITY_SCHLICK_SAMPLE_LOBE: return lobe_component(schlick_sample_lobe(x(0), x(1)));
+    case SBRDF_PARITY_COSINE_POWER_SAMPLE_LOBE: return lobe_component(cosine_power_sample_lobe(x(0), x(1)));
+    case SBRDF_PARITY_GAUSSIAN_SAMPLE_LOBE: return lobe_component(gaussian_sample_lobe(x(0), x(1)));
+    case SBRDF_PARITY_MODIFIED_SCHLICK_LOBE_PDF: return modified_schlick_lobe_pdf(x(0), x(1));
+    case SBRDF_PARITY_SCHLICK_LOBE_PDF: return schlick_lobe_pdf(x(0), x(1));
+    case SBRDF_PARITY_COSINE_POWER_LOBE_PDF: return cosine_power_lobe_pdf(x(0), x(1));
+    case SBRDF_PARITY_GAUSSIAN_LOBE_PDF: return gaussian_lobe_pdf(x(0), x(1));
+    case SBRDF_PARITY_SAMPLE: {
+      sample_result<T> s = sample(static_cast<model>(as_int(a[0])), as_vec3<T>(a + 1), as_vec3<T>(a + 4), x(7), x(8),
+                                  x(9), x(10));
+      if (c < 3) return s.L[c];
+      if (c == 3) return s.pdf;
+      if (c == 4) return s.weight;
+      return s.valid ? T(1) : T(0);
+    }
+    case SBRDF_PARITY_PDF: return pdf(static_cast<model>(as_int(a[0])), x(1), x(2), x(3), x(4));
+    case SBRDF_PARITY_PDF_VEC:
+      return pdf(static_cast<model>(as_int(a[0])), as_vec3<T>(a + 1), as_vec3<T>(a + 4), as_vec3<T>(a + 7), x(10));
     default: break;
   }
   return T(std::numeric_limits<double>::quiet_NaN());

@@ -35,6 +35,9 @@
 #ifdef SBRDF_PARITY_HAVE_FAST_NORM
 #include "parity_fast_norm_comp_spv.h"
 #endif
+#ifdef SBRDF_PARITY_HAVE_SAMPLING
+#include "parity_sampling_comp_spv.h"
+#endif
 #include "vk_test_support.hpp"
 
 namespace {
@@ -72,7 +75,7 @@ constexpr unsigned kThreads = 2;
 constexpr std::size_t kMaxBufferFloats = std::size_t(24) << 20;
 constexpr std::uint32_t kSeed = 0x9a417e5u;
 
-enum class group { common, lobes, norms, brdf, vec, fast_norm };
+enum class group { common, lobes, norms, brdf, vec, fast_norm, sampling };
 
 // Check 1 bound. Exact functions (only + - * / sqrt and selects, which lavapipe rounds
 // correctly): 0 ULP. Functions that call the driver's exp/exp2/log/pow/sin: the GPU value must
@@ -91,6 +94,8 @@ const transcription_bound kExp2{"exp2"};
 const transcription_bound kPow{"pow"};
 const transcription_bound kExpSin{"exp, sin"};
 const transcription_bound kAll{"log, pow, exp, exp2, sin"};
+const transcription_bound kLogExp{"log, exp"};
+const transcription_bound kSampling{"log, pow, exp, exp2, sin, cos"};
 
 using input_set = std::shared_ptr<const std::vector<float>>;
 input_set share(std::vector<float> v) { return std::make_shared<const std::vector<float>>(std::move(v)); }
@@ -125,6 +130,12 @@ T eval_component(group g, int fn, int c, const float* a) {
     case group::fast_norm:
 #ifdef SBRDF_PARITY_HAVE_FAST_NORM
       return parity_eval_fast_norm<T>(fn, a);
+#else
+      break;
+#endif
+    case group::sampling:
+#ifdef SBRDF_PARITY_HAVE_SAMPLING
+      return parity_eval_sampling<T>(fn, c, a);
 #else
       break;
 #endif
@@ -302,6 +313,13 @@ const std::uint32_t* shader_of(group g, std::size_t& words) {
 #ifdef SBRDF_PARITY_HAVE_FAST_NORM
       words = parity_fast_norm_comp_spv_words;
       return parity_fast_norm_comp_spv;
+#else
+      break;
+#endif
+    case group::sampling:
+#ifdef SBRDF_PARITY_HAVE_SAMPLING
+      words = parity_sampling_comp_spv_words;
+      return parity_sampling_comp_spv;
 #else
       break;
 #endif
@@ -793,6 +811,145 @@ TEST_CASE("GLSL parity: fast normalizations", "[parity][vulkan]") {
 }
 #endif
 
+
+#ifdef SBRDF_PARITY_HAVE_SAMPLING
+namespace {
+
+// Inputs per sampling function: 2^17, not 10^6 as elsewhere, to keep the group near 10 s: every
+// result that calls cos, sin, exp or log mismatches the C++ float value on a share of the inputs,
+// and each mismatch is decided by its own lavapipe-model interval (several per sample, one per
+// output component, each through every decision path of the sampler).
+constexpr std::size_t kSamplingInputs = std::size_t(1) << 17;
+// Intervals (check 2) on every kSamplingStride-th input after the edge block.
+constexpr std::size_t kSamplingStride = 8;
+
+// (xi, n): xi stratified on [0, 1] with the edges 0, FLT_MIN, 1 - ulp, 1 and out-of-range values
+// at the head, n from the specularity list (its special points: 1, 1.25, the clamp ends).
+std::vector<float> sampling_xi_n(std::uint32_t seed) {
+  std::mt19937 gen(seed);
+  const std::size_t side = 256;
+  std::vector<float> n = specularity_list(side, 1, seed + 1);
+  std::vector<float> xi = {0.0f, FLT_MIN, 1e-30f, 0.5f, std::nextafter(1.0f, 0.0f), 1.0f, -0.5f, 2.0f};
+  add_linear_strata(xi, 0, 1, int(kSamplingInputs / side - xi.size()), gen);
+  std::vector<float> out;
+  for (float ni : n)
+    for (float x : xi) out.insert(out.end(), {x, ni});
+  return out;
+}
+
+std::vector<float> sampling_u_n(std::uint32_t seed) {
+  const std::size_t side = 256;
+  const std::vector<float> u = cosine_list(kSamplingInputs / side, seed);
+  const std::vector<float> n = specularity_list(side, 1, seed + 1);
+  std::vector<float> out;
+  for (float ni : n)
+    for (float ui : u) out.insert(out.end(), {ui, ni});
+  return out;
+}
+
+glm::dvec3 random_unit(std::mt19937& gen) {
+  for (;;) {
+    const double x = 2 * unit_random(gen) - 1, y = 2 * unit_random(gen) - 1, z = 2 * unit_random(gen) - 1;
+    const double l = std::sqrt(x * x + y * y + z * z);
+    if (l > 1e-3 && l <= 1) return glm::dvec3(x / l, y / l, z / l);
+  }
+}
+
+// (model, N, V, n, coef, xi1, xi2) or, for pdf_vec, (model, N, V, L, n): random unit N, V above
+// and below the horizon, grazing V, V = N, and for pdf_vec L at the mirror direction, at -V, at V.
+std::vector<float> sampling_vec_inputs(bool pdf_vec, std::uint32_t seed) {
+  std::mt19937 gen(seed);
+  const std::vector<float> nlist = specularity_list(256, 1, seed + 1);
+  std::vector<float> out;
+  for (std::size_t i = 0; i < kSamplingInputs; ++i) {
+    glm::dvec3 N = random_unit(gen), V = random_unit(gen), L = random_unit(gen);
+    switch (i % 8) {
+      case 0: V = N; break;
+      case 1: V = V - glm::dot(V, N) * N; V = V / std::max(glm::length(V), 1e-30); break;  // grazing
+      case 2: L = 2.0 * glm::dot(N, V) * N - V; break;
+      case 3: L = -V; break;
+      case 4: L = V; break;
+      default: break;
+    }
+    out.push_back(float(i % model_count));
+    for (const glm::dvec3& d : {N, V})
+      for (int c = 0; c < 3; ++c) out.push_back(float(d[c]));
+    if (pdf_vec) {
+      for (int c = 0; c < 3; ++c) out.push_back(float(L[c]));
+      out.push_back(nlist[i % nlist.size()]);
+    } else {
+      out.push_back(nlist[i % nlist.size()]);
+      out.push_back(coefficient_for(i / nlist.size()));
+      out.push_back(float(unit_random(gen)));
+      out.push_back(float(unit_random(gen)));
+    }
+  }
+  return out;
+}
+
+}  // namespace
+
+TEST_CASE("GLSL parity: importance sampling", "[parity][vulkan]") {
+  std::mt19937 gen(kSeed + 40);
+  std::vector<float> ex = {0.0f, 0.5f, -0.5f, std::nextafter(0.5f, 0.0f), std::nextafter(-0.5f, 0.0f), 80.0f, -80.0f};
+  add_linear_strata(ex, -0.6, 0.6, int(kSamplingInputs / 2), gen);
+  add_linear_strata(ex, -80, 80, int(kSamplingInputs - ex.size()), gen);
+  std::vector<float> lr;
+  {
+    std::vector<float> p;
+    add_log_strata(p, 1e-6, 1e10, int(kSamplingInputs), gen);
+    for (std::size_t i = 0; i < kSamplingInputs; ++i) {
+      const float q = i % 2 ? float(double(p[i]) * (1 + 2 * (unit_random(gen) - 0.5))) : p[(i * 7919) % p.size()];
+      lr.insert(lr.end(), {p[i], q > 0 ? q : p[i]});
+    }
+  }
+  std::vector<float> ob;
+  for (const glm::dvec3& d : {glm::dvec3(0, 0, 1), glm::dvec3(0, 0, -1), glm::dvec3(1e-4, 0, -1), glm::dvec3(0)})
+    for (int c = 0; c < 3; ++c) ob.push_back(float(d[c]));
+  while (ob.size() < 3 * kSamplingInputs) {
+    const glm::dvec3 d = random_unit(gen);
+    for (int c = 0; c < 3; ++c) ob.push_back(float(d[c]));
+  }
+  std::vector<float> lw;
+  for (std::size_t i = 0; i < kSamplingInputs; ++i) {
+    const float x = i < 4 ? float(i % 2) : float(unit_random(gen));
+    const float l = i % 16 == 0 ? 0.0f : i % 16 == 1 ? 1.0f : float(unit_random(gen));
+    lw.insert(lw.end(), {x, l});
+  }
+  std::vector<float> tri;
+  const std::vector<float> nlist = specularity_list(256, 1, kSeed + 41);
+  std::size_t k = 0;
+  for (const cosine_triple& t : cosine_triples(kSamplingInputs, kSeed + 42)) {
+    tri.insert(tri.end(), {float(k % model_count), t.NoL, t.NoV, t.LoV, nlist[k % nlist.size()]});
+    ++k;
+  }
+  const input_set xin = share(sampling_xi_n(kSeed + 43));
+  const input_set uin = share(sampling_u_n(kSeed + 45));
+  const std::size_t S = kSamplingStride, E = 64;
+  run_cases({
+      make_case(SBRDF_PARITY_EXPREL, "detail::exprel", group::sampling, 1, share(ex), kExp, S, E),
+      make_case(SBRDF_PARITY_LOG_RATIO, "detail::log_ratio", group::sampling, 2, share(lr), kLog, S, E),
+      make_case(SBRDF_PARITY_ORTHONORMAL_BASIS, "orthonormal_basis", group::sampling, 3, share(ob), kExact, S, E, 6),
+      make_case(SBRDF_PARITY_LINEAR_WARP, "detail::linear_warp", group::sampling, 2, share(lw), kExact, S, E, 2),
+      make_case(SBRDF_PARITY_MODIFIED_SCHLICK_SAMPLE_LOBE, "modified_schlick_sample_lobe", group::sampling, 2, xin,
+                kExact, S, E, 4),
+      make_case(SBRDF_PARITY_SCHLICK_SAMPLE_LOBE, "schlick_sample_lobe", group::sampling, 2, xin, kLogExp, S, E, 4),
+      make_case(SBRDF_PARITY_COSINE_POWER_SAMPLE_LOBE, "cosine_power_sample_lobe", group::sampling, 2, xin, kLogExp, S,
+                E, 4),
+      make_case(SBRDF_PARITY_GAUSSIAN_SAMPLE_LOBE, "gaussian_sample_lobe", group::sampling, 2, xin, kSampling, S, E, 4),
+      make_case(SBRDF_PARITY_MODIFIED_SCHLICK_LOBE_PDF, "modified_schlick_lobe_pdf", group::sampling, 2, uin, kExact, S,
+                E),
+      make_case(SBRDF_PARITY_SCHLICK_LOBE_PDF, "schlick_lobe_pdf", group::sampling, 2, uin, kLog, S, E),
+      make_case(SBRDF_PARITY_COSINE_POWER_LOBE_PDF, "cosine_power_lobe_pdf", group::sampling, 2, uin, kPow, S, E),
+      make_case(SBRDF_PARITY_GAUSSIAN_LOBE_PDF, "gaussian_lobe_pdf", group::sampling, 2, uin, kExp, S, E),
+      make_case(SBRDF_PARITY_SAMPLE, "sample(model, N, V, n, coef, xi1, xi2)", group::sampling, 11,
+                share(sampling_vec_inputs(false, kSeed + 47)), kSampling, S, E, 6),
+      make_case(SBRDF_PARITY_PDF, "pdf(model, NoL, NoV, LoV, n)", group::sampling, 5, share(tri), kSampling, S, E),
+      make_case(SBRDF_PARITY_PDF_VEC, "pdf(model, N, V, L, n)", group::sampling, 11,
+                share(sampling_vec_inputs(true, kSeed + 49)), kSampling, S, E),
+  });
+}
+#endif
 
 TEST_CASE("GLSL parity: constants, ids and the supports table agree bit for bit", "[parity][vulkan]") {
   SBRDF_VK_RUNNER_OR_SKIP(runner);

@@ -84,6 +84,25 @@
 #define SBRDF_PARITY_GAUSSIAN_NORM_FAST 114
 #define SBRDF_PARITY_GAUSSIAN_HALF_NORM_FAST 115
 
+// Importance sampling (sampling.hpp / sampling.glsl): parity_sampling.comp. Multi-output ids
+// write their struct members in declaration order (sample_result: L.x, L.y, L.z, pdf, weight,
+// valid as 0/1; lobe_sample: cos_theta, sin_theta, density, ratio; orthonormal_basis: b1, b2).
+#define SBRDF_PARITY_EXPREL 130
+#define SBRDF_PARITY_LOG_RATIO 131
+#define SBRDF_PARITY_ORTHONORMAL_BASIS 132
+#define SBRDF_PARITY_LINEAR_WARP 133
+#define SBRDF_PARITY_MODIFIED_SCHLICK_SAMPLE_LOBE 134
+#define SBRDF_PARITY_SCHLICK_SAMPLE_LOBE 135
+#define SBRDF_PARITY_COSINE_POWER_SAMPLE_LOBE 136
+#define SBRDF_PARITY_GAUSSIAN_SAMPLE_LOBE 137
+#define SBRDF_PARITY_MODIFIED_SCHLICK_LOBE_PDF 138
+#define SBRDF_PARITY_SCHLICK_LOBE_PDF 139
+#define SBRDF_PARITY_COSINE_POWER_LOBE_PDF 140
+#define SBRDF_PARITY_GAUSSIAN_LOBE_PDF 141
+#define SBRDF_PARITY_SAMPLE 142
+#define SBRDF_PARITY_PDF 143
+#define SBRDF_PARITY_PDF_VEC 144
+
 // The driver's built-in transcendental functions alone (parity_probe.comp): measured against
 // double to check the driver model that check 1 uses (parity_interval.hpp, lavapipe_rules).
 #define SBRDF_PARITY_PROBE_EXP 200
