@@ -22,6 +22,10 @@ if [ "${SCHLICKBRDF_SKIP_SANITIZERS:-0}" = "1" ]; then
   exit 0
 fi
 echo "== stage 2: asan-ubsan build (Clang) and tests"
+# The preset's test environment (leak checking, lavapipe kept mapped): tests/sanitizers/README.md.
+stage2_start=$SECONDS
 cmake --preset asan-ubsan >/dev/null
 cmake --build --preset asan-ubsan -j"$jobs"
+stage2_built=$SECONDS
 ctest --preset asan-ubsan -j"$jobs"
+echo "== stage 2: build $((stage2_built - stage2_start)) s, tests $((SECONDS - stage2_built)) s; whole script ${SECONDS} s"
