@@ -234,6 +234,15 @@ T parity_eval_sampling(int fn, int c, const float* a) {
   auto lobe_component = [c](const lobe_sample<T>& s) {
     return c == 0 ? s.cos_theta : c == 1 ? s.sin_theta : c == 2 ? s.density : s.ratio;
   };
+  auto result_component = [c](const sample_result<T>& s) {
+    if (c < 3) return s.L[c];
+    if (c == 3) return s.pdf;
+    if (c == 4) return s.weight;
+    return s.valid ? T(1) : T(0);
+  };
+  // N and V of the ids with inputs (model, N, V, ...), read only by those.
+  auto N = [a] { return as_vec3<T>(a + 1); };
+  auto V = [a] { return as_vec3<T>(a + 4); };
   switch (fn) {
     case SBRDF_PARITY_EXPREL: return detail::exprel(x(0));
     case SBRDF_PARITY_LOG_RATIO: return detail::log_ratio(x(0), x(1));
@@ -254,17 +263,32 @@ T parity_eval_sampling(int fn, int c, const float* a) {
     case SBRDF_PARITY_SCHLICK_LOBE_PDF: return schlick_lobe_pdf(x(0), x(1));
     case SBRDF_PARITY_COSINE_POWER_LOBE_PDF: return cosine_power_lobe_pdf(x(0), x(1));
     case SBRDF_PARITY_GAUSSIAN_LOBE_PDF: return gaussian_lobe_pdf(x(0), x(1));
-    case SBRDF_PARITY_SAMPLE: {
-      sample_result<T> s = sample(static_cast<model>(as_int(a[0])), as_vec3<T>(a + 1), as_vec3<T>(a + 4), x(7), x(8),
-                                  x(9), x(10));
-      if (c < 3) return s.L[c];
-      if (c == 3) return s.pdf;
-      if (c == 4) return s.weight;
-      return s.valid ? T(1) : T(0);
-    }
+    case SBRDF_PARITY_SAMPLE:
+      return result_component(sample(static_cast<model>(as_int(a[0])), N(), V(), x(7), x(8), x(9), x(10)));
+    case SBRDF_PARITY_MODIFIED_SCHLICK_SAMPLE: return result_component(modified_schlick_sample(N(), V(), x(7), x(8), x(9), x(10)));
+    case SBRDF_PARITY_MODIFIED_SCHLICK_HALF_SAMPLE: return result_component(modified_schlick_half_sample(N(), V(), x(7), x(8), x(9), x(10)));
+    case SBRDF_PARITY_SCHLICK_SAMPLE: return result_component(schlick_sample(N(), V(), x(7), x(8), x(9), x(10)));
+    case SBRDF_PARITY_SCHLICK_HALF_SAMPLE: return result_component(schlick_half_sample(N(), V(), x(7), x(8), x(9), x(10)));
+    case SBRDF_PARITY_PHONG_SAMPLE: return result_component(phong_sample(N(), V(), x(7), x(8), x(9), x(10)));
+    case SBRDF_PARITY_BLINN_PHONG_SAMPLE: return result_component(blinn_phong_sample(N(), V(), x(7), x(8), x(9), x(10)));
+    case SBRDF_PARITY_GAUSSIAN_SAMPLE: return result_component(gaussian_sample(N(), V(), x(7), x(8), x(9), x(10)));
+    case SBRDF_PARITY_GAUSSIAN_HALF_SAMPLE: return result_component(gaussian_half_sample(N(), V(), x(7), x(8), x(9), x(10)));
+    case SBRDF_PARITY_MODIFIED_SCHLICK_PDF: return modified_schlick_pdf(x(1), x(2), x(3), x(4));
+    case SBRDF_PARITY_MODIFIED_SCHLICK_HALF_PDF: return modified_schlick_half_pdf(x(1), x(2), x(3), x(4));
+    case SBRDF_PARITY_SCHLICK_PDF: return schlick_pdf(x(1), x(2), x(3), x(4));
+    case SBRDF_PARITY_SCHLICK_HALF_PDF: return schlick_half_pdf(x(1), x(2), x(3), x(4));
+    case SBRDF_PARITY_PHONG_PDF: return phong_pdf(x(1), x(2), x(3), x(4));
+    case SBRDF_PARITY_BLINN_PHONG_PDF: return blinn_phong_pdf(x(1), x(2), x(3), x(4));
+    case SBRDF_PARITY_GAUSSIAN_PDF: return gaussian_pdf(x(1), x(2), x(3), x(4));
+    case SBRDF_PARITY_GAUSSIAN_HALF_PDF: return gaussian_half_pdf(x(1), x(2), x(3), x(4));
+    case SBRDF_PARITY_SAMPLE_LOBE:
+      return visit_model(static_cast<model>(as_int(a[0])),
+                         [&](auto tag) { return lobe_component(sample_lobe<decltype(tag)::value>(x(1), x(2))); });
+    case SBRDF_PARITY_LOBE_PDF:
+      return visit_model(static_cast<model>(as_int(a[0])),
+                         [&](auto tag) { return lobe_pdf<decltype(tag)::value>(x(1), x(2)); });
     case SBRDF_PARITY_PDF: return pdf(static_cast<model>(as_int(a[0])), x(1), x(2), x(3), x(4));
-    case SBRDF_PARITY_PDF_VEC:
-      return pdf(static_cast<model>(as_int(a[0])), as_vec3<T>(a + 1), as_vec3<T>(a + 4), as_vec3<T>(a + 7), x(10));
+    case SBRDF_PARITY_PDF_VEC: return pdf(static_cast<model>(as_int(a[0])), N(), V(), as_vec3<T>(a + 7), x(10));
     default: break;
   }
   return T(std::numeric_limits<double>::quiet_NaN());

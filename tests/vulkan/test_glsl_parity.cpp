@@ -924,6 +924,17 @@ TEST_CASE("GLSL parity: importance sampling", "[parity][vulkan]") {
     ++k;
   }
   const input_set xin = share(sampling_xi_n(kSeed + 43));
+  const input_set svec = share(sampling_vec_inputs(false, kSeed + 47));
+  const input_set tris = share(tri);
+  // The per-model wrappers on the first 1/8 of the dispatchers' inputs (they only forward).
+  const input_set svec_small = share(std::vector<float>(svec->begin(), svec->begin() + std::ptrdiff_t(svec->size() / 8)));
+  const input_set tris_small = share(std::vector<float>(tri.begin(), tri.begin() + std::ptrdiff_t(tri.size() / 8)));
+  std::vector<float> mxi, mu;
+  {
+    const std::vector<float> a = sampling_xi_n(kSeed + 51), b = sampling_u_n(kSeed + 53);
+    for (std::size_t i = 0; i < a.size() / 2; ++i) mxi.insert(mxi.end(), {float(i % model_count), a[2 * i], a[2 * i + 1]});
+    for (std::size_t i = 0; i < b.size() / 2; ++i) mu.insert(mu.end(), {float(i % model_count), b[2 * i], b[2 * i + 1]});
+  }
   const input_set uin = share(sampling_u_n(kSeed + 45));
   const std::size_t S = kSamplingStride, E = 64;
   run_cases({
@@ -942,9 +953,27 @@ TEST_CASE("GLSL parity: importance sampling", "[parity][vulkan]") {
       make_case(SBRDF_PARITY_SCHLICK_LOBE_PDF, "schlick_lobe_pdf", group::sampling, 2, uin, kLog, S, E),
       make_case(SBRDF_PARITY_COSINE_POWER_LOBE_PDF, "cosine_power_lobe_pdf", group::sampling, 2, uin, kPow, S, E),
       make_case(SBRDF_PARITY_GAUSSIAN_LOBE_PDF, "gaussian_lobe_pdf", group::sampling, 2, uin, kExp, S, E),
-      make_case(SBRDF_PARITY_SAMPLE, "sample(model, N, V, n, coef, xi1, xi2)", group::sampling, 11,
-                share(sampling_vec_inputs(false, kSeed + 47)), kSampling, S, E, 6),
-      make_case(SBRDF_PARITY_PDF, "pdf(model, NoL, NoV, LoV, n)", group::sampling, 5, share(tri), kSampling, S, E),
+      make_case(SBRDF_PARITY_SAMPLE, "sample(model, N, V, n, coef, xi1, xi2)", group::sampling, 11, svec, kSampling,
+                S, E, 6),
+      make_case(SBRDF_PARITY_PDF, "pdf(model, NoL, NoV, LoV, n)", group::sampling, 5, tris, kSampling, S, E),
+      make_case(SBRDF_PARITY_SAMPLE_LOBE, "sample_lobe<M>(xi, n)", group::sampling, 3, share(mxi), kSampling, S, E, 4),
+      make_case(SBRDF_PARITY_LOBE_PDF, "lobe_pdf<M>(u, n)", group::sampling, 3, share(mu), kSampling, S, E),
+      make_case(SBRDF_PARITY_MODIFIED_SCHLICK_SAMPLE, "modified_schlick_sample", group::sampling, 11, svec_small, kSampling, S, E, 6),
+      make_case(SBRDF_PARITY_MODIFIED_SCHLICK_HALF_SAMPLE, "modified_schlick_half_sample", group::sampling, 11, svec_small, kSampling, S, E, 6),
+      make_case(SBRDF_PARITY_SCHLICK_SAMPLE, "schlick_sample", group::sampling, 11, svec_small, kSampling, S, E, 6),
+      make_case(SBRDF_PARITY_SCHLICK_HALF_SAMPLE, "schlick_half_sample", group::sampling, 11, svec_small, kSampling, S, E, 6),
+      make_case(SBRDF_PARITY_PHONG_SAMPLE, "phong_sample", group::sampling, 11, svec_small, kSampling, S, E, 6),
+      make_case(SBRDF_PARITY_BLINN_PHONG_SAMPLE, "blinn_phong_sample", group::sampling, 11, svec_small, kSampling, S, E, 6),
+      make_case(SBRDF_PARITY_GAUSSIAN_SAMPLE, "gaussian_sample", group::sampling, 11, svec_small, kSampling, S, E, 6),
+      make_case(SBRDF_PARITY_GAUSSIAN_HALF_SAMPLE, "gaussian_half_sample", group::sampling, 11, svec_small, kSampling, S, E, 6),
+      make_case(SBRDF_PARITY_MODIFIED_SCHLICK_PDF, "modified_schlick_pdf", group::sampling, 5, tris_small, kSampling, S, E),
+      make_case(SBRDF_PARITY_MODIFIED_SCHLICK_HALF_PDF, "modified_schlick_half_pdf", group::sampling, 5, tris_small, kSampling, S, E),
+      make_case(SBRDF_PARITY_SCHLICK_PDF, "schlick_pdf", group::sampling, 5, tris_small, kSampling, S, E),
+      make_case(SBRDF_PARITY_SCHLICK_HALF_PDF, "schlick_half_pdf", group::sampling, 5, tris_small, kSampling, S, E),
+      make_case(SBRDF_PARITY_PHONG_PDF, "phong_pdf", group::sampling, 5, tris_small, kSampling, S, E),
+      make_case(SBRDF_PARITY_BLINN_PHONG_PDF, "blinn_phong_pdf", group::sampling, 5, tris_small, kSampling, S, E),
+      make_case(SBRDF_PARITY_GAUSSIAN_PDF, "gaussian_pdf", group::sampling, 5, tris_small, kSampling, S, E),
+      make_case(SBRDF_PARITY_GAUSSIAN_HALF_PDF, "gaussian_half_pdf", group::sampling, 5, tris_small, kSampling, S, E),
       make_case(SBRDF_PARITY_PDF_VEC, "pdf(model, N, V, L, n)", group::sampling, 11,
                 share(sampling_vec_inputs(true, kSeed + 49)), kSampling, S, E),
   });
