@@ -271,6 +271,32 @@ TEST_CASE("sampling: chi-square goodness of fit of the samples against pdf", "[s
                                        << case_significance);
 }
 
+TEST_CASE("sampling: the chi-square test rejects samples from a different pdf and writes its histograms",
+          "[sampling]") {
+  // Samples at n = 10 against the expected counts of n = 12: a 20% error in n must be rejected far
+  // below the per-case level, else the goodness-of-fit test above could not fail.
+  std::vector<double> expected = cell_integrals<sb::model::modified_schlick>(12, 45).integrals;
+  for (double& e : expected) e *= chi2_samples;
+  const geometry g(deg(45));
+  std::vector<double> observed(expected.size(), 0);
+  sb::detail::splitmix64 rng{4242};
+  for (std::size_t k = 0; k < chi2_samples; ++k) {
+    double xi1 = rng.uniform(), xi2 = rng.uniform();
+    observed[g.cell(sb::sample<sb::model::modified_schlick>(g.N, g.V, 10.0, 1.0, xi1, xi2).L)] += 1;
+  }
+  chi2_outcome o = chi_square(expected, observed);
+  INFO("chi2 = " << o.chi2 << ", dof = " << o.dof << ", p = " << o.p_value);
+  CHECK(o.p_value < 1e-12);
+  const std::string path = write_histograms("self_check_n10_vs_n12", expected, observed);
+  INFO("histograms at " << path);
+  std::ifstream f(path);
+  std::string first;
+  std::getline(f, first);
+  CHECK(first.rfind("# self_check_n10_vs_n12", 0) == 0);
+  f.close();
+  std::filesystem::remove(path);
+}
+
 TEST_CASE("sampling: the pdf integrates to 1 over the sphere", "[sampling]") {
   double worst = 0;
   std::string worst_case;
