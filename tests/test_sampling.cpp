@@ -30,9 +30,13 @@ constexpr double chi2_family_significance = 0.01;
 // Samples per chi-square case: enough that the cells with the lobe's tail carry counts >= 5, small
 // enough that the 120 cases run in a few seconds.
 constexpr std::size_t chi2_samples = 200000;
-// Grid over the sphere in the frame of the mirror direction R: cos(theta') x phi'. 20 x 40 is
-// PBRT-v4's resolution; the cone edge R.L = 0 of the reflect lobes is a cell boundary.
+// Grid over the sphere in the frame of the mirror direction R: 20 rows in z = cos(theta') x 40
+// columns in phi' (PBRT-v4's 20 x 40). The rows are [-1, 0] and then 19 rows geometric in 1 - z
+// from 1 down to chi2_peak_scale / max(n, 1), plus the cap above: every lobe, however narrow,
+// spreads over many rows (a uniform grid in z puts all of a lobe at n = 1000 into its top row and
+// tests only the tail). The cone edge R.L = 0 of the reflect lobes is the row boundary z = 0.
 constexpr int chi2_cos_cells = 20;
+constexpr double chi2_peak_scale = 0.01;
 constexpr int chi2_phi_cells = 40;
 // Cells with an expected count below 5 are pooled (the chi-square approximation needs >= 5).
 constexpr double chi2_min_expected = 5;
@@ -112,17 +116,26 @@ struct geometry {
     double s = std::sqrt(std::max(0.0, 1 - z * z));
     return z * R + s * (std::cos(phi) * b1 + std::sin(phi) * b2);
   }
-  // Cell index of L on the grid, clamped into range.
-  int cell(const glm::dvec3& L) const {
+  // Cell index of L on the grid of row edges `z_edges` (ascending, chi2_cos_cells + 1), clamped.
+  int cell(const glm::dvec3& L, const std::vector<double>& z_edges) const {
     double z = glm::dot(L, R);
     double phi = std::atan2(glm::dot(L, b2), glm::dot(L, b1));
-    int i = static_cast<int>((z + 1) / 2 * chi2_cos_cells);
+    int i = static_cast<int>(std::upper_bound(z_edges.begin(), z_edges.end(), z) - z_edges.begin()) - 1;
     int j = static_cast<int>((phi + sb::pi_v<double>) / (2 * sb::pi_v<double>) * chi2_phi_cells);
     i = std::min(std::max(i, 0), chi2_cos_cells - 1);
     j = std::min(std::max(j, 0), chi2_phi_cells - 1);
     return i * chi2_phi_cells + j;
   }
 };
+
+// Row edges in z for specularity n (see chi2_cos_cells).
+std::vector<double> z_edges(double n) {
+  std::vector<double> e = {-1.0, 0.0};
+  const double s_min = chi2_peak_scale / std::max(n, 1.0);
+  for (int k = 1; k < chi2_cos_cells - 1; ++k) e.push_back(1 - std::pow(s_min, double(k) / (chi2_cos_cells - 2)));
+  e.push_back(1.0);
+  return e;
+}
 
 // Integral of pdf<M> over each grid cell (nested adaptive Gauss-Kronrod, z outer with the peak
 // breakpoints 1 - 4^j / n inside the cell, phi inner). Also counts the cells whose integrals did
@@ -133,8 +146,9 @@ std::vector<double> compute_cell_integrals(const geometry& g, double n, int& unc
   unconverged = 0;
   std::vector<double> peak;
   for (double s = 1 / n; s < 1; s *= 4) peak.push_back(1 - s);
+  const std::vector<double> edges = z_edges(n);
   for (int i = 0; i < chi2_cos_cells; ++i) {
-    double z0 = -1 + 2.0 * i / chi2_cos_cells, z1 = -1 + 2.0 * (i + 1) / chi2_cos_cells;
+    double z0 = edges[i], z1 = edges[i + 1];
     std::vector<double> pts;
     for (double p : peak)
       if (p > z0 && p < z1) pts.push_back(p);
@@ -212,7 +226,7 @@ std::string write_histograms(const std::string& name, const std::vector<double>&
                              const std::vector<double>& observed) {
   std::filesystem::path path = std::filesystem::absolute("sampling_chi2_" + name + ".txt");
   std::ofstream f(path);
-  f << "# " << name << ": grid " << chi2_cos_cells << " (cos theta' around R, rows) x " << chi2_phi_cells
+  f << "# " << name << ": grid " << chi2_cos_cells << " (cos theta' around R, rows: see z_edges()) x " << chi2_phi_cells
     << " (phi', columns)\n# observed\n";
   for (int i = 0; i < chi2_cos_cells; ++i) {
     for (int j = 0; j < chi2_phi_cells; ++j) f << observed[i * chi2_phi_cells + j] << (j + 1 < chi2_phi_cells ? " " : "\n");
@@ -241,6 +255,7 @@ double recomputed_weight(const geometry& g, const glm::dvec3& L, double n, doubl
 TEST_CASE("sampling: chi-square goodness of fit of the samples against pdf", "[sampling]") {
   const double case_significance = 1 - std::pow(1 - chi2_family_significance, 1.0 / chi2_case_count);
   double min_p = 1;
+  std::string min_case;
   std::uint64_t seed = 1;
   sb::for_each_model([&](auto tag) {
     constexpr sb::model M = decltype(tag)::value;
@@ -250,15 +265,19 @@ TEST_CASE("sampling: chi-square goodness of fit of the samples against pdf", "[s
         const double coef = sb::model_traits<M>::norm(n);
         std::vector<double> expected = cell_integrals<M>(n, ti).integrals;
         for (double& e : expected) e *= chi2_samples;
+        const std::vector<double> edges = z_edges(n);
         std::vector<double> observed(expected.size(), 0);
         sb::detail::splitmix64 rng{seed++};
         for (std::size_t k = 0; k < chi2_samples; ++k) {
           double xi1 = rng.uniform(), xi2 = rng.uniform();
-          observed[g.cell(sb::sample<M>(g.N, g.V, n, coef, xi1, xi2).L)] += 1;
+          observed[g.cell(sb::sample<M>(g.N, g.V, n, coef, xi1, xi2).L, edges)] += 1;
         }
         chi2_outcome o = chi_square(expected, observed);
-        min_p = std::min(min_p, o.p_value);
         const std::string name = std::string(sb::info(M).name) + "_n" + std::to_string(n) + "_theta" + std::to_string(ti);
+        if (o.p_value < min_p) {
+          min_p = o.p_value;
+          min_case = name;
+        }
         INFO("model " << sb::info(M).name << ", n = " << n << ", theta_i = " << ti << " deg: chi2 = " << o.chi2
                       << ", dof = " << o.dof << ", p = " << o.p_value << " (case level " << case_significance << ")");
         bool ok = !o.impossible && o.p_value >= case_significance;
@@ -267,8 +286,8 @@ TEST_CASE("sampling: chi-square goodness of fit of the samples against pdf", "[s
       }
     }
   });
-  WARN("chi-square: smallest p-value " << min_p << " over " << chi2_case_count << " cases, per-case level "
-                                       << case_significance);
+  WARN("chi-square: smallest p-value " << min_p << " (" << min_case << ") over " << chi2_case_count
+                                       << " cases, per-case level " << case_significance);
 }
 
 TEST_CASE("sampling: the chi-square test rejects samples from a different pdf and writes its histograms",
@@ -277,12 +296,13 @@ TEST_CASE("sampling: the chi-square test rejects samples from a different pdf an
   // below the per-case level, else the goodness-of-fit test above could not fail.
   std::vector<double> expected = cell_integrals<sb::model::modified_schlick>(12, 45).integrals;
   for (double& e : expected) e *= chi2_samples;
+  const std::vector<double> edges = z_edges(12);
   const geometry g(deg(45));
   std::vector<double> observed(expected.size(), 0);
   sb::detail::splitmix64 rng{4242};
   for (std::size_t k = 0; k < chi2_samples; ++k) {
     double xi1 = rng.uniform(), xi2 = rng.uniform();
-    observed[g.cell(sb::sample<sb::model::modified_schlick>(g.N, g.V, 10.0, 1.0, xi1, xi2).L)] += 1;
+    observed[g.cell(sb::sample<sb::model::modified_schlick>(g.N, g.V, 10.0, 1.0, xi1, xi2).L, edges)] += 1;
   }
   chi2_outcome o = chi_square(expected, observed);
   INFO("chi2 = " << o.chi2 << ", dof = " << o.dof << ", p = " << o.p_value);
