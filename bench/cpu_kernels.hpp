@@ -88,7 +88,8 @@ template <class T>
 inline T hand_modified_schlick_lobe(T u, T n) {
   T uc = u > T(0) ? u : T(0);
   uc = uc < T(1) ? uc : T(1);
-  T nc = n > T(0) ? n : T(0);
+  T nc = n > T(0) ? n : T(0);  // lobe_specularity: max(n, 0) capped at the largest finite value
+  nc = nc < std::numeric_limits<T>::max() ? nc : std::numeric_limits<T>::max();
   T d = nc * (T(1) - uc) + T(1.25) * uc;
   T den = T(1.25) * d * d;
   den = den > std::numeric_limits<T>::min() ? den : std::numeric_limits<T>::min();
@@ -100,7 +101,9 @@ template <class T>
 inline T hand_phong_lobe(T u, T n) {
   T uc = u > T(0) ? u : T(0);
   uc = uc < T(1) ? uc : T(1);
-  T v = std::pow(uc, n > T(0) ? n : T(0));
+  T nc = n > T(0) ? n : T(0);
+  nc = nc < std::numeric_limits<T>::max() ? nc : std::numeric_limits<T>::max();
+  T v = std::pow(uc, nc);
   return uc > T(0) ? v : T(0);
 }
 
