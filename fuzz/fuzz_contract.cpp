@@ -445,10 +445,9 @@ void check_sampling(generator<T>& g, stats& s) {
     // u may leave [0, 1] by rounding: by one ulp above 1 (schlick, float, n ~ 1e9) and by
     // cos(float(pi/2)) = -4.4e-8 below 0 (gaussian, float, xi -> 1); docs/fuzzing.md, "open".
     const T ulp = T(2) * std::numeric_limits<T>::epsilon();
-    // xi <= 0 at the removable singularity (n = c = 1.25 modified Schlick, n = 1 Schlick) gives
-    // ratio = 0/0 = NaN (docs/fuzzing.md, "open"; sample() itself selects it away), so the
-    // ranges are checked for xi > 0.
-    if (finite_all(x1, n) && x1 > 0 && !(ls.cos_theta >= -ulp && ls.cos_theta <= 1 + ulp && std::isfinite(ls.density) &&
+    // (xi <= 0 at the removable singularity, n = 1.25 modified Schlick and n = 1 Schlick, gave
+    // ratio = 0/0 = NaN until 1b2e6ca; every xi is checked again since.)
+    if (finite_all(x1, n) && !(ls.cos_theta >= -ulp && ls.cos_theta <= 1 + ulp && std::isfinite(ls.density) &&
                                ls.density >= 0 && std::isfinite(ls.ratio) && ls.ratio >= 0 && ls.sin_theta >= 0 &&
                                ls.sin_theta <= 1 + ulp))
       fail(s, "sample_lobe outside its ranges", name, x1, n, ls.cos_theta, ls.density, ls.ratio);
