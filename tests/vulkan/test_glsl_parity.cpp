@@ -295,10 +295,29 @@ void compare_one(const function_case& f, const std::vector<float>& gpu, std::siz
   s.max_rel_double = std::max(s.max_rel_double, rel_d);
 }
 
+// SCHLICKBRDF_PARITY_CPU_STRIDE=k (a positive integer, default 1): the CPU side (the C++ twins
+// and the intervals) checks the edge block and every k-th input after it; the GPU still
+// evaluates every input. The asan-ubsan test preset sets 8: there the sanitizers look for memory
+// and undefined-behaviour errors in the harness and the twins, and the Release run gives the full
+// numerical coverage. 0 means the variable is set but invalid (the test cases then fail).
+std::size_t cpu_stride() {
+  static const std::size_t stride = [] {
+    const char* v = std::getenv("SCHLICKBRDF_PARITY_CPU_STRIDE");
+    if (v == nullptr || *v == '\0') return std::size_t(1);
+    char* end = nullptr;
+    const long k = std::strtol(v, &end, 10);
+    return *end == '\0' && k >= 1 && k <= 1000000 ? std::size_t(k) : std::size_t(0);
+  }();
+  return stride;
+}
+
 stats compare_range(const function_case& f, const std::vector<float>& gpu, std::size_t begin, std::size_t end) {
   stats s;
-  for (std::size_t i = begin; i < end; ++i)
+  const std::size_t stride = cpu_stride();
+  for (std::size_t i = begin; i < end; ++i) {
+    if (i >= f.edge_block && i % stride != 0) continue;
     for (int c = 0; c < f.out_arity; ++c) compare_one(f, gpu, i, c, s);
+  }
   return s;
 }
 
@@ -424,6 +443,7 @@ std::vector<std::vector<float>> run_group(compute_runner& runner, const std::vec
 
 // Evaluates the three C++ instantiations for one case, checks and prints its table row.
 void check_function(const function_case& f, const std::vector<float>& gpu) {
+  if (cpu_stride() == 0) FAIL("SCHLICKBRDF_PARITY_CPU_STRIDE is not a positive integer up to 10^6");
   const std::size_t count = f.count();
   const auto t0 = std::chrono::steady_clock::now();
   std::vector<stats> parts(kThreads);
