@@ -8,6 +8,9 @@ if(NOT TARGET schlickbrdf_cli)
   message(FATAL_ERROR "SCHLICKBRDF_BUILD_TESTS needs SCHLICKBRDF_BUILD_EXAMPLES (the CLI is under test)")
 endif()
 add_executable(schlickbrdf_tests main.cpp ${SCHLICKBRDF_TEST_SOURCES})
+# Catch2's own implementation needs no optimization: -O0 cuts this file's build from 90 s to a
+# fraction under the sanitizer build (Catch2 v2 is one large header).
+set_source_files_properties(main.cpp PROPERTIES COMPILE_OPTIONS "$<$<CXX_COMPILER_ID:GNU,Clang,AppleClang>:-O0>")
 target_link_libraries(schlickbrdf_tests PRIVATE schlickbrdf::schlickbrdf schlickbrdf_cli schlickbrdf_warnings)
 target_include_directories(schlickbrdf_tests PRIVATE "${CMAKE_CURRENT_SOURCE_DIR}")
 find_package(Boost 1.74 QUIET)

@@ -5,6 +5,8 @@ find_package(Catch2 2 REQUIRED)
 include(Catch)
 
 add_executable(cpu_render_tests main.cpp test_cpu_render.cpp)
+# Catch2's own implementation needs no optimization (build time; see tests/CMakeLists.txt).
+set_source_files_properties(main.cpp PROPERTIES COMPILE_OPTIONS "$<$<CXX_COMPILER_ID:GNU,Clang,AppleClang>:-O0>")
 target_link_libraries(cpu_render_tests PRIVATE cpu_render_core schlickbrdf_warnings Catch2::Catch2)
 # Same rounding as the renderer (no fma contraction), so "equals the BRDF times N.L" is exact.
 target_compile_options(cpu_render_tests PRIVATE $<$<CXX_COMPILER_ID:GNU,Clang,AppleClang>:-ffp-contract=off>)

@@ -23,6 +23,9 @@ sbrdf_add_spirv_header(sbrdf_vk_test_shaders
 
 file(GLOB SBRDF_VK_TEST_SOURCES CONFIGURE_DEPENDS "${CMAKE_CURRENT_SOURCE_DIR}/test_*.cpp")
 add_executable(schlickbrdf_vulkan_tests vk_test_main.cpp vk_test_support.hpp ${SBRDF_VK_TEST_SOURCES})
+# vk_test_main.cpp holds Catch2's implementation: no optimization needed (build time; see
+# tests/CMakeLists.txt).
+set_source_files_properties(vk_test_main.cpp PROPERTIES COMPILE_OPTIONS "$<$<CXX_COMPILER_ID:GNU,Clang,AppleClang>:-O0>")
 target_link_libraries(schlickbrdf_vulkan_tests PRIVATE
   sbrdf_vk_runner sbrdf_vk_test_shaders schlickbrdf::schlickbrdf schlickbrdf_warnings Catch2::Catch2)
 target_compile_definitions(schlickbrdf_vulkan_tests PRIVATE "SBRDF_LOCAL_SIZE=${SBRDF_VK_LOCAL_SIZE}")
