@@ -381,16 +381,15 @@ void check_sampling(generator<T>& g, stats& s) {
   using vec = glm::vec<3, T>;
   const vec N = direction(g), V = direction(g);
   const T n = g.specularity(), x1 = xi(g), x2 = xi(g);
-  // The finiteness contract is checked for vectors of length <= 1e3 (zero included): longer ones
-  // (the generator scales up to 1e20, or any bit pattern) overflow inside the sampler, which
-  // returns inf weights or NaN directions there (docs/fuzzing.md, "open"); they still must not crash.
-  auto moderate = [](const vec& v) {
-    return finite_vec(v) && glm::length(glm::dvec3(v)) <= 1e3;
-  };
-  const bool finite_in = moderate(N) && moderate(V) && std::isfinite(n) && std::isfinite(x1) && std::isfinite(x2);
+  // The finiteness contract holds for every finite vector (zero, 10^+-20 and raw bits included):
+  // where the sampler's dot products overflow the sample is invalid, weight 0, pdf 0, L = N.
+  // (Until the fix, vectors longer than about 5e12 in float gave inf weights and NaN directions.)
+  const bool finite_in = finite_vec(N) && finite_vec(V) && std::isfinite(n) && std::isfinite(x1) && std::isfinite(x2);
   const bool unit = finite_in && std::abs(glm::length(N) - T(1)) < T(1e-5) && std::abs(glm::length(V) - T(1)) < T(1e-5);
-  // Above n = 1e4 the double relations drift to 1e-5 relative (u within 1/n of 1 recomputed
-  // from L); tests/test_sampling.cpp owns the accuracy claims, the fuzzer the contract.
+  // Above n = 1e4 the double relations drift like n eps (u within 1/n of 1 recomputed from L's
+  // rounded components; with exactly unit N, V about 3.4 n eps for the pdf and 15 n eps for the
+  // weight, 7.6e-6 and 3.1e-5 at n = 1e10, docs/sampling.md; the fuzzer's N, V are unit only to
+  // 1e-5, which adds more): inherent, not a contract; tests/test_sampling.cpp owns the accuracy.
   const T n_hi = T(1e4);
   const bool in_domain = n >= T(1e-3) && n <= n_hi;
   const T tol = sampling_rel_tol<T>();
@@ -408,6 +407,9 @@ void check_sampling(generator<T>& g, stats& s) {
       if (!finite_vec(r.L) || !std::isfinite(r.pdf) || !(r.pdf >= 0) || !std::isfinite(r.weight) || !(r.weight >= 0))
         fail(s, "sample not finite or negative", name, n, x1, x2, r.pdf, r.weight);
       if (!r.valid && r.weight != 0) fail(s, "invalid sample with weight != 0", name, n, x1, x2, r.pdf, r.weight);
+      const T pv = sb::pdf<M>(N, V, r.L, n);
+      ++s.inputs;
+      if (!(std::isfinite(pv) && pv >= 0)) fail(s, "pdf(N, V, L) not finite or negative", name, n, x1, x2, pv, r.pdf);
       const T nl = glm::dot(N, r.L), nv = glm::dot(N, V);
       if (r.valid && !(r.pdf > 0 && nl > 0 && nv > 0)) fail(s, "valid sample below the horizon or with pdf 0", name, n, x1, x2, nl, r.pdf);
       // The relations, in double only, where the drawn lobe cosine is not at an end of [0, 1]
@@ -442,14 +444,13 @@ void check_sampling(generator<T>& g, stats& s) {
     // The lobe-cosine draw: u in [0, 1], density and ratio finite and >= 0.
     sb::lobe_sample<T> ls = sb::sample_lobe<M>(x1, n);
     ++s.inputs;
-    // u may leave [0, 1] by rounding: by one ulp above 1 (schlick, float, n ~ 1e9) and by
-    // cos(float(pi/2)) = -4.4e-8 below 0 (gaussian, float, xi -> 1); docs/fuzzing.md, "open".
-    const T ulp = T(2) * std::numeric_limits<T>::epsilon();
+    // u in [0, 1] exactly: it left [0, 1] by one rounding (1 + 2^-23 for schlick in float at
+    // n ~ 1e9, cos(float(pi/2)) = -4.4e-8 for the gaussian in float at xi -> 1) until it was clamped.
     // (xi <= 0 at the removable singularity, n = 1.25 modified Schlick and n = 1 Schlick, gave
     // ratio = 0/0 = NaN until 1b2e6ca; every xi is checked again since.)
-    if (finite_all(x1, n) && !(ls.cos_theta >= -ulp && ls.cos_theta <= 1 + ulp && std::isfinite(ls.density) &&
+    if (finite_all(x1, n) && !(ls.cos_theta >= 0 && ls.cos_theta <= 1 && std::isfinite(ls.density) &&
                                ls.density >= 0 && std::isfinite(ls.ratio) && ls.ratio >= 0 && ls.sin_theta >= 0 &&
-                               ls.sin_theta <= 1 + ulp))
+                               ls.sin_theta <= 1))
       fail(s, "sample_lobe outside its ranges", name, x1, n, ls.cos_theta, ls.density, ls.ratio);
   });
 }

@@ -13,6 +13,7 @@
 #include <limits>
 #include <map>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include <glm/geometric.hpp>
@@ -465,6 +466,108 @@ TEST_CASE("sampling: results are finite for hostile input and invalid samples we
       }
     }
   });
+}
+
+// Found by the contract fuzzer (docs/fuzzing.md, bugs 6 and 7): finite but huge, unnormalized N, V
+// overflowed inside the sampler (the reflect axis 2 (N.V) N grows like the cube of the length, so
+// float overflowed from about 5e12): inf weights of "valid" samples and NaN directions.
+TEST_CASE("sampling: huge unnormalized vectors give finite results and invalid samples of weight 0", "[sampling][bad_input]") {
+  auto check = [](auto scale) {
+    using T = decltype(scale);
+    using vec = glm::vec<3, T>;
+    const vec N(T(0), T(0), scale), V(T(0.6) * scale, T(0), T(0.8) * scale);
+    sb::for_each_model([&](auto tag) {
+      constexpr sb::model M = decltype(tag)::value;
+      for (T n : {T(1e-6), T(10), T(1e4), T(1e10)}) {
+        for (T xi1 : {T(0), T(0.5), T(0.999)}) {
+          const sb::sample_result<T> r = sb::sample<M>(N, V, n, T(1), xi1, T(0.25));
+          const sb::sample_result<T> rr = sb::sample(M, N, V, n, T(1), xi1, T(0.25));
+          const T p = sb::pdf<M>(N, V, r.L, n);
+          const T pm = sb::pdf(M, N, V, V, n);
+          INFO(sb::info(M).name << " scale " << scale << " n " << n << " xi1 " << xi1 << ": L " << r.L.x << " "
+                                << r.L.y << " " << r.L.z << " pdf " << r.pdf << " weight " << r.weight << " valid "
+                                << r.valid << " pdf(N, V, L) " << p);
+          REQUIRE(std::isfinite(r.L.x));
+          REQUIRE(std::isfinite(r.L.y));
+          REQUIRE(std::isfinite(r.L.z));
+          REQUIRE(std::isfinite(r.pdf));
+          REQUIRE(r.pdf >= 0);
+          REQUIRE(std::isfinite(r.weight));
+          REQUIRE(r.weight >= 0);
+          REQUIRE(std::isfinite(p));
+          REQUIRE(p >= 0);
+          REQUIRE(std::isfinite(pm));
+          REQUIRE(pm >= 0);
+          if (!r.valid) REQUIRE(r.weight == 0);
+          REQUIRE(rr.valid == r.valid);
+          REQUIRE(rr.weight == r.weight);
+        }
+      }
+    });
+  };
+  // The fuzzer's lengths 1e13 .. 1e20 in float (1e18: inf weight with valid == true, 2e19: NaN L).
+  for (float scale : {1e13f, 1e18f, 1e19f, 2e19f, 1e20f, 1e30f, 3e38f}) check(scale);
+  for (double scale : {1e103, 1e150, 1e200, 1e308}) check(scale);
+  // The overflow case itself: L, pdf replaced (L = N, pdf 0), weight 0, invalid.
+  const glm::vec3 N(0, 0, 1e18f), V(0.6e18f, 0, 0.8e18f);
+  const sb::sample_result<float> r = sb::sample<sb::model::phong>(N, V, 10.0f, 1.0f, 0.5f, 0.25f);
+  CHECK(!r.valid);
+  CHECK(r.weight == 0);
+  CHECK(r.pdf == 0);
+  CHECK(r.L == N);
+}
+
+// Found by the contract fuzzer (docs/fuzzing.md, bug 7): u left [0, 1] by one rounding in float.
+TEST_CASE("sampling: sample_lobe cosines stay in the unit interval", "[sampling][edges]") {
+  // schlick at n ~ 1e9 gave u = 1 + 2^-23.
+  for (auto [xi, n] : {std::pair<float, float>{0x1.d3f2d4p-1f, 0x1.6106d2p+30f}, {0x1.e0d55cp-1f, 0x1.a0aa28p+28f},
+                       {0x1.a885f2p-1f, 0x1.27be98p+31f}}) {
+    const sb::lobe_sample<float> l = sb::schlick_sample_lobe(xi, n);
+    INFO("schlick xi " << xi << " n " << n << ": u - 1 = " << l.cos_theta - 1.0f << ", sin " << l.sin_theta);
+    CHECK(l.cos_theta <= 1.0f);
+    CHECK(l.cos_theta >= 0.0f);
+    CHECK(l.sin_theta >= 0.0f);
+    CHECK(l.sin_theta <= 1.0f);
+    CHECK(std::isfinite(l.density));
+    CHECK(std::isfinite(l.ratio));
+  }
+  // modified_schlick at n < c, xi = 1: linear_warp's v (the cosine there) gave 1 + 2^-23.
+  for (float n : {1.0f, 1e-6f, 0.5f}) {
+    const sb::lobe_sample<float> l = sb::modified_schlick_sample_lobe(1.0f, n);
+    INFO("modified_schlick xi 1 n " << n << ": u - 1 = " << l.cos_theta - 1.0f);
+    CHECK(l.cos_theta <= 1.0f);
+    CHECK(l.sin_theta >= 0.0f);
+  }
+  // gaussian at xi -> 1: alpha = float(pi / 2), cos(alpha) = -4.37e-8.
+  for (auto [xi, n] : {std::pair<float, float>{1.0f, 1e-6f}, {1.0f, 0.1f}, {0x1.fffffep-1f, 0.1f}}) {
+    const sb::lobe_sample<float> l = sb::gaussian_sample_lobe(xi, n);
+    INFO("gaussian xi " << xi << " n " << n << ": u = " << l.cos_theta << ", sin " << l.sin_theta);
+    CHECK(l.cos_theta >= 0.0f);
+    CHECK(l.cos_theta <= 1.0f);
+    CHECK(l.sin_theta <= 1.0f);
+  }
+  // Every lobe, a sweep of xi and n in float and double.
+  auto sweep = [](auto zero) {
+    using T = decltype(zero);
+    for (int i = 0; i <= 4096; ++i) {
+      const T xi = i == 4096 ? T(1) : T(i) / T(4096);
+      for (T n : {T(1e-6), T(0.1), T(1), T(1.25), T(10), T(1e4), T(4.4e8), T(1.5e9), T(1e10)}) {
+        for (int l = 0; l < 4; ++l) {
+          const sb::lobe_sample<T> d = l == 0   ? sb::modified_schlick_sample_lobe(xi, n)
+                                       : l == 1 ? sb::schlick_sample_lobe(xi, n)
+                                       : l == 2 ? sb::cosine_power_sample_lobe(xi, n)
+                                                : sb::gaussian_sample_lobe(xi, n);
+          INFO("lobe " << l << " xi " << xi << " n " << n << ": u " << d.cos_theta << " sin " << d.sin_theta);
+          REQUIRE(d.cos_theta >= T(0));
+          REQUIRE(d.cos_theta <= T(1));
+          REQUIRE(d.sin_theta >= T(0));
+          REQUIRE(d.sin_theta <= T(1));
+        }
+      }
+    }
+  };
+  sweep(0.0f);
+  sweep(0.0);
 }
 
 TEST_CASE("sampling: batch forms equal the single calls", "[sampling][batch]") {

@@ -48,6 +48,18 @@
 //    sphere), so it is > 0 for directions with a valid BRDF value 0, as the sampler produces them.
 //  - Every result is finite for finite input: denominators are floored (V.H at half_pdf_vh_floor),
 //    the series below replace the cancelling exp(x) - 1 and ln(1 + x), and 0/0 is selected away.
+//    Unnormalized input gives finite but meaningless results: where finite N, V are so long that
+//    the products overflow (above about 5e12 in float: 2 (N.V) N grows like the cube), a sample
+//    whose L, pdf or weight would not be finite is returned invalid with weight 0, pdf 0 and
+//    L = N, and pdf(N, V, L) returns 0 where it would not be finite (selects after the
+//    arithmetic, in both twins).
+//  - The lobe cosine u of sample_lobe is in [0, 1] and sin_theta in [0, 1] (held where each draw
+//    forms u, which could leave [0, 1] by one rounding in float).
+//  - Double accuracy at very high n: sample().pdf and .weight equal pdf(N, V, L) and
+//    f (N.L) / pdf(N, V, L) recomputed at the returned L to about 1e-12 for n <= 1e4, but the
+//    recomputation goes through L's rounded components, and a 1-ulp change of u moves the lobe by
+//    about n eps relative (u within 1/n of 1): the difference grows like n (docs/sampling.md has
+//    the measured numbers). The sampler's own pdf and weight are the consistent pair.
 //  - Near L = -V (half models) the pdf from the cosines is only as accurate as 1 + L.V (relative
 //    error about eps / (1 + L.V)); pdf(N, V, L) from the directions reaches eps / |L + V| and is
 //    the one to use there. Both hold V.H at half_pdf_vh_floor = sqrt(eps); such L lie below the
@@ -219,12 +231,15 @@ struct unit_draw {
 // lambda + 2 (1 - lambda) v (lambda in [0, 1]: 1 uniform, 0 the density 2v). Its CDF
 // (1 - lambda) v^2 + lambda v = x gives v = 2x / (lambda + sqrt(lambda^2 + 4 (1 - lambda) x)) (the
 // root without cancellation) and 1 - v = (1 - x) / ((1 - lambda)(1 + v) + lambda), whose
-// denominator is >= 1. The 0/0 at lambda = x = 0 is selected to v = 0.
+// denominator is >= 1. The 0/0 at lambda = x = 0 is selected to v = 0; v is held at 1, which the
+// quotient exceeded by one rounding at x = 1 (float, 1 + 2^-23 for modified Schlick at n < c,
+// where v is the lobe cosine itself; the fuzzer).
 template <class T>
 SBRDF_FUNC unit_draw<T> linear_warp(T x, T lambda) {
   T oml = T(1) - lambda;
   T den = lambda + std::sqrt(lambda * lambda + T(4) * oml * x);
   T v = den > T(0) ? T(2) * x / den : T(0);
+  v = v < T(1) ? v : T(1);
   T omv = (T(1) - x) / (oml * (T(1) + v) + lambda);
   return {v, omv};
 }
@@ -260,14 +275,16 @@ SBRDF_FUNC proposal_draw<T> inverse_square_draw(T v, T omv, T n, T C) {
 // q(u) = k / w on [0, 1], k = (C - n) / l, l = ln(C / n) (given, != 0): CDF Q(u) = ln(w / n) / l,
 // so for v = Q(u): u = (exp(v l) - 1) / (exp(l) - 1) = v exprel(v l) / exprel(l) and
 // 1 - u = (1 - v) exp(v l) exprel((1 - v) l) / exprel(l), exp(v l) = 1 + v l exprel(v l).
+// Where 1 - u < 1/2, u is taken as 1 - (1 - u) (as accurate, and <= 1 exactly): the quotient
+// came out one rounding above 1 (u = 1 + 2^-23 for schlick in float at n ~ 1e9, the fuzzer).
 template <class T>
 SBRDF_FUNC proposal_draw<T> inverse_linear_draw(T v, T omv, T n, T C, T l) {
   T e1 = exprel(l);
   T vl = v * l;
   T ev = exprel(vl);
   T eo = exprel(omv * l);
-  T u = v * ev / e1;
   T omu = omv * (T(1) + vl * ev) * eo / e1;
+  T u = omu < T(0.5) ? T(1) - omu : v * ev / e1;
   T w = n * omu + C * u;
   T k = (C - n) / l;
   return {u, omu, w, k};
@@ -295,10 +312,39 @@ SBRDF_FUNC T schlick_warp_lambda(T n, T L) {
   return (T(1) - n) / (T(1) + T(5) * n);
 }
 
+// The draws that end here give u in [0, 1] by construction: linear_warp's v held at 1,
+// inverse_square_draw's v n / d with d >= v n, inverse_linear_draw's 1 - (1 - u) for u > 1/2,
+// cosine_power's exp(t) <= 1 and 1 - (1 - u). (A clamp here instead costs the parity suite's interval model a decision at u = 1
+// for every narrow lobe, more than its path limit allows.)
 template <class T>
 SBRDF_FUNC lobe_sample<T> finish_lobe_sample(T u, T omu, T density, T ratio) {
   T s = std::sqrt(omu * (T(1) + u));
   return {u, s, density, ratio};
+}
+
+// -max <= x <= max (the largest finite value): false for +-inf and NaN, as comparisons (no
+// isfinite, so it is the same in the GLSL twin and works for the parity suite's interval type).
+// Not |x| <= max: the select forming |x| is a decision at x = 0, which the parity suite's
+// interval model cannot decide for the many results near 0.
+template <class T>
+SBRDF_FUNC bool finite_value(T x) {
+  const T m = std::numeric_limits<T>::max();
+  return x >= -m && x <= m;
+}
+
+// The last step of every sample: the weight is 0 unless valid, and a sample whose L, pdf or
+// weight is not finite (finite but unnormalized N, V longer than about 5e12 in float overflow in
+// the dot products) is invalid with weight 0, pdf 0 and L = N. Selects only, after the arithmetic.
+template <class T, glm::qualifier Q>
+SBRDF_FUNC sample_result<T, Q> finish_sample(const glm::vec<3, T, Q>& N, const glm::vec<3, T, Q>& L, T pdf,
+                                             T weight, bool valid) {
+  T w = valid ? weight : T(0);
+  // One test of the sum: an inf or NaN term makes it inf or NaN; finite terms overflow it only
+  // near the largest finite value, where the sample means nothing anyway (one decision, not
+  // five, for the parity suite's interval model).
+  bool finite = finite_value(pdf + w + L.x + L.y + L.z);
+  bool ok = valid && finite;
+  return {finite ? L : N, finite ? pdf : T(0), ok ? w : T(0), ok};
 }
 
 }  // namespace detail
@@ -446,11 +492,11 @@ SBRDF_FUNC lobe_sample<T> gaussian_sample_lobe(T xi, T n) {
   T alpha = std::sqrt(nonnegative(a2));
   const T half_pi = T(0.5) * pi_v<T>;
   alpha = alpha < half_pi ? alpha : half_pi;
-  T u = std::cos(alpha);
   T s = std::sin(alpha);
   T r = s > T(0) ? alpha / s : T(1);
   T density = T(2) * r * e / G;
   T ratio = G / (T(2) * r);
+  T u = saturate(std::cos(alpha));  // cos(float(pi/2)) = -4.4e-8 (float, xi -> 1): held at 0
   return {u, s, density, ratio};
 }
 
@@ -490,7 +536,7 @@ SBRDF_FUNC sample_result<T, Q> sample_reflect(const glm::vec<3, T, Q>& N, const 
   T pdf = ls.density / (T(2) * pi_v<T>);
   T weight = coef * (T(2) * pi_v<T>) * ls.ratio * NoL;
   bool valid = NoL > T(0) && NoV > T(0) && ls.cos_theta > T(0) && pdf > T(0);
-  return {L, pdf, valid ? weight : T(0), valid};
+  return finish_sample(N, L, pdf, weight, valid);
 }
 
 // half models: H around N, L = 2 (V.H) H - V.
@@ -513,7 +559,7 @@ SBRDF_FUNC sample_result<T, Q> sample_half(const glm::vec<3, T, Q>& N, const glm
   T pdf = ls.density / (T(8) * pi_v<T> * aVoH);
   T weight = coef * (T(8) * pi_v<T>) * ls.ratio * NoL * VoH;
   bool valid = NoL > T(0) && NoV > T(0) && VoH > T(0) && ls.cos_theta > T(0) && pdf > T(0);
-  return {L, pdf, valid ? weight : T(0), valid};
+  return finish_sample(N, L, pdf, weight, valid);
 }
 
 // Solid-angle pdf of a reflect model from its density of u: p(R.V) / (2 pi).
@@ -699,10 +745,12 @@ SBRDF_FUNC T half_pdf_vec(const glm::vec<3, T, Q>& N, const glm::vec<3, T, Q>& V
 template <model M, class T, glm::qualifier Q>
 SBRDF_FUNC T pdf(const glm::vec<3, T, Q>& N, const glm::vec<3, T, Q>& V, const glm::vec<3, T, Q>& L, T n) {
   check_floating<T>();
+  T p = T(0);
   if constexpr (info(M).param == parametrization::reflect)
-    return pdf<M>(detail::dot3(N, L), detail::dot3(N, V), detail::dot3(L, V), n);
+    p = pdf<M>(detail::dot3(N, L), detail::dot3(N, V), detail::dot3(L, V), n);
   else
-    return detail::half_pdf_vec<M>(N, V, L, n);
+    p = detail::half_pdf_vec<M>(N, V, L, n);
+  return detail::finite_value(p) ? p : T(0);  // overflowing dot products of huge vectors: 0
 }
 
 // Runtime model.

@@ -132,6 +132,7 @@ sbrdf_unit_draw sbrdf_linear_warp(float x, float lambda) {
   SBRDF_PRECISE float den = lambda + sqrt(lambda * lambda + 4.0 * oml * x);
   SBRDF_PRECISE float q = 2.0 * x / den;
   float v = den > 0.0 ? q : 0.0;
+  v = v < 1.0 ? v : 1.0;  // the quotient exceeded 1 by one rounding at x = 1
   SBRDF_PRECISE float omv = (1.0 - x) / (oml * (1.0 + v) + lambda);
   return sbrdf_unit_draw(v, omv);
 }
@@ -165,8 +166,10 @@ sbrdf_proposal_draw sbrdf_inverse_linear_draw(float v, float omv, float n, float
   float ev = sbrdf_exprel(vl);
   SBRDF_PRECISE float oml = omv * l;
   float eo = sbrdf_exprel(oml);
-  SBRDF_PRECISE float u = v * ev / e1;
   SBRDF_PRECISE float omu = omv * (1.0 + vl * ev) * eo / e1;
+  SBRDF_PRECISE float u_near_one = 1.0 - omu;  // <= 1 exactly (the quotient left [0, 1] there)
+  SBRDF_PRECISE float u_quotient = v * ev / e1;
+  float u = omu < 0.5 ? u_near_one : u_quotient;
   SBRDF_PRECISE float w = n * omu + C * u;
   SBRDF_PRECISE float k = (C - n) / l;
   return sbrdf_proposal_draw(u, omu, w, k);
@@ -187,9 +190,27 @@ float sbrdf_schlick_warp_lambda(float n, float L) {
   return n > 1.0 ? hi : lo;
 }
 
+// u in [0, 1] by construction for every draw that ends here (sampling.hpp).
 sbrdf_lobe_sample sbrdf_finish_lobe_sample(float u, float omu, float density, float ratio) {
   SBRDF_PRECISE float s = sqrt(omu * (1.0 + u));
   return sbrdf_lobe_sample(u, s, density, ratio);
+}
+
+// detail::finite_value: -FLT_MAX <= x <= FLT_MAX, false for +-inf and NaN. Comparisons, not
+// isinf/isnan; like every Inf/NaN guard here it relies on a driver that keeps infinities and NaN
+// (SignedZeroInfNanPreserve); without that the driver may do anything with them.
+bool sbrdf_finite_value(float x) {
+  return x >= -sbrdf_float_max && x <= sbrdf_float_max;
+}
+
+// detail::finish_sample: weight 0 unless valid; non-finite L, pdf or weight (finite but huge,
+// unnormalized N, V) give an invalid sample with weight 0, pdf 0 and L = N. Selects only.
+sbrdf_sample_result sbrdf_finish_sample(vec3 N, vec3 L, float pdf, float weight, bool valid) {
+  float w = valid ? weight : 0.0;
+  SBRDF_PRECISE float sum = pdf + w + L.x + L.y + L.z;  // inf or NaN if any term is
+  bool finite = sbrdf_finite_value(sum);
+  bool ok = valid && finite;
+  return sbrdf_sample_result(finite ? L : N, finite ? pdf : 0.0, ok ? w : 0.0, ok);
 }
 
 // ---- per lobe ----
@@ -310,7 +331,8 @@ sbrdf_lobe_sample sbrdf_gaussian_sample_lobe(float xi, float n) {
   SBRDF_PRECISE float alpha = sqrt(sbrdf_nonnegative(a2));
   const float half_pi = 0.5 * sbrdf_pi_v;
   alpha = alpha < half_pi ? alpha : half_pi;
-  SBRDF_PRECISE float u = cos(alpha);
+  SBRDF_PRECISE float cu = cos(alpha);
+  float u = sbrdf_saturate(cu);  // cos(float(pi/2)) = -4.4e-8 (xi -> 1): held at 0
   SBRDF_PRECISE float s = sin(alpha);
   SBRDF_PRECISE float rq = alpha / s;
   float r = s > 0.0 ? rq : 1.0;
@@ -348,7 +370,7 @@ sbrdf_sample_result sbrdf_sample_reflect(vec3 N, vec3 V, sbrdf_lobe_sample ls, f
   SBRDF_PRECISE float pdf = ls.density / (2.0 * sbrdf_pi_v);
   SBRDF_PRECISE float weight = coef * (2.0 * sbrdf_pi_v) * ls.ratio * NoL;
   bool valid = NoL > 0.0 && NoV > 0.0 && ls.cos_theta > 0.0 && pdf > 0.0;
-  return sbrdf_sample_result(L, pdf, valid ? weight : 0.0, valid);
+  return sbrdf_finish_sample(N, L, pdf, weight, valid);
 }
 
 sbrdf_sample_result sbrdf_sample_half(vec3 N, vec3 V, sbrdf_lobe_sample ls, float coef, float xi2) {
@@ -368,7 +390,7 @@ sbrdf_sample_result sbrdf_sample_half(vec3 N, vec3 V, sbrdf_lobe_sample ls, floa
   SBRDF_PRECISE float pdf = ls.density / (8.0 * sbrdf_pi_v * aVoH);
   SBRDF_PRECISE float weight = coef * (8.0 * sbrdf_pi_v) * ls.ratio * NoL * VoH;
   bool valid = NoL > 0.0 && NoV > 0.0 && VoH > 0.0 && ls.cos_theta > 0.0 && pdf > 0.0;
-  return sbrdf_sample_result(L, pdf, valid ? weight : 0.0, valid);
+  return sbrdf_finish_sample(N, L, pdf, weight, valid);
 }
 
 float sbrdf_reflect_pdf(float density) {
@@ -518,9 +540,10 @@ float sbrdf_half_pdf_vec(int m, vec3 N, vec3 V, vec3 L, float n) {
 
 // C++ pdf(m, N, V, L, n).
 float sbrdf_pdf_vec(int m, vec3 N, vec3 V, vec3 L, float n) {
-  if (sbrdf_model_parametrization(m) == SBRDF_PARAMETRIZATION_REFLECT)
-    return sbrdf_pdf(m, sbrdf_dot3(N, L), sbrdf_dot3(N, V), sbrdf_dot3(L, V), n);
-  return sbrdf_half_pdf_vec(m, N, V, L, n);
+  float p = sbrdf_model_parametrization(m) == SBRDF_PARAMETRIZATION_REFLECT
+                ? sbrdf_pdf(m, sbrdf_dot3(N, L), sbrdf_dot3(N, V), sbrdf_dot3(L, V), n)
+                : sbrdf_half_pdf_vec(m, N, V, L, n);
+  return sbrdf_finite_value(p) ? p : 0.0;  // overflowing dot products of huge vectors: 0
 }
 
 #endif  // SBRDF_SAMPLING_GLSL
