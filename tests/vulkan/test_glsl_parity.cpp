@@ -835,13 +835,14 @@ TEST_CASE("GLSL parity: fast normalizations", "[parity][vulkan]") {
 #ifdef SBRDF_PARITY_HAVE_SAMPLING
 namespace {
 
-// Inputs per sampling function: 2^17, not 10^6 as elsewhere, to keep the group near 10 s: every
-// result that calls cos, sin, exp or log mismatches the C++ float value on a share of the inputs,
-// and each mismatch is decided by its own lavapipe-model interval (several per sample, one per
-// output component, each through every decision path of the sampler).
-constexpr std::size_t kSamplingInputs = std::size_t(1) << 17;
-// Intervals (check 2) on every kSamplingStride-th input after the edge block.
-constexpr std::size_t kSamplingStride = 8;
+// Inputs per sampling function: 2^20 (at least the 10^6 of the other groups). Every result that
+// calls cos, sin, exp or log mismatches the C++ float value on a share of the inputs, and each
+// mismatch is decided by its own lavapipe-model interval (one per output component, through every
+// decision path of the sampler): about 25 s for the group on the 2-core CI machine.
+constexpr std::size_t kSamplingInputs = std::size_t(1) << 20;
+// Intervals of check 2 on every kSamplingStride-th input after the edge block: 2^14 per function,
+// the dominant cost otherwise.
+constexpr std::size_t kSamplingStride = 64;
 
 // (xi, n): xi stratified on [0, 1] with the edges 0, FLT_MIN, 1 - ulp, 1 and out-of-range values
 // at the head, n from the specularity list (its special points: 1, 1.25, the clamp ends).
@@ -946,9 +947,6 @@ TEST_CASE("GLSL parity: importance sampling", "[parity][vulkan]") {
   const input_set xin = share(sampling_xi_n(kSeed + 43));
   const input_set svec = share(sampling_vec_inputs(false, kSeed + 47));
   const input_set tris = share(tri);
-  // The per-model wrappers on the first 1/8 of the dispatchers' inputs (they only forward).
-  const input_set svec_small = share(std::vector<float>(svec->begin(), svec->begin() + std::ptrdiff_t(svec->size() / 8)));
-  const input_set tris_small = share(std::vector<float>(tri.begin(), tri.begin() + std::ptrdiff_t(tri.size() / 8)));
   std::vector<float> mxi, mu;
   {
     const std::vector<float> a = sampling_xi_n(kSeed + 51), b = sampling_u_n(kSeed + 53);
@@ -978,22 +976,22 @@ TEST_CASE("GLSL parity: importance sampling", "[parity][vulkan]") {
       make_case(SBRDF_PARITY_PDF, "pdf(model, NoL, NoV, LoV, n)", group::sampling, 5, tris, kSampling, S, E),
       make_case(SBRDF_PARITY_SAMPLE_LOBE, "sample_lobe<M>(xi, n)", group::sampling, 3, share(mxi), kSampling, S, E, 4),
       make_case(SBRDF_PARITY_LOBE_PDF, "lobe_pdf<M>(u, n)", group::sampling, 3, share(mu), kSampling, S, E),
-      make_case(SBRDF_PARITY_MODIFIED_SCHLICK_SAMPLE, "modified_schlick_sample", group::sampling, 11, svec_small, kSampling, S, E, 6),
-      make_case(SBRDF_PARITY_MODIFIED_SCHLICK_HALF_SAMPLE, "modified_schlick_half_sample", group::sampling, 11, svec_small, kSampling, S, E, 6),
-      make_case(SBRDF_PARITY_SCHLICK_SAMPLE, "schlick_sample", group::sampling, 11, svec_small, kSampling, S, E, 6),
-      make_case(SBRDF_PARITY_SCHLICK_HALF_SAMPLE, "schlick_half_sample", group::sampling, 11, svec_small, kSampling, S, E, 6),
-      make_case(SBRDF_PARITY_PHONG_SAMPLE, "phong_sample", group::sampling, 11, svec_small, kSampling, S, E, 6),
-      make_case(SBRDF_PARITY_BLINN_PHONG_SAMPLE, "blinn_phong_sample", group::sampling, 11, svec_small, kSampling, S, E, 6),
-      make_case(SBRDF_PARITY_GAUSSIAN_SAMPLE, "gaussian_sample", group::sampling, 11, svec_small, kSampling, S, E, 6),
-      make_case(SBRDF_PARITY_GAUSSIAN_HALF_SAMPLE, "gaussian_half_sample", group::sampling, 11, svec_small, kSampling, S, E, 6),
-      make_case(SBRDF_PARITY_MODIFIED_SCHLICK_PDF, "modified_schlick_pdf", group::sampling, 5, tris_small, kSampling, S, E),
-      make_case(SBRDF_PARITY_MODIFIED_SCHLICK_HALF_PDF, "modified_schlick_half_pdf", group::sampling, 5, tris_small, kSampling, S, E),
-      make_case(SBRDF_PARITY_SCHLICK_PDF, "schlick_pdf", group::sampling, 5, tris_small, kSampling, S, E),
-      make_case(SBRDF_PARITY_SCHLICK_HALF_PDF, "schlick_half_pdf", group::sampling, 5, tris_small, kSampling, S, E),
-      make_case(SBRDF_PARITY_PHONG_PDF, "phong_pdf", group::sampling, 5, tris_small, kSampling, S, E),
-      make_case(SBRDF_PARITY_BLINN_PHONG_PDF, "blinn_phong_pdf", group::sampling, 5, tris_small, kSampling, S, E),
-      make_case(SBRDF_PARITY_GAUSSIAN_PDF, "gaussian_pdf", group::sampling, 5, tris_small, kSampling, S, E),
-      make_case(SBRDF_PARITY_GAUSSIAN_HALF_PDF, "gaussian_half_pdf", group::sampling, 5, tris_small, kSampling, S, E),
+      make_case(SBRDF_PARITY_MODIFIED_SCHLICK_SAMPLE, "modified_schlick_sample", group::sampling, 11, svec, kSampling, S, E, 6),
+      make_case(SBRDF_PARITY_MODIFIED_SCHLICK_HALF_SAMPLE, "modified_schlick_half_sample", group::sampling, 11, svec, kSampling, S, E, 6),
+      make_case(SBRDF_PARITY_SCHLICK_SAMPLE, "schlick_sample", group::sampling, 11, svec, kSampling, S, E, 6),
+      make_case(SBRDF_PARITY_SCHLICK_HALF_SAMPLE, "schlick_half_sample", group::sampling, 11, svec, kSampling, S, E, 6),
+      make_case(SBRDF_PARITY_PHONG_SAMPLE, "phong_sample", group::sampling, 11, svec, kSampling, S, E, 6),
+      make_case(SBRDF_PARITY_BLINN_PHONG_SAMPLE, "blinn_phong_sample", group::sampling, 11, svec, kSampling, S, E, 6),
+      make_case(SBRDF_PARITY_GAUSSIAN_SAMPLE, "gaussian_sample", group::sampling, 11, svec, kSampling, S, E, 6),
+      make_case(SBRDF_PARITY_GAUSSIAN_HALF_SAMPLE, "gaussian_half_sample", group::sampling, 11, svec, kSampling, S, E, 6),
+      make_case(SBRDF_PARITY_MODIFIED_SCHLICK_PDF, "modified_schlick_pdf", group::sampling, 5, tris, kSampling, S, E),
+      make_case(SBRDF_PARITY_MODIFIED_SCHLICK_HALF_PDF, "modified_schlick_half_pdf", group::sampling, 5, tris, kSampling, S, E),
+      make_case(SBRDF_PARITY_SCHLICK_PDF, "schlick_pdf", group::sampling, 5, tris, kSampling, S, E),
+      make_case(SBRDF_PARITY_SCHLICK_HALF_PDF, "schlick_half_pdf", group::sampling, 5, tris, kSampling, S, E),
+      make_case(SBRDF_PARITY_PHONG_PDF, "phong_pdf", group::sampling, 5, tris, kSampling, S, E),
+      make_case(SBRDF_PARITY_BLINN_PHONG_PDF, "blinn_phong_pdf", group::sampling, 5, tris, kSampling, S, E),
+      make_case(SBRDF_PARITY_GAUSSIAN_PDF, "gaussian_pdf", group::sampling, 5, tris, kSampling, S, E),
+      make_case(SBRDF_PARITY_GAUSSIAN_HALF_PDF, "gaussian_half_pdf", group::sampling, 5, tris, kSampling, S, E),
       make_case(SBRDF_PARITY_PDF_VEC, "pdf(model, N, V, L, n)", group::sampling, 11,
                 share(sampling_vec_inputs(true, kSeed + 49)), kSampling, S, E),
   });
