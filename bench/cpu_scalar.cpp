@@ -5,15 +5,11 @@
 #include "cpu_cases.hpp"
 #include "cpu_kernels.hpp"
 
-#if __has_include(<schlickbrdf/fast_norm.hpp>)
 #include <schlickbrdf/fast_norm.hpp>
-#define SBRDF_BENCH_HAVE_FAST_NORM 1
-#endif
 
 namespace schlickbrdf::bench {
 namespace {
 
-#ifdef SBRDF_BENCH_HAVE_FAST_NORM
 // The cheap shader approximations (fast_norm.hpp) of the models that have one.
 template <model M>
 constexpr bool has_fast_norm = M == model::modified_schlick || M == model::modified_schlick_half ||
@@ -29,7 +25,6 @@ T fast_norm(T n) {
   else if constexpr (M == model::gaussian) return gaussian_norm_fast(n);
   else return gaussian_half_norm_fast(n);
 }
-#endif
 
 template <class T, class F>
 void bm_norm(benchmark::State& st, F norm_of) {
@@ -58,9 +53,7 @@ void register_norms() {
         add_norm<T>(ID, "paper", [](T n) { return modified_schlick_norm_paper(n); });
       if constexpr (M == model::blinn_phong)
         add_norm<T>(ID, "blinn8", [](T n) { return blinn_phong_norm_blinn8(n); });
-#ifdef SBRDF_BENCH_HAVE_FAST_NORM
       if constexpr (has_fast_norm<M>) add_norm<T>(ID, "fast", [](T n) { return fast_norm<M>(n); });
-#endif
     }
   });
 }

@@ -12,12 +12,7 @@
 
 #include <glm/geometric.hpp>
 
-#if __has_include(<schlickbrdf/sampling.hpp>)
 #include <schlickbrdf/sampling.hpp>
-#define CPU_RENDER_HAVE_SAMPLING 1
-#else
-#define CPU_RENDER_HAVE_SAMPLING 0
-#endif
 
 #include "labels.hpp"
 
@@ -86,6 +81,14 @@ struct running_stats {
   }
 };
 
+// Malley's method: a uniform point on the disk lifted to the hemisphere of N (tangents t, b),
+// pdf = N.L / pi.
+glm::dvec3 cosine_direction(const glm::dvec3& N, const glm::dvec3& t, const glm::dvec3& b, double xi1, double xi2) {
+  const double r = std::sqrt(xi1);
+  const double phi = 2.0 * sb::pi_v<double> * xi2;
+  return r * std::cos(phi) * t + r * std::sin(phi) * b + std::sqrt(1.0 - xi1) * N;
+}
+
 template <sb::model M>
 estimate furnace_cosine(const glm::dvec3& N, double n, double coef, int spp, std::uint64_t seed) {
   const glm::dvec3 V(0.0, 0.0, 1.0);
@@ -96,17 +99,13 @@ estimate furnace_cosine(const glm::dvec3& N, double n, double coef, int spp, std
   for (int i = 0; i < spp; ++i) {
     const double xi1 = rng.uniform();
     const double xi2 = rng.uniform();
-    // Malley's method: a uniform point on the disk lifted to the hemisphere, pdf = N.L / pi.
-    const double r = std::sqrt(xi1);
-    const double phi = 2.0 * sb::pi_v<double> * xi2;
-    const glm::dvec3 L = r * std::cos(phi) * t + r * std::sin(phi) * b + std::sqrt(1.0 - xi1) * N;
+    const glm::dvec3 L = cosine_direction(N, t, b, xi1, xi2);
     // weight = f (N.L) / pdf = pi f: the sky radiance is 1 in every direction above N.
     stats.add(sb::pi_v<double> * sb::brdf<M>(N, L, V, n, coef));
   }
   return stats.result();
 }
 
-#if CPU_RENDER_HAVE_SAMPLING
 // The library's importance sampling: L drawn from the lobe around R (reflect models) or H
 // around N (half models), weight = f (N.L) / pdf, exactly 0 for a sample below the horizon
 // (valid == false), which keeps the estimator unbiased.
@@ -141,9 +140,7 @@ estimate furnace_mis(const glm::dvec3& N, double n, double coef, int spp, std::u
     const double xi2 = rng.uniform();
     glm::dvec3 L;
     if (cosine) {
-      const double r = std::sqrt(xi1);
-      const double phi = 2.0 * sb::pi_v<double> * xi2;
-      L = r * std::cos(phi) * t + r * std::sin(phi) * b + std::sqrt(1.0 - xi1) * N;
+      L = cosine_direction(N, t, b, xi1, xi2);
     } else {
       L = sb::sample<M>(N, V, n, coef, xi1, xi2).L;
     }
@@ -155,17 +152,12 @@ estimate furnace_mis(const glm::dvec3& N, double n, double coef, int spp, std::u
   }
   return stats.result();
 }
-#endif
 
 }  // namespace
-
-bool have_brdf_sampling() { return CPU_RENDER_HAVE_SAMPLING != 0; }
 
 const char* sampling_name(sampling s) {
   return s == sampling::brdf ? "brdf" : s == sampling::mis ? "mis" : "cosine";
 }
-
-sampling default_sampling() { return have_brdf_sampling() ? sampling::brdf : sampling::cosine; }
 
 std::vector<double> default_ns() { return {2.0, 10.0, 50.0, 250.0, 1000.0}; }
 
@@ -193,8 +185,6 @@ std::string check_options(const options& o) {
   if (!(o.exposure > 0.0f) || o.exposure > 1e6f) return "exposure must be in (0, 1e6]";
   if (o.spp < 2 || o.spp > 100000000) return "spp must be in [2, 1e8] (the standard error needs two samples)";
   if (o.threads < 1 || o.threads > 256) return "threads must be in [1, 256]";
-  if (o.sampler != sampling::cosine && !have_brdf_sampling())
-    return "--sampling brdf and mis need include/schlickbrdf/sampling.hpp, which this build does not have";
   if (!(o.false_color_range > 0.0f) || !std::isfinite(o.false_color_range)) return "false colour range must be > 0";
   return {};
 }
@@ -274,11 +264,8 @@ estimate furnace_pixel(sb::model m, const glm::dvec3& N, double n, double coef, 
                        std::uint64_t seed, sampling s) {
   return sb::visit_model(m, [&](auto tag) {
     constexpr sb::model M = decltype(tag)::value;
-#if CPU_RENDER_HAVE_SAMPLING
     if (s == sampling::brdf) return furnace_brdf<M>(N, n, coef, spp, seed);
     if (s == sampling::mis) return furnace_mis<M>(N, n, coef, spp, seed);
-#endif
-    (void)s;  // without sampling.hpp only cosine sampling exists (check_options rejects brdf)
     return furnace_cosine<M>(N, n, coef, spp, seed);
   });
 }

@@ -40,16 +40,12 @@ namespace sb = schlickbrdf;
 enum class scene { spheres, furnace };
 // How the furnace picks the direction L of each sample.
 //  cosine: cosine-weighted over the hemisphere of N, pdf = N.L / pi (weight = pi f);
-//  brdf:   the library's importance sampling (include/schlickbrdf/sampling.hpp), when present;
-//  mis:    one sample of either, chosen with probability 1/2, balance heuristic (needs sampling.hpp).
+//  brdf:   the library's importance sampling (include/schlickbrdf/sampling.hpp);
+//  mis:    one sample of either, chosen with probability 1/2, balance heuristic.
 enum class sampling { cosine, brdf, mis };
 // "cosine", "brdf", "mis".
 const char* sampling_name(sampling s);
 
-// True when this build has the library's importance sampling (sampling.hpp).
-bool have_brdf_sampling();
-// brdf when the build has it, else cosine.
-sampling default_sampling();
 
 // Colours of the picture (linear radiance unless 8-bit), as in examples/common_vk/scene.hpp.
 constexpr std::array<float, 3> light_color{1.0f, 0.96f, 0.90f};      // irradiance E per channel
@@ -77,7 +73,7 @@ struct options {
   // furnace
   int spp = 256;  // samples per pixel
   std::uint64_t seed = 1;
-  sampling sampler = default_sampling();
+  sampling sampler = sampling::brdf;
   bool check = false;  // also compute the quadrature albedo of every sphere pixel
   // Map radiance - 1 to a diverging colour (blue = loss, white = 1, red = gain), saturating at
   // +-false_color_range, instead of grey.

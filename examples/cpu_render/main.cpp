@@ -76,7 +76,7 @@ class progress_bar {
 int run(int argc, char** argv) {
   options o;
   std::string scene = "spheres", size, light, exposure, method = "exact", out;
-  std::string sampler = cpu_render::have_brdf_sampling() ? "brdf" : "cosine";
+  std::string sampler = "brdf";
   std::vector<std::string> models, ns;
   bool progress = false, no_labels = false;
 

@@ -136,10 +136,6 @@ TEST_CASE("furnace pixels agree with the quadrature albedo, cosine sampling", "[
 }
 
 TEST_CASE("furnace pixels agree with the quadrature albedo, brdf sampling", "[cpu_render][furnace][sampling]") {
-  if (!cr::have_brdf_sampling()) {
-    WARN("include/schlickbrdf/sampling.hpp is not in this build: brdf sampling not tested");
-    return;
-  }
   // Every model at the large n, where only importance sampling converges.
   cr::options o = small_grid(cr::scene::furnace, {}, {250.0, 1000.0}, 200, 330);  // cells of 35 pixels, 877 on each sphere
   o.spp = furnace_spp;
@@ -148,10 +144,6 @@ TEST_CASE("furnace pixels agree with the quadrature albedo, brdf sampling", "[cp
 }
 
 TEST_CASE("furnace pixels agree with the quadrature albedo, mis sampling", "[cpu_render][furnace][sampling]") {
-  if (!cr::have_brdf_sampling()) {
-    WARN("include/schlickbrdf/sampling.hpp is not in this build: mis sampling not tested");
-    return;
-  }
   // Every model from a wide lobe to a narrow one: the mixture must converge at both ends.
   cr::options o = small_grid(cr::scene::furnace, {}, {2.0, 50.0, 1000.0}, 300, 330);
   o.spp = furnace_spp;

@@ -41,14 +41,8 @@ gk15_result<basic_vk_float<R>> gauss_kronrod15(F&& f, basic_vk_float<R> a, basic
 #include "schlickbrdf/modified_schlick.hpp"
 #include "schlickbrdf/schlick.hpp"
 #include "schlickbrdf/vector.hpp"
-#if __has_include("schlickbrdf/sampling.hpp")
 #include "schlickbrdf/sampling.hpp"
-#define SBRDF_PARITY_HAVE_SAMPLING 1
-#endif
-#if __has_include("schlickbrdf/fast_norm.hpp")
 #include "schlickbrdf/fast_norm.hpp"
-#define SBRDF_PARITY_HAVE_FAST_NORM 1
-#endif
 
 #include "shaders/parity_ids.h"
 
@@ -208,7 +202,6 @@ T parity_eval_mirror(int c, const float* a) {
   return mirror(as_vec3<T>(a), as_vec3<T>(a + 3))[c];
 }
 
-#ifdef SBRDF_PARITY_HAVE_FAST_NORM
 // Twin of parity_fast_norm.comp.
 template <class T>
 T parity_eval_fast_norm(int fn, const float* a) {
@@ -224,9 +217,7 @@ T parity_eval_fast_norm(int fn, const float* a) {
   }
   return T(std::numeric_limits<double>::quiet_NaN());
 }
-#endif
 
-#ifdef SBRDF_PARITY_HAVE_SAMPLING
 // Twin of parity_sampling.comp: component c of the result of id fn.
 template <class T>
 T parity_eval_sampling(int fn, int c, const float* a) {
@@ -293,6 +284,5 @@ T parity_eval_sampling(int fn, int c, const float* a) {
   }
   return T(std::numeric_limits<double>::quiet_NaN());
 }
-#endif
 
 }  // namespace schlickbrdf::parity

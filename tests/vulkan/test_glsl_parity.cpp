@@ -32,12 +32,8 @@
 #include "parity_norms_comp_spv.h"
 #include "parity_probe_comp_spv.h"
 #include "parity_vec_comp_spv.h"
-#ifdef SBRDF_PARITY_HAVE_FAST_NORM
 #include "parity_fast_norm_comp_spv.h"
-#endif
-#ifdef SBRDF_PARITY_HAVE_SAMPLING
 #include "parity_sampling_comp_spv.h"
-#endif
 #include "vk_test_support.hpp"
 
 namespace {
@@ -128,17 +124,9 @@ T eval_component(group g, int fn, int c, const float* a) {
     case group::brdf: return parity_eval_brdf<T>(fn, a);
     case group::vec: return fn == SBRDF_PARITY_MIRROR ? parity_eval_mirror<T>(c, a) : parity_eval_vec<T>(fn, a);
     case group::fast_norm:
-#ifdef SBRDF_PARITY_HAVE_FAST_NORM
       return parity_eval_fast_norm<T>(fn, a);
-#else
-      break;
-#endif
     case group::sampling:
-#ifdef SBRDF_PARITY_HAVE_SAMPLING
       return parity_eval_sampling<T>(fn, c, a);
-#else
-      break;
-#endif
   }
   return T(std::numeric_limits<double>::quiet_NaN());
 }
@@ -329,19 +317,11 @@ const std::uint32_t* shader_of(group g, std::size_t& words) {
     case group::brdf: words = parity_brdf_comp_spv_words; return parity_brdf_comp_spv;
     case group::vec: words = parity_vec_comp_spv_words; return parity_vec_comp_spv;
     case group::fast_norm:
-#ifdef SBRDF_PARITY_HAVE_FAST_NORM
       words = parity_fast_norm_comp_spv_words;
       return parity_fast_norm_comp_spv;
-#else
-      break;
-#endif
     case group::sampling:
-#ifdef SBRDF_PARITY_HAVE_SAMPLING
       words = parity_sampling_comp_spv_words;
       return parity_sampling_comp_spv;
-#else
-      break;
-#endif
   }
   words = 0;
   return nullptr;
@@ -817,7 +797,6 @@ TEST_CASE("GLSL parity: vector wrappers", "[parity][vulkan]") {
   });
 }
 
-#ifdef SBRDF_PARITY_HAVE_FAST_NORM
 TEST_CASE("GLSL parity: fast normalizations", "[parity][vulkan]") {
   const input_set n = share(specularity_list(kInputs, kNeighbours, kSeed + 14));
   run_cases({
@@ -829,10 +808,8 @@ TEST_CASE("GLSL parity: fast normalizations", "[parity][vulkan]") {
       make_case(SBRDF_PARITY_GAUSSIAN_HALF_NORM_FAST, "gaussian_half_norm_fast", group::fast_norm, 1, n),
   });
 }
-#endif
 
 
-#ifdef SBRDF_PARITY_HAVE_SAMPLING
 namespace {
 
 // Inputs per sampling function: 2^20 (at least the 10^6 of the other groups). Every result that
@@ -996,7 +973,6 @@ TEST_CASE("GLSL parity: importance sampling", "[parity][vulkan]") {
                 share(sampling_vec_inputs(true, kSeed + 49)), kSampling, S, E),
   });
 }
-#endif
 
 TEST_CASE("GLSL parity: constants, ids and the supports table agree bit for bit", "[parity][vulkan]") {
   SBRDF_VK_RUNNER_OR_SKIP(runner);
