@@ -53,15 +53,6 @@ class pcg32 {
   std::uint64_t inc_ = 0xDA3E39CB94B95BDBull;  // PCG's default stream (odd)
 };
 
-// Orthonormal basis around unit n: Duff et al. 2017, "Building an Orthonormal Basis, Revisited".
-void basis(const glm::dvec3& n, glm::dvec3& t, glm::dvec3& b) {
-  const double sign = std::copysign(1.0, n.z);
-  const double a = -1.0 / (sign + n.z);
-  const double c = n.x * n.y * a;
-  t = glm::dvec3(1.0 + sign * n.x * n.x * a, sign * c, -sign * n.x);
-  b = glm::dvec3(c, sign + n.y * n.y * a, -n.y);
-}
-
 // Welford's running mean and variance (Welford 1962): stable for the peaked weights of large n.
 struct running_stats {
   long long count = 0;
@@ -93,7 +84,7 @@ template <sb::model M>
 estimate furnace_cosine(const glm::dvec3& N, double n, double coef, int spp, std::uint64_t seed) {
   const glm::dvec3 V(0.0, 0.0, 1.0);
   glm::dvec3 t, b;
-  basis(N, t, b);
+  sb::orthonormal_basis(N, t, b);  // Duff et al. 2017, the library's (sampling.hpp)
   pcg32 rng(seed);
   running_stats stats;
   for (int i = 0; i < spp; ++i) {
@@ -131,7 +122,7 @@ template <sb::model M>
 estimate furnace_mis(const glm::dvec3& N, double n, double coef, int spp, std::uint64_t seed) {
   const glm::dvec3 V(0.0, 0.0, 1.0);
   glm::dvec3 t, b;
-  basis(N, t, b);
+  sb::orthonormal_basis(N, t, b);  // Duff et al. 2017, the library's (sampling.hpp)
   pcg32 rng(seed);
   running_stats stats;
   for (int i = 0; i < spp; ++i) {
