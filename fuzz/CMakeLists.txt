@@ -2,6 +2,7 @@
 
 add_executable(schlickbrdf_fuzz fuzz_contract.cpp)
 target_link_libraries(schlickbrdf_fuzz PRIVATE schlickbrdf::schlickbrdf schlickbrdf_warnings)
+target_include_directories(schlickbrdf_fuzz PRIVATE "${PROJECT_SOURCE_DIR}/tests")
 # Short run for the test suite; the long run for the record: schlickbrdf_fuzz --count 100000000.
 add_test(NAME fuzz_contract_short COMMAND schlickbrdf_fuzz --seconds 5 --seed 20261213)
 set_tests_properties(fuzz_contract_short PROPERTIES LABELS fuzz)

@@ -14,6 +14,9 @@
 // clamp_specularity, the moments and Gaussian energies, directional_albedo, the numeric
 // normalization, integrate, check_specularity and check_incidence_deg; sampling.hpp's sample,
 // pdf (cosines and vectors), sample_batch, pdf_batch and sample_lobe (docs/fuzzing.md).
+// Built twice: as schlickbrdf_fuzz (IEEE) and, with -ffast-math, as schlickbrdf_fuzz_fast_math
+// (tests/fast_math), where the checks read NaN through bit tests (tests/float_checks.hpp) and the
+// bit-for-bit identities between call sites are not checked (exact_identities below).
 // Usage: schlickbrdf_fuzz [--seconds S] [--count N] [--seed K]. The short run inside
 // scripts/test.sh uses --seconds; the long run for the record uses --count 100000000.
 #include <chrono>
@@ -32,6 +35,8 @@
 
 #include <schlickbrdf/sampling.hpp>
 #include <schlickbrdf/schlickbrdf.hpp>
+
+#include "float_checks.hpp"
 
 namespace sb = schlickbrdf;
 
@@ -104,7 +109,7 @@ struct generator {
 
 template <class T>
 bool finite_all(T a, T b = 0, T c = 0, T d = 0) {
-  return std::isfinite(a) && std::isfinite(b) && std::isfinite(c) && std::isfinite(d);
+  return sbrdf_test::is_finite(a) && sbrdf_test::is_finite(b) && sbrdf_test::is_finite(c) && sbrdf_test::is_finite(d);
 }
 
 // Stated upper bound of a lobe at specularity n > 0 (README "Behaviour at the edges"):
@@ -115,7 +120,7 @@ T lobe_bound(sb::lobe_kind l, T n) {
   if (l != sb::lobe_kind::modified_schlick) return T(1);
   const T c = sb::modified_schlick_c<T>;
   T interior = T(1) / (T(2) * c * (c - n) * n);
-  return n >= T(0.5) * c ? T(1.024) : (std::isfinite(interior) ? interior : std::numeric_limits<T>::max());
+  return n >= T(0.5) * c ? T(1.024) : (sbrdf_test::is_finite(interior) ? interior : std::numeric_limits<T>::max());
 }
 
 // Relative slack on the bounds: the computed lobe carries a few ulps of rounding.
@@ -147,29 +152,29 @@ void check_scalar(generator<T>& g, stats& s) {
     T l = sb::lobe(mi.lobe, u, n);
     ++s.inputs;
     if (finite_all(u, n)) {
-      if (!std::isfinite(l) || l < 0) fail(s, "lobe not finite or negative", mi.name, u, n, T(0), T(0), l);
-      if (!(u > 0) && l != 0) fail(s, "lobe not 0 at u <= 0", mi.name, u, n, T(0), T(0), l);
+      if (!sbrdf_test::is_finite(l) || l < 0) fail(s, "lobe not finite or negative", mi.name, u, n, T(0), T(0), l);
+      if (!sbrdf_test::positive(u) && !sbrdf_test::same(l, T(0))) fail(s, "lobe not 0 at u <= 0", mi.name, u, n, T(0), T(0), l);
       if (n > 0 && l > lobe_bound(mi.lobe, n) * bound_slack<T>) fail(s, "lobe above its bound", mi.name, u, n, T(0), T(0), l);
     }
-    if (std::isnan(u) && l != 0) fail(s, "lobe not 0 at u = NaN", mi.name, u, n, T(0), T(0), l);
+    if (sbrdf_test::is_nan(u) && !sbrdf_test::same(l, T(0))) fail(s, "lobe not 0 at u = NaN", mi.name, u, n, T(0), T(0), l);
     // Since lobe_specularity, also infinite and NaN u and n give a finite lobe within its bound.
-    if (!std::isfinite(l) || l < 0 || l > T(2) / std::numeric_limits<T>::min())
+    if (!sbrdf_test::is_finite(l) || l < 0 || l > T(2) / std::numeric_limits<T>::min())
       fail(s, "lobe not finite for non-finite input", mi.name, u, n, T(0), T(0), l);
     // Normalizations: the accurate one and every analytic method the model has (fast included).
     T coef = sb::norm(mi.id, n);
     ++s.inputs;
-    if (!std::isfinite(coef) || !(coef > 0)) fail(s, "coef not finite and > 0", mi.name, n, T(0), T(0), T(0), coef);
+    if (!sbrdf_test::is_finite(coef) || !(coef > 0)) fail(s, "coef not finite and > 0", mi.name, n, T(0), T(0), T(0), coef);
     for (int k = 0; k < sb::norm_method_count; ++k) {
       auto meth = static_cast<sb::norm_method>(k);
       T cm = sb::norm_analytic(mi.id, meth, n);
       ++s.inputs;
       if (!sb::supports(mi.id, meth) || meth == sb::norm_method::numeric) {
-        if (cm != 0) fail(s, "unsupported method coef not 0", mi.name, n, T(k), T(0), T(0), cm);
+        if (!sbrdf_test::same(cm, T(0))) fail(s, "unsupported method coef not 0", mi.name, n, T(k), T(0), T(0), cm);
         continue;
       }
-      if (!std::isfinite(cm) || !(cm > 0)) fail(s, "method coef not finite and > 0", mi.name, n, T(k), T(0), T(0), cm);
+      if (!sbrdf_test::is_finite(cm) || !(cm > 0)) fail(s, "method coef not finite and > 0", mi.name, n, T(k), T(0), T(0), cm);
       // The fast normalizations within their stated relative error of the exact one (double).
-      if (meth == sb::norm_method::fast && n >= T(1) && n <= T(1e4)) {
+      if (meth == sb::norm_method::fast && sbrdf_test::is_finite(n) && n >= T(1) && n <= T(1e4)) {
         double exact = sb::norm(mi.id, double(n));
         double rel = std::abs(double(cm) / exact - 1);
         if (!(rel <= fast_norm_bound(mi.id))) fail(s, "fast norm outside its stated error", mi.name, n, T(0), T(0), T(0), T(rel));
@@ -180,20 +185,20 @@ void check_scalar(generator<T>& g, stats& s) {
     T r = sb::brdf(mi.id, NoV, NoL, LoV, n, coef);
     s.inputs += 2;
     if (finite_all(NoL, NoV, LoV, n)) {
-      if (!std::isfinite(f) || f < 0) fail(s, "brdf not finite or negative", mi.name, NoL, NoV, LoV, n, f);
+      if (!sbrdf_test::is_finite(f) || f < 0) fail(s, "brdf not finite or negative", mi.name, NoL, NoV, LoV, n, f);
       if (n > 0 && f > coef * lobe_bound(mi.lobe, n) * bound_slack<T>) fail(s, "brdf above coef * lobe bound", mi.name, NoL, NoV, LoV, n, f);
-      if (!(f == r)) fail(s, "brdf not reciprocal", mi.name, NoL, NoV, LoV, n, f - r);
+      if (!sbrdf_test::same(f, r)) fail(s, "brdf not reciprocal", mi.name, NoL, NoV, LoV, n, f - r);
     }
     // With the library's coef (finite for every n) the BRDF is finite for every input.
-    if (!std::isfinite(f) || f < 0) fail(s, "brdf not finite for non-finite input", mi.name, NoL, NoV, LoV, n, f);
+    if (!sbrdf_test::is_finite(f) || f < 0) fail(s, "brdf not finite for non-finite input", mi.name, NoL, NoV, LoV, n, f);
     // Below the horizon, or with any NaN cosine, the BRDF is 0 for any n.
-    if ((!(NoL > 0 && NoV > 0) || std::isnan(LoV)) && f != 0) fail(s, "brdf not 0 below the horizon or with a NaN cosine", mi.name, NoL, NoV, LoV, n, f);
+    if ((!sbrdf_test::positive(NoL) || !sbrdf_test::positive(NoV) || sbrdf_test::is_nan(LoV)) && !sbrdf_test::same(f, T(0))) fail(s, "brdf not 0 below the horizon or with a NaN cosine", mi.name, NoL, NoV, LoV, n, f);
   }
   // Helpers with a stated range.
   T a = sb::acos_poly(u);
   ++s.inputs;
-  if (std::isfinite(u) && !(a >= 0 && a <= sb::pi_v<T> * bound_slack<T>)) fail(s, "acos_poly outside [0, pi]", "acos_poly", u, T(0), T(0), T(0), a);
-  if (u >= T(-1) && u <= T(1) && !(std::abs(double(a) - std::acos(double(u))) <= 2.2e-8 + 4 * double(std::numeric_limits<T>::epsilon())))
+  if (sbrdf_test::is_finite(u) && !(a >= 0 && a <= sb::pi_v<T> * bound_slack<T>)) fail(s, "acos_poly outside [0, pi]", "acos_poly", u, T(0), T(0), T(0), a);
+  if (sbrdf_test::is_finite(u) && u >= T(-1) && u <= T(1) && !(std::abs(double(a) - std::acos(double(u))) <= 2.2e-8 + 4 * double(std::numeric_limits<T>::epsilon())))
     fail(s, "acos_poly off acos by more than 2.2e-8 + rounding", "acos_poly", u, T(0), T(0), T(0), a);
   T cl = sb::clamp_specularity(n);
   ++s.inputs;
@@ -206,15 +211,19 @@ void check_scalar(generator<T>& g, stats& s) {
                                  "schlick_half_moment", "gaussian_energy", "gaussian_half_energy"};
   for (int k = 0; k < 6; ++k) {
     ++s.inputs;
-    if (!std::isfinite(moments[k]) || !(moments[k] > 0)) fail(s, "energy not finite and > 0", moment_names[k], n, T(0), T(0), T(0), moments[k]);
+    if (!sbrdf_test::is_finite(moments[k]) || !(moments[k] > 0)) fail(s, "energy not finite and > 0", moment_names[k], n, T(0), T(0), T(0), moments[k]);
   }
 }
 
-// Same value, or both NaN (bitwise comparison would distinguish NaN payloads).
-template <class T>
-bool same(T a, T b) {
-  return a == b || (std::isnan(a) && std::isnan(b));
-}
+using sbrdf_test::same;
+
+// Bit-for-bit identities between differently compiled call sites: batch = scalar, the vector API
+// = the BRDF of its dot products, reciprocity through vectors, mirror() within 16 eps. An IEEE
+// build promises them; a -ffast-math build (tests/fast_math compiles this file with it) does not:
+// the compiler may contract, reorder or vectorize each site differently, and GLM's own vector
+// operators are compiled with the user's flags (docs/edges.md, "Builds with -ffast-math").
+// Reciprocity from the cosines holds in both (the product N.L N.V is formed once).
+inline constexpr bool exact_identities = !sb::detail::bit_guards;
 
 // The batch API equals the scalar API element by element, for any input (NaN included), at a
 // length that exercises the vectorized body and the remainder loop.
@@ -236,9 +245,9 @@ void check_batch(generator<T>& g, stats& s) {
     s.inputs += 2 * len;
     for (std::size_t i = 0; i < len; ++i) {
       T f = sb::brdf(mi.id, NoL[i], NoV[i], LoV[i], n, coef);
-      if (!same(out[i], f)) fail(s, "brdf_batch != brdf", mi.name, NoL[i], NoV[i], LoV[i], n, out[i] - f);
+      if (exact_identities && !same(out[i], f)) fail(s, "brdf_batch != brdf", mi.name, NoL[i], NoV[i], LoV[i], n, out[i] - f);
       T l = sb::lobe(mi.lobe, u[i], n);
-      if (!same(lout[i], l)) fail(s, "lobe_batch != lobe", mi.name, u[i], n, T(0), T(0), lout[i] - l);
+      if (exact_identities && !same(lout[i], l)) fail(s, "lobe_batch != lobe", mi.name, u[i], n, T(0), T(0), lout[i] - l);
     }
   }
 }
@@ -261,7 +270,7 @@ glm::vec<3, T> direction(generator<T>& g) {
 
 template <class T>
 bool finite_vec(const glm::vec<3, T>& v) {
-  return std::isfinite(v.x) && std::isfinite(v.y) && std::isfinite(v.z);
+  return sbrdf_test::is_finite(v.x) && sbrdf_test::is_finite(v.y) && sbrdf_test::is_finite(v.z);
 }
 
 // vector.hpp: the BRDF from N, L, V equals the BRDF of the three dot products (runtime and
@@ -271,7 +280,7 @@ template <class T>
 void check_vectors(generator<T>& g, stats& s) {
   const glm::vec<3, T> N = direction(g), L = direction(g), V = direction(g);
   const T n = g.specularity();
-  const bool finite_in = finite_vec(N) && finite_vec(L) && finite_vec(V) && std::isfinite(n);
+  const bool finite_in = finite_vec(N) && finite_vec(L) && finite_vec(V) && sbrdf_test::is_finite(n);
   const T NoL = glm::dot(N, L), NoV = glm::dot(N, V), LoV = glm::dot(L, V);
   sb::for_each_model([&](auto tag) {
     constexpr sb::model M = decltype(tag)::value;
@@ -282,17 +291,17 @@ void check_vectors(generator<T>& g, stats& s) {
     T r = sb::brdf(M, N, V, L, n, coef);
     s.inputs += 3;
     T ref = sb::brdf(M, NoL, NoV, LoV, n, coef);
-    if (!same(f, ref)) fail(s, "brdf(vectors) != brdf(dot products)", name, NoL, NoV, LoV, n, f - ref);
-    if (!same(fc, f)) fail(s, "brdf<M>(vectors) != brdf(m, vectors)", name, NoL, NoV, LoV, n, fc - f);
+    if (exact_identities && !same(f, ref)) fail(s, "brdf(vectors) != brdf(dot products)", name, NoL, NoV, LoV, n, f - ref);
+    if (exact_identities && !same(fc, f)) fail(s, "brdf<M>(vectors) != brdf(m, vectors)", name, NoL, NoV, LoV, n, fc - f);
     if (finite_in) {
-      if (!std::isfinite(f) || f < 0) fail(s, "brdf(vectors) not finite or negative", name, NoL, NoV, LoV, n, f);
-      if (!(f == r)) fail(s, "brdf(vectors) not reciprocal", name, NoL, NoV, LoV, n, f - r);
+      if (!sbrdf_test::is_finite(f) || f < 0) fail(s, "brdf(vectors) not finite or negative", name, NoL, NoV, LoV, n, f);
+      if (exact_identities && !same(f, r)) fail(s, "brdf(vectors) not reciprocal", name, NoL, NoV, LoV, n, f - r);
     }
-    if (!(NoL > 0 && NoV > 0) && f != 0) fail(s, "brdf(vectors) not 0 below the horizon", name, NoL, NoV, LoV, n, f);
+    if ((!sbrdf_test::positive(NoL) || !sbrdf_test::positive(NoV)) && !same(f, T(0))) fail(s, "brdf(vectors) not 0 below the horizon", name, NoL, NoV, LoV, n, f);
   });
   // mirror(): for unit N, L the mirror R has N.R = N.L up to rounding and |R| = 1.
   const T lN = glm::length(N), lL = glm::length(L);
-  if (std::abs(lN - T(1)) < T(1e-6) && std::abs(lL - T(1)) < T(1e-6)) {
+  if (exact_identities && std::abs(lN - T(1)) < T(1e-6) && std::abs(lL - T(1)) < T(1e-6)) {
     glm::vec<3, T> R = sb::mirror(N, L);
     ++s.inputs;
     const T tol = T(16) * std::numeric_limits<T>::epsilon();
@@ -315,19 +324,19 @@ void check_energy(generator<T>& g, stats& s) {
   const T tol = std::is_same<T, float>::value ? T(1e-5) : T(1e-9);
   sb::albedo_result<T> a = sb::directional_albedo(mi.id, n, coef, theta, tol);
   ++s.inputs;
-  if (!std::isfinite(a.value) || !(a.value >= 0) || !std::isfinite(a.error) || !(a.error >= 0))
+  if (!sbrdf_test::is_finite(a.value) || !(a.value >= 0) || !sbrdf_test::is_finite(a.error) || !(a.error >= 0))
     fail(s, "albedo not finite and >= 0", mi.name, n, theta, a.error, T(a.converged), a.value);
   if (a.converged && !(a.error <= tol * std::abs(a.value))) fail(s, "albedo converged above its tolerance", mi.name, n, theta, a.error, T(0), a.value);
   T cn = sb::normalization(mi.id, sb::norm_method::numeric, n);
   ++s.inputs;
-  if (!std::isfinite(cn) || !(cn > 0)) fail(s, "numeric normalization not finite and > 0", mi.name, n, T(0), T(0), T(0), cn);
+  if (!sbrdf_test::is_finite(cn) || !(cn > 0)) fail(s, "numeric normalization not finite and > 0", mi.name, n, T(0), T(0), T(0), cn);
   // integrate() on [lo, hi] inside [-2, 2] of the lobe (0 below u = 0) and back.
   T lo = g.uniform(T(-2), T(2)), hi = g.uniform(T(-2), T(2));
   auto f = [&](T x) { return sb::lobe(mi.lobe, x, n); };
   sb::integration_result<T> q = sb::integrate(f, lo, hi, T(0), tol, 200);
   sb::integration_result<T> qr = sb::integrate(f, hi, lo, T(0), tol, 200);
   s.inputs += 2;
-  if (!std::isfinite(q.value) || !std::isfinite(q.error) || !(q.error >= 0))
+  if (!sbrdf_test::is_finite(q.value) || !sbrdf_test::is_finite(q.error) || !(q.error >= 0))
     fail(s, "integrate not finite", mi.name, lo, hi, n, q.error, q.value);
   if (lo <= hi && !(q.value >= 0)) fail(s, "integrate of a lobe negative", mi.name, lo, hi, n, q.error, q.value);
   if (q.converged && !(q.error <= tol * std::abs(q.value))) fail(s, "integrate converged above its tolerance", mi.name, lo, hi, n, q.error, q.value);
@@ -340,12 +349,12 @@ void check_validation(generator<double>& g, stats& s) {
   const double n = g.specularity();
   std::string e = sb::check_specularity(n);
   ++s.inputs;
-  bool valid = std::isfinite(n) && n >= sb::specularity_min<double> && n <= sb::specularity_max<double>;
+  bool valid = sbrdf_test::is_finite(n) && n >= sb::specularity_min<double> && n <= sb::specularity_max<double>;
   if (e.empty() != valid || e.find('\n') != std::string::npos) fail(s, "check_specularity disagrees with its domain", "check_specularity", n, 0.0, 0.0, 0.0, double(e.size()));
   const double th = g.rng() % 4 == 0 ? g.bits() : g.uniform(-10, 100);
   e = sb::check_incidence_deg(th);
   ++s.inputs;
-  valid = std::isfinite(th) && th >= 0 && th < 90;
+  valid = sbrdf_test::is_finite(th) && th >= 0 && th < 90;
   if (e.empty() != valid || e.find('\n') != std::string::npos) fail(s, "check_incidence_deg disagrees with its domain", "check_incidence_deg", th, 0.0, 0.0, 0.0, double(e.size()));
 }
 
@@ -384,7 +393,7 @@ void check_sampling(generator<T>& g, stats& s) {
   // The finiteness contract holds for every finite vector (zero, 10^+-20 and raw bits included):
   // where the sampler's dot products overflow the sample is invalid, weight 0, pdf 0, L = N.
   // (Until the fix, vectors longer than about 5e12 in float gave inf weights and NaN directions.)
-  const bool finite_in = finite_vec(N) && finite_vec(V) && std::isfinite(n) && std::isfinite(x1) && std::isfinite(x2);
+  const bool finite_in = finite_vec(N) && finite_vec(V) && sbrdf_test::is_finite(n) && sbrdf_test::is_finite(x1) && sbrdf_test::is_finite(x2);
   const bool unit = finite_in && std::abs(glm::length(N) - T(1)) < T(1e-5) && std::abs(glm::length(V) - T(1)) < T(1e-5);
   // Above n = 1e4 the double relations drift like n eps (u within 1/n of 1 recomputed from L's
   // rounded components; with exactly unit N, V about 3.4 n eps for the pdf and 15 n eps for the
@@ -401,15 +410,15 @@ void check_sampling(generator<T>& g, stats& s) {
     sb::sample_result<T> r = sb::sample<M>(N, V, n, coef, x1, x2);
     sb::sample_result<T> rr = sb::sample(M, N, V, n, coef, x1, x2);
     s.inputs += 2;
-    if (!(same(r.pdf, rr.pdf) && same(r.weight, rr.weight) && r.valid == rr.valid))
+    if (exact_identities && !(same(r.pdf, rr.pdf) && same(r.weight, rr.weight) && r.valid == rr.valid))
       fail(s, "sample(m) != sample<M>", name, n, x1, x2, T(0), r.weight - rr.weight);
     if (finite_in) {
-      if (!finite_vec(r.L) || !std::isfinite(r.pdf) || !(r.pdf >= 0) || !std::isfinite(r.weight) || !(r.weight >= 0))
+      if (!finite_vec(r.L) || !sbrdf_test::is_finite(r.pdf) || !(r.pdf >= 0) || !sbrdf_test::is_finite(r.weight) || !(r.weight >= 0))
         fail(s, "sample not finite or negative", name, n, x1, x2, r.pdf, r.weight);
-      if (!r.valid && r.weight != 0) fail(s, "invalid sample with weight != 0", name, n, x1, x2, r.pdf, r.weight);
+      if (!r.valid && !same(r.weight, T(0))) fail(s, "invalid sample with weight != 0", name, n, x1, x2, r.pdf, r.weight);
       const T pv = sb::pdf<M>(N, V, r.L, n);
       ++s.inputs;
-      if (!(std::isfinite(pv) && pv >= 0)) fail(s, "pdf(N, V, L) not finite or negative", name, n, x1, x2, pv, r.pdf);
+      if (!(sbrdf_test::is_finite(pv) && pv >= 0)) fail(s, "pdf(N, V, L) not finite or negative", name, n, x1, x2, pv, r.pdf);
       const T nl = glm::dot(N, r.L), nv = glm::dot(N, V);
       if (r.valid && !(r.pdf > 0 && nl > 0 && nv > 0)) fail(s, "valid sample below the horizon or with pdf 0", name, n, x1, x2, nl, r.pdf);
       // The relations, in double only, where the drawn lobe cosine is not at an end of [0, 1]
@@ -432,15 +441,15 @@ void check_sampling(generator<T>& g, stats& s) {
     // pdf from cosines.
     T pc = sb::pdf<M>(NoL, NoV, LoV, n);
     ++s.inputs;
-    if (finite_all(NoL, NoV, LoV, n) && !(std::isfinite(pc) && pc >= 0)) fail(s, "pdf not finite or negative", name, NoL, NoV, LoV, n, pc);
+    if (finite_all(NoL, NoV, LoV, n) && !(sbrdf_test::is_finite(pc) && pc >= 0)) fail(s, "pdf not finite or negative", name, NoL, NoV, LoV, n, pc);
     // Batch forms.
     sb::sample_result<T> b;
     sb::sample_batch<M>(&N, &V, &x1, &x2, n, coef, &b, 1);
     T pb = T(-1);
     sb::pdf_batch(M, &NoL, &NoV, &LoV, n, &pb, 1);
     s.inputs += 2;
-    if (!(same(b.pdf, r.pdf) && same(b.weight, r.weight) && b.valid == r.valid)) fail(s, "sample_batch != sample", name, n, x1, x2, b.pdf, r.pdf);
-    if (!same(pb, pc)) fail(s, "pdf_batch != pdf", name, NoL, NoV, LoV, n, pb - pc);
+    if (exact_identities && !(same(b.pdf, r.pdf) && same(b.weight, r.weight) && b.valid == r.valid)) fail(s, "sample_batch != sample", name, n, x1, x2, b.pdf, r.pdf);
+    if (exact_identities && !same(pb, pc)) fail(s, "pdf_batch != pdf", name, NoL, NoV, LoV, n, pb - pc);
     // The lobe-cosine draw: u in [0, 1], density and ratio finite and >= 0.
     sb::lobe_sample<T> ls = sb::sample_lobe<M>(x1, n);
     ++s.inputs;
@@ -448,8 +457,8 @@ void check_sampling(generator<T>& g, stats& s) {
     // n ~ 1e9, cos(float(pi/2)) = -4.4e-8 for the gaussian in float at xi -> 1) until it was clamped.
     // (xi <= 0 at the removable singularity, n = 1.25 modified Schlick and n = 1 Schlick, gave
     // ratio = 0/0 = NaN until 1b2e6ca; every xi is checked again since.)
-    if (finite_all(x1, n) && !(ls.cos_theta >= 0 && ls.cos_theta <= 1 && std::isfinite(ls.density) &&
-                               ls.density >= 0 && std::isfinite(ls.ratio) && ls.ratio >= 0 && ls.sin_theta >= 0 &&
+    if (finite_all(x1, n) && !(ls.cos_theta >= 0 && ls.cos_theta <= 1 && sbrdf_test::is_finite(ls.density) &&
+                               ls.density >= 0 && sbrdf_test::is_finite(ls.ratio) && ls.ratio >= 0 && ls.sin_theta >= 0 &&
                                ls.sin_theta <= 1))
       fail(s, "sample_lobe outside its ranges", name, x1, n, ls.cos_theta, ls.density, ls.ratio);
   });

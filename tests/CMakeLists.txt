@@ -7,11 +7,15 @@ file(GLOB SCHLICKBRDF_TEST_SOURCES CONFIGURE_DEPENDS "${CMAKE_CURRENT_SOURCE_DIR
 if(NOT TARGET schlickbrdf_cli)
   message(FATAL_ERROR "SCHLICKBRDF_BUILD_TESTS needs SCHLICKBRDF_BUILD_EXAMPLES (the CLI is under test)")
 endif()
-add_executable(schlickbrdf_tests main.cpp ${SCHLICKBRDF_TEST_SOURCES})
-# Catch2's own implementation needs no optimization: -O0 cuts this file's build from 90 s to a
-# fraction under the sanitizer build (Catch2 v2 is one large header).
-set_source_files_properties(main.cpp PROPERTIES COMPILE_OPTIONS "$<$<CXX_COMPILER_ID:GNU,Clang,AppleClang>:-O0>")
-target_link_libraries(schlickbrdf_tests PRIVATE schlickbrdf::schlickbrdf schlickbrdf_cli schlickbrdf_warnings)
+# Catch2's main, shared by the test programs. Catch2's own implementation needs no optimization:
+# -O0 cuts this file's build from 90 s to a fraction under the sanitizer build (Catch2 v2 is one
+# large header).
+add_library(schlickbrdf_catch_main OBJECT main.cpp)
+target_link_libraries(schlickbrdf_catch_main PRIVATE schlickbrdf_warnings)
+target_compile_options(schlickbrdf_catch_main PRIVATE "$<$<CXX_COMPILER_ID:GNU,Clang,AppleClang>:-O0>")
+add_executable(schlickbrdf_tests ${SCHLICKBRDF_TEST_SOURCES})
+target_link_libraries(schlickbrdf_tests PRIVATE schlickbrdf_catch_main schlickbrdf::schlickbrdf schlickbrdf_cli
+                      schlickbrdf_warnings)
 target_include_directories(schlickbrdf_tests PRIVATE "${CMAKE_CURRENT_SOURCE_DIR}")
 find_package(Boost 1.74 QUIET)
 if(Boost_FOUND)
@@ -24,6 +28,7 @@ catch_discover_tests(schlickbrdf_tests)
 if(EXISTS "${CMAKE_CURRENT_SOURCE_DIR}/vulkan/CMakeLists.txt")
   add_subdirectory(vulkan)
 endif()
+add_subdirectory(fast_math)
 # A user project built against the installed tree (find_package) and as a subdirectory.
 foreach(mode find_package subdirectory)
   add_test(NAME consumer_${mode}

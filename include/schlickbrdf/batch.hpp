@@ -9,6 +9,8 @@
 
 #include "models.hpp"
 
+#include "detail/fp_push.hpp"
+
 namespace schlickbrdf {
 
 // out[i] = BRDF of model M from NoL[i], NoV[i], LoV[i]. Arrays must not overlap `out`.
@@ -36,3 +38,5 @@ void lobe_batch(model m, const T* u, T n, T* out, std::size_t count) {
 }
 
 }  // namespace schlickbrdf
+
+#include "detail/fp_pop.hpp"

@@ -1,21 +1,29 @@
 #pragma once
-// Shared helpers of the schlickbrdf core: the function qualifier, constants, the
-// selects every lobe uses, and the two lobe-cosine parametrizations.
+// Shared helpers of the schlickbrdf core: constants, the selects every lobe uses, and the two
+// lobe-cosine parametrizations. The function qualifier SBRDF_FUNC and the NaN/infinity guard
+// mode SBRDF_BIT_GUARDS are configured in config.hpp.
 // GLSL twin: shaders/schlickbrdf/common.glsl
+//
+// The guards (saturate, nonnegative, lobe_specularity, clamp_specularity, floor_denominator,
+// acos_poly's clamp, half_cosine, above_horizon) read NaN and infinity through IEEE comparisons;
+// under -ffast-math they first test the bit pattern (detail::guarded_nan, detail/float_bits.hpp),
+// because a finite-math compiler may fold or reorder those comparisons.
 
 #include <cmath>
 #include <limits>
 #include <type_traits>
 
-// Single place to add __host__ __device__, [[nodiscard]] or force-inline later.
-#define SBRDF_FUNC inline
+#include "config.hpp"
+#include "detail/float_bits.hpp"
+
+#include "detail/fp_push.hpp"
 
 namespace schlickbrdf {
 
 // pi to 21 significant digits; T(...) rounds decimal -> double -> T exactly as glslang does
 // for a GLSL literal, so both twins see the same constant (no f-suffixed literals here).
 template <class T>
-constexpr T pi_v = T(3.14159265358979323846);
+inline constexpr T pi_v = T(3.14159265358979323846);
 
 // The scalar types the core accepts: the floating-point types, plus test types that
 // specialize this trait (the GLSL parity suite instantiates the core on an interval type that
@@ -39,7 +47,7 @@ SBRDF_FUNC void check_floating() {
 template <class T>
 SBRDF_FUNC T saturate(T x) {
   check_floating<T>();
-  T y = x > T(0) ? x : T(0);
+  T y = x > T(0) && !detail::guarded_nan(x) ? x : T(0);
   return y < T(1) ? y : T(1);
 }
 
@@ -48,7 +56,7 @@ SBRDF_FUNC T saturate(T x) {
 template <class T>
 SBRDF_FUNC T nonnegative(T x) {
   check_floating<T>();
-  return x > T(0) ? x : T(0);
+  return x > T(0) && !detail::guarded_nan(x) ? x : T(0);
 }
 
 // The specularity as a lobe uses it: max(n, 0) capped at the largest finite value, as selects.
@@ -59,8 +67,9 @@ SBRDF_FUNC T nonnegative(T x) {
 template <class T>
 SBRDF_FUNC T lobe_specularity(T n) {
   check_floating<T>();
-  T m = n > T(0) ? n : T(0);
-  return m < std::numeric_limits<T>::max() ? m : std::numeric_limits<T>::max();
+  const T max = std::numeric_limits<T>::max();
+  T m = n > T(0) && !detail::guarded_nan(n) ? n : T(0);
+  return m < max && !detail::guarded_inf(m) ? m : max;
 }
 
 // Domain of the specularity n in which every normalization is accurate and finite in float
@@ -68,21 +77,21 @@ SBRDF_FUNC T lobe_specularity(T n) {
 // their intermediate powers finite in float (x^3 with x = w / (C - n), b^2 with b ~ n).
 // Validation (validate.hpp) rejects n outside it; evaluation clamps into it.
 template <class T>
-constexpr T specularity_min = T(1e-6);
+inline constexpr T specularity_min = T(1e-6);
 template <class T>
-constexpr T specularity_max = T(1e10);
+inline constexpr T specularity_max = T(1e10);
 
 // Clamps n into [specularity_min, specularity_max] with selects; NaN maps to the minimum.
 template <class T>
 SBRDF_FUNC T clamp_specularity(T n) {
   check_floating<T>();
-  T m = n > specularity_min<T> ? n : specularity_min<T>;
+  T m = n > specularity_min<T> && !detail::guarded_nan(n) ? n : specularity_min<T>;
   return m < specularity_max<T> ? m : specularity_max<T>;
 }
 
 // 1/sqrt(2): the lower end of u = N.H at normal incidence (theta_v = pi/2 gives H at pi/4).
 template <class T>
-constexpr T inv_sqrt2_v = T(0.707106781186547524401);
+inline constexpr T inv_sqrt2_v = T(0.707106781186547524401);
 
 // Floors a positive denominator at the smallest normal number: lobes divide by it, and the
 // floor keeps every quotient of a numerator in [0, 2] finite (2 / FLT_MIN = 1.7e38 < FLT_MAX)
@@ -91,7 +100,7 @@ template <class T>
 SBRDF_FUNC T floor_denominator(T x) {
   check_floating<T>();
   T lo = std::numeric_limits<T>::min();
-  return x > lo ? x : lo;
+  return x > lo && !detail::guarded_nan(x) ? x : lo;
 }
 
 // Inverse cosine on [-1, 1] from + - * / sqrt only, Abramowitz & Stegun 1964, "Handbook of
@@ -103,7 +112,7 @@ SBRDF_FUNC T floor_denominator(T x) {
 template <class T>
 SBRDF_FUNC T acos_poly(T x) {
   check_floating<T>();
-  T xc = x < T(1) ? x : T(1);
+  T xc = x < T(1) && !detail::guarded_nan(x) ? x : T(1);
   xc = xc > T(-1) ? xc : T(-1);
   T ax = xc < T(0) ? -xc : xc;
   T p = T(-0.0012624911);
@@ -126,7 +135,7 @@ SBRDF_FUNC T lobe_acos(T x) {
   if constexpr (is_float_twin<T>::value) {
     return acos_poly(x);
   } else {
-    T xc = x < T(1) ? x : T(1);
+    T xc = x < T(1) && !detail::guarded_nan(x) ? x : T(1);
     xc = xc > T(-1) ? xc : T(-1);
     return std::acos(xc);
   }
@@ -157,14 +166,20 @@ SBRDF_FUNC T half_cosine(T NoL, T NoV, T LoV) {
   const T lo = std::numeric_limits<T>::min();
   T len2 = T(2) + T(2) * LoV;
   len2 = len2 < lo ? lo : len2;
-  return (NoL + NoV) / std::sqrt(len2);
+  T u = (NoL + NoV) / std::sqrt(len2);
+  // Under the bit guards (-ffast-math) NaN is mapped to 0 explicitly: there GCC 12 rewrites the
+  // floor's test 2 + 2 LoV < min into LoV < (min - 2) / 2 = -1, which skips the floor at L = -V
+  // (0/0 = NaN), and its unordered compare takes the floor for NaN LoV (u huge, the peak).
+  return detail::guarded_nan(LoV) || detail::guarded_nan(u) ? T(0) : u;
 }
 
 // True when both directions are strictly above the horizon; a BRDF is 0 otherwise.
 template <class T>
 SBRDF_FUNC bool above_horizon(T NoL, T NoV) {
   check_floating<T>();
-  return NoL > T(0) && NoV > T(0);
+  return NoL > T(0) && NoV > T(0) && !detail::guarded_nan(NoL) && !detail::guarded_nan(NoV);
 }
 
 }  // namespace schlickbrdf
+
+#include "detail/fp_pop.hpp"

@@ -23,6 +23,8 @@
 
 #include "common.hpp"
 
+#include "detail/fp_push.hpp"
+
 namespace schlickbrdf {
 
 template <class T>
@@ -72,3 +74,5 @@ SBRDF_FUNC T blinn_phong_brdf(T NoL, T NoV, T LoV, T n, T coef) {
 }
 
 }  // namespace schlickbrdf
+
+#include "detail/fp_pop.hpp"

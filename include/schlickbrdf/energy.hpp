@@ -28,6 +28,8 @@
 #include "models.hpp"
 #include "quadrature.hpp"
 
+#include "detail/fp_push.hpp"
+
 namespace schlickbrdf {
 
 template <class T>
@@ -43,9 +45,9 @@ namespace detail {
 // Relative tolerance of the numeric normalization: 100x above double rounding, so the
 // integrator meets it at every n (it reports converged = false where it cannot).
 template <class T>
-constexpr T numeric_norm_rel_tol = T(1e-13);
+inline constexpr T numeric_norm_rel_tol = T(1e-13);
 // Intervals allowed per integral: peaked lobes at n = 1e8 converge in about 60.
-constexpr int albedo_max_intervals = 400;
+inline constexpr int albedo_max_intervals = 400;
 
 // Azimuthal integral of the reflect parametrization (see the file comment).
 template <class T>
@@ -209,3 +211,5 @@ max_albedo_result<T> max_albedo(model m, T n, T coef, T rel_tol) {
 }
 
 }  // namespace schlickbrdf
+
+#include "detail/fp_pop.hpp"

@@ -57,6 +57,8 @@
 
 #include "common.hpp"
 
+#include "detail/fp_push.hpp"
+
 namespace schlickbrdf {
 
 // Fast `modified_schlick_norm`: m / (P(x) + log(m) Q(x)), m = n + 1.5.
@@ -173,3 +175,5 @@ SBRDF_FUNC T gaussian_half_norm_fast(T n) {
 }
 
 }  // namespace schlickbrdf
+
+#include "detail/fp_pop.hpp"

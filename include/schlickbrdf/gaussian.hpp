@@ -30,6 +30,8 @@
 #include "common.hpp"
 #include "quadrature.hpp"
 
+#include "detail/fp_push.hpp"
+
 namespace schlickbrdf {
 
 template <class T>
@@ -46,16 +48,16 @@ namespace detail {
 // Series thresholds: the horizon truncation exp(-n pi^2/4) at n = 16 is 6e-18 and
 // exp(-n pi^2/16) at n = 64 is 7e-18, below double rounding of E.
 template <class T>
-constexpr T gaussian_series_min_n = T(16);
+inline constexpr T gaussian_series_min_n = T(16);
 template <class T>
-constexpr T gaussian_half_series_min_n = T(64);
+inline constexpr T gaussian_half_series_min_n = T(64);
 // Panels of the composite rule below the thresholds: the integrand's width is 1/sqrt(2n) >= 0.18
 // (reflect) and >= 0.09 (half); panels of 0.39 and 0.098 resolve it to double rounding.
-constexpr int gaussian_panels = 4;
-constexpr int gaussian_half_panels = 8;
+inline constexpr int gaussian_panels = 4;
+inline constexpr int gaussian_half_panels = 8;
 // Series terms: the ratio is at most 2/(3n) <= 1/24 (reflect) and 8/(3n) <= 1/24 (half), so
 // 14 terms reach 1e-19; 32 is a safe cap.
-constexpr int gaussian_series_max_terms = 32;
+inline constexpr int gaussian_series_max_terms = 32;
 
 template <class T>
 SBRDF_FUNC T gaussian_dawson_series(T n, T ratio_numerator) {
@@ -133,3 +135,5 @@ SBRDF_FUNC T gaussian_half_brdf(T NoL, T NoV, T LoV, T n, T coef) {
 }
 
 }  // namespace schlickbrdf
+
+#include "detail/fp_pop.hpp"

@@ -4,6 +4,7 @@
 // GLSL twin of the ids: shaders/schlickbrdf/models.glsl (SBRDF_MODEL_*; a test checks they agree).
 
 #include <array>
+#include <cstddef>
 #include <cstdint>
 #include <string_view>
 #include <type_traits>
@@ -14,6 +15,8 @@
 #include "gaussian.hpp"
 #include "modified_schlick.hpp"
 #include "schlick.hpp"
+
+#include "detail/fp_push.hpp"
 
 namespace schlickbrdf {
 
@@ -28,7 +31,7 @@ enum class model : int {
   gaussian = 6,
   gaussian_half = 7,
 };
-constexpr int model_count = 8;
+inline constexpr int model_count = 8;
 
 enum class lobe_kind : int { modified_schlick = 0, schlick = 1, cosine_power = 2, gaussian = 3 };
 enum class parametrization : int { reflect = 0, half = 1 };
@@ -43,7 +46,7 @@ enum class parametrization : int { reflect = 0, half = 1 };
 //  fast:    the cheap branch-free approximation for shaders (fast_norm.hpp; below 4.5e-5
 //           relative on n in [1, 1e4]; not for n < 1 on the reflect lobes).
 enum class norm_method : int { exact = 0, series = 1, paper = 2, blinn8 = 3, numeric = 4, fast = 5 };
-constexpr int norm_method_count = 6;
+inline constexpr int norm_method_count = 6;
 
 constexpr std::uint32_t method_bit(norm_method m) { return 1u << static_cast<int>(m); }
 
@@ -59,10 +62,10 @@ struct model_info {
   const char* citation;
 };
 
-constexpr std::uint32_t numeric_bit = method_bit(norm_method::numeric);
-constexpr std::uint32_t fast_bit = method_bit(norm_method::fast);
+inline constexpr std::uint32_t numeric_bit = method_bit(norm_method::numeric);
+inline constexpr std::uint32_t fast_bit = method_bit(norm_method::fast);
 
-constexpr std::array<model_info, model_count> model_table = {{
+inline constexpr std::array<model_info, model_count> model_table = {{
     {model::modified_schlick, "modified_schlick", lobe_kind::modified_schlick,
      parametrization::reflect, method_bit(norm_method::exact) | method_bit(norm_method::paper) | numeric_bit | fast_bit,
      norm_method::exact, "sbrdf_modified_schlick_brdf", "sbrdf_modified_schlick_norm",
@@ -92,7 +95,7 @@ constexpr std::array<model_info, model_count> model_table = {{
      "sbrdf_gaussian_half_brdf", "sbrdf_gaussian_half_norm", "Ward 1992, half-vector variant"},
 }};
 
-constexpr const model_info& info(model m) { return model_table[static_cast<int>(m)]; }
+constexpr const model_info& info(model m) { return model_table[static_cast<std::size_t>(m)]; }
 
 constexpr const char* lobe_name(lobe_kind l) {
   switch (l) {
@@ -187,7 +190,10 @@ struct model_traits {
     else if constexpr (M == model::schlick_half) return schlick_half_norm_fast(n);
     else if constexpr (M == model::gaussian) return gaussian_norm_fast(n);
     else if constexpr (M == model::gaussian_half) return gaussian_half_norm_fast(n);
-    else return T(0) * n;
+    else {
+      static_cast<void>(n);
+      return T(0);  // not T(0) * n, which is NaN for n = NaN or infinity
+    }
   }
 };
 
@@ -246,3 +252,5 @@ SBRDF_FUNC T norm_analytic(model m, norm_method method, T n) {
 }
 
 }  // namespace schlickbrdf
+
+#include "detail/fp_pop.hpp"

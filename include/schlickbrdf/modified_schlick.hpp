@@ -22,12 +22,14 @@
 #include "common.hpp"
 #include "detail/rational_moment.hpp"
 
+#include "detail/fp_push.hpp"
+
 namespace schlickbrdf {
 
 // c = 1 + 1/4: the paper's constant; makes lobe(1) = 2/c^3 and puts the removable singularity
 // of the closed form at n = c.
 template <class T>
-constexpr T modified_schlick_c = T(1.25);
+inline constexpr T modified_schlick_c = T(1.25);
 
 template <class T>
 SBRDF_FUNC T modified_schlick_lobe(T u, T n) {
@@ -111,3 +113,5 @@ SBRDF_FUNC T modified_schlick_half_brdf(T NoL, T NoV, T LoV, T n, T coef) {
 }
 
 }  // namespace schlickbrdf
+
+#include "detail/fp_pop.hpp"

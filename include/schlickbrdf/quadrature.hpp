@@ -27,7 +27,7 @@
 //   sum of the panel values.
 //
 // Guarantees
-//   - No heap allocation and no exceptions: intervals live in a std::array of
+//   - No heap allocation and no exceptions: intervals live in an array of
 //     quadrature_capacity entries on the stack (about 32 KiB for double, 64 KiB for long double).
 //   - converged == true means the summed error estimate is <= max(abs_tol, rel_tol * |value|).
 //     converged == false means one of: the interval count reached
@@ -63,16 +63,18 @@
 //   - The interval search is linear, so the bookkeeping is O(intervals^2); with at most
 //     quadrature_capacity intervals it is small next to 15 evaluations per panel.
 
-#include <array>
 #include <cmath>
 #include <limits>
 
-#include "schlickbrdf/common.hpp"
+#include "common.hpp"
+#include "detail/float_bits.hpp"
+
+#include "detail/fp_push.hpp"
 
 namespace schlickbrdf {
 
 // Maximum number of intervals integrate() holds (the size of its stack array).
-constexpr int quadrature_capacity = 1000;
+inline constexpr int quadrature_capacity = 1000;
 
 template <class T>
 struct gk15_result {
@@ -110,7 +112,7 @@ template <class T>
 struct gk15_table {
   // Kronrod abscissae, QUADPACK dqk15 xgk: xgk[1], xgk[3], xgk[5] are the Gauss abscissae,
   // the others the Kronrod additions; xgk[7] = 0 is the centre.
-  static constexpr std::array<T, 8> xgk = {{
+  static constexpr T xgk[8] = {
       T(0.991455371120812639207),
       T(0.949107912342758524526),
       T(0.864864423359769072790),
@@ -119,9 +121,9 @@ struct gk15_table {
       T(0.405845151377397166907),
       T(0.207784955007898467601),
       T(0.0),
-  }};
+  };
   // Kronrod weights, QUADPACK dqk15 wgk, one per entry of xgk (wgk[7] belongs to the centre).
-  static constexpr std::array<T, 8> wgk = {{
+  static constexpr T wgk[8] = {
       T(0.0229353220105292249637),
       T(0.0630920926299785532907),
       T(0.104790010322250183840),
@@ -130,14 +132,14 @@ struct gk15_table {
       T(0.190350578064785409913),
       T(0.204432940075298892414),
       T(0.209482141084727828013),
-  }};
+  };
   // Gauss weights, QUADPACK dqk15 wg: wg[j] belongs to xgk[2j+1] (j = 0..2), wg[3] to the centre.
-  static constexpr std::array<T, 4> wg = {{
+  static constexpr T wg[4] = {
       T(0.129484966168869693271),
       T(0.279705391489276667901),
       T(0.381830050505118944950),
       T(0.417959183673469387755),
-  }};
+  };
 };
 
 // Epsilon of the rule: eps of T, but not below double's, because the tables above are
@@ -191,8 +193,8 @@ SBRDF_FUNC gk15_result<T> gauss_kronrod15(F&& f, T a, T b) {
   const T hlgth = T(0.5) * b - T(0.5) * a;
   const T dhlgth = std::fabs(hlgth);
 
-  std::array<T, 7> fv1{};
-  std::array<T, 7> fv2{};
+  T fv1[7] = {};
+  T fv2[7] = {};
   const T fc = static_cast<T>(f(centr));
   T resg = fc * table::wg[3];
   T resk = fc * table::wgk[7];
@@ -231,7 +233,7 @@ SBRDF_FUNC gk15_result<T> gauss_kronrod15(F&& f, T a, T b) {
   r.resabs = resabs * dhlgth;
   r.resasc = resasc * dhlgth;
   T abserr = std::fabs((resk - resg) * hlgth);
-  if (r.resasc != T(0)) {
+  if (r.resasc > T(0)) {  // resasc >= 0: the same test as QUADPACK's resasc != 0
     // 200 and the power 1.5 are QUADPACK's empirical constants; x^1.5 = x sqrt(x).
     const T ratio = T(200) * abserr / r.resasc;
     const T scale = ratio * std::sqrt(ratio);
@@ -270,10 +272,10 @@ SBRDF_FUNC integration_result<T> integrate(F&& f, T a, T b,
   res.intervals = 0;
   res.converged = false;
 
-  if (!std::isfinite(a) || !std::isfinite(b)) {
+  if (!detail::is_finite(a) || !detail::is_finite(b)) {
     return res;
   }
-  if (a == b) {
+  if (!(a < b) && !(b < a)) {  // a == b, written without == (-Wfloat-equal)
     res.value = T(0);
     res.error = T(0);
     res.converged = true;
@@ -283,21 +285,21 @@ SBRDF_FUNC integration_result<T> integrate(F&& f, T a, T b,
   const T lo = reversed ? b : a;
   const T hi = reversed ? a : b;
 
-  std::array<detail::quadrature_interval<T>, quadrature_capacity> iv;
+  detail::quadrature_interval<T> iv[quadrature_capacity];
 
   // Distinct interior breakpoints, insertion-sorted into iv[].b (no second array).
   int m = 0;
   for (int i = 0; i < npoints && points != nullptr; ++i) {
     const T p = points[i];
-    if (!(p > lo && p < hi)) {  // also drops NaN
+    if (!detail::is_finite(p) || !(p > lo && p < hi)) {  // drops NaN (also under -ffast-math)
       continue;
     }
     int k = m;
     while (k > 0 && iv[k - 1].b > p) {
       --k;
     }
-    if (k > 0 && iv[k - 1].b == p) {
-      continue;  // duplicate
+    if (k > 0 && !(iv[k - 1].b < p)) {
+      continue;  // duplicate: the loop left iv[k - 1].b <= p, so not < means ==
     }
     if (m == quadrature_capacity - 1) {
       return res;  // more panels than the array holds
@@ -330,12 +332,12 @@ SBRDF_FUNC integration_result<T> integrate(F&& f, T a, T b,
     for (int i = 0; i < n; ++i) {
       value_sum.add(iv[i].value);
       error_sum += iv[i].error;
-      finite = finite && std::isfinite(iv[i].value) && std::isfinite(iv[i].error);
+      finite = finite && detail::is_finite(iv[i].value) && detail::is_finite(iv[i].error);
       worst = iv[i].error > iv[worst].error ? i : worst;
     }
     res.value = reversed ? -value_sum.result() : value_sum.result();
     // Finite panels can still sum to an overflow; that is no result either.
-    finite = finite && std::isfinite(res.value) && std::isfinite(error_sum);
+    finite = finite && detail::is_finite(res.value) && detail::is_finite(error_sum);
     res.error = finite ? error_sum : inf;
     res.intervals = n;
     if (!finite) {
@@ -384,3 +386,5 @@ SBRDF_FUNC integration_result<T> integrate(F&& f, T a, T b,
 }
 
 }  // namespace schlickbrdf
+
+#include "detail/fp_pop.hpp"

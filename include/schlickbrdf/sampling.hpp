@@ -84,6 +84,8 @@
 #include "modified_schlick.hpp"
 #include "schlick.hpp"
 
+#include "detail/fp_push.hpp"
+
 namespace schlickbrdf {
 
 // ---------------------------------------------------------------------------------------------
@@ -100,7 +102,7 @@ namespace detail {
 // Outside, exp(x) - 1 loses at most a factor 1 / (1 - e^-1/2) = 2.5 of relative accuracy and
 // log(p/q) has |result| >= ln 3.
 template <class T>
-constexpr T sampling_series_limit = T(0.5);
+inline constexpr T sampling_series_limit = T(0.5);
 constexpr int exprel_terms(int digits) { return digits <= 24 ? 9 : digits <= 53 ? 16 : 18; }
 constexpr int atanh_series_terms(int digits) { return digits <= 24 ? 12 : digits <= 53 ? 26 : 32; }
 
@@ -157,7 +159,7 @@ SBRDF_FUNC T dot3(const glm::vec<3, T, Q>& a, const glm::vec<3, T, Q>& b) {
 
 // pi^2 / 4 to 21 digits: the Gaussian lobe's alpha_max^2 (alpha_max = pi / 2, the horizon of u).
 template <class T>
-constexpr T quarter_pi_squared_v = T(2.46740110027233965471);
+inline constexpr T quarter_pi_squared_v = T(2.46740110027233965471);
 
 }  // namespace detail
 
@@ -216,7 +218,7 @@ constexpr double sqrt_epsilon_power_of_two(int digits) {
 // double for n <= 1e3, and such L are below the horizon unless V is within 2 sqrt(eps) of it, so
 // no valid sample's weight changes. The float pdf stays <= 2e10 / (8 pi 2^-12) < 4e12.
 template <class T>
-constexpr T half_pdf_vh_floor = T(detail::sqrt_epsilon_power_of_two(std::numeric_limits<T>::digits));
+inline constexpr T half_pdf_vh_floor = T(detail::sqrt_epsilon_power_of_two(std::numeric_limits<T>::digits));
 
 namespace detail {
 
@@ -319,17 +321,22 @@ SBRDF_FUNC T schlick_warp_lambda(T n, T L) {
 template <class T>
 SBRDF_FUNC lobe_sample<T> finish_lobe_sample(T u, T omu, T density, T ratio) {
   T s = std::sqrt(omu * (T(1) + u));
+  // A -ffast-math build may form omu (1 + u) in another order and exceed 1 by a rounding (GCC and
+  // Clang did, at u ~ 1e-5 in float): held at 1 there. Only under the bit guards, so the IEEE
+  // build keeps the twins' operations.
+  if constexpr (bit_guards) s = s < T(1) ? s : T(1);
   return {u, s, density, ratio};
 }
 
 // -max <= x <= max (the largest finite value): false for +-inf and NaN, as comparisons (no
-// isfinite, so it is the same in the GLSL twin and works for the parity suite's interval type).
+// isfinite, so it is the same in the GLSL twin and works for the parity suite's interval type);
+// under -ffast-math the bit test decides first (detail/float_bits.hpp).
 // Not |x| <= max: the select forming |x| is a decision at x = 0, which the parity suite's
 // interval model cannot decide for the many results near 0.
 template <class T>
 SBRDF_FUNC bool finite_value(T x) {
   const T m = std::numeric_limits<T>::max();
-  return x >= -m && x <= m;
+  return x >= -m && x <= m && !guarded_nonfinite(x);
 }
 
 // The last step of every sample: the weight is 0 unless valid, and a sample whose L, pdf or
@@ -865,3 +872,5 @@ sampling_efficiency_result<T> sampling_efficiency(model m, T n, T theta_i, std::
 }
 
 }  // namespace schlickbrdf
+
+#include "detail/fp_pop.hpp"

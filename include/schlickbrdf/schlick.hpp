@@ -18,6 +18,8 @@
 #include "common.hpp"
 #include "detail/rational_moment.hpp"
 
+#include "detail/fp_push.hpp"
+
 namespace schlickbrdf {
 
 template <class T>
@@ -81,3 +83,5 @@ SBRDF_FUNC T schlick_half_brdf(T NoL, T NoV, T LoV, T n, T coef) {
 }
 
 }  // namespace schlickbrdf
+
+#include "detail/fp_pop.hpp"

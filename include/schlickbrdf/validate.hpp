@@ -8,7 +8,10 @@
 #include <string>
 #include <string_view>
 
+#include "detail/float_bits.hpp"
 #include "models.hpp"
+
+#include "detail/fp_push.hpp"
 
 namespace schlickbrdf {
 
@@ -21,8 +24,9 @@ inline std::string format_value(double x) {
 // n must be finite and in [specularity_min, specularity_max] = [1e-6, 1e10] (the domain where every
 // normalization is accurate and finite; evaluation clamps into it).
 inline std::string check_specularity(double n) {
-  if (std::isnan(n)) return "specularity n is NaN; it must be a finite number > 0";
-  if (std::isinf(n)) return "specularity n is infinite; it must be a finite number > 0";
+  // Bit tests, not std::isnan: -ffast-math folds std::isnan to false (detail/float_bits.hpp).
+  if (detail::is_nan(n)) return "specularity n is NaN; it must be a finite number > 0";
+  if (!detail::is_finite(n)) return "specularity n is infinite; it must be a finite number > 0";
   if (n <= 0) return "specularity n = " + format_value(n) + " must be > 0";
   if (n < specularity_min<double> || n > specularity_max<double>)
     return "specularity n = " + format_value(n) + " is outside the supported range [1e-6, 1e10]";
@@ -31,7 +35,7 @@ inline std::string check_specularity(double n) {
 
 // Incidence angle in degrees: [0, 90).
 inline std::string check_incidence_deg(double theta_deg) {
-  if (!std::isfinite(theta_deg)) return "incidence angle theta is not a finite number";
+  if (!detail::is_finite(theta_deg)) return "incidence angle theta is not a finite number";
   if (theta_deg < 0 || theta_deg >= 90)
     return "incidence angle theta = " + format_value(theta_deg) + " degrees is outside [0, 90)";
   return {};
@@ -79,3 +83,5 @@ inline std::string check_method(model m, norm_method method) {
 }
 
 }  // namespace schlickbrdf
+
+#include "detail/fp_pop.hpp"

@@ -9,6 +9,8 @@
 
 #include "models.hpp"
 
+#include "detail/fp_push.hpp"
+
 namespace schlickbrdf {
 
 template <class T, glm::qualifier Q>
@@ -31,3 +33,5 @@ SBRDF_FUNC glm::vec<3, T, Q> mirror(const glm::vec<3, T, Q>& N, const glm::vec<3
 }
 
 }  // namespace schlickbrdf
+
+#include "detail/fp_pop.hpp"

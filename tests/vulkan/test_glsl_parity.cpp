@@ -994,8 +994,8 @@ TEST_CASE("GLSL parity: constants, ids and the supports table agree bit for bit"
       {"detail::gaussian_half_panels", float(detail::gaussian_half_panels)},
       {"detail::gaussian_series_max_terms", float(detail::gaussian_series_max_terms)},
   };
-  for (int i = 0; i < 8; ++i) expected.push_back({"gk15_table::xgk", table::xgk[std::size_t(i)]});
-  for (int i = 0; i < 8; ++i) expected.push_back({"gk15_table::wgk", table::wgk[std::size_t(i)]});
+  for (int i = 0; i < 8; ++i) expected.push_back({"gk15_table::xgk", table::xgk[i]});
+  for (int i = 0; i < 8; ++i) expected.push_back({"gk15_table::wgk", table::wgk[i]});
   for (int m = 0; m < model_count; ++m) expected.push_back({model_table[std::size_t(m)].name, float(int(model_table[std::size_t(m)].id))});
   expected.push_back({"model_count", float(model_count)});
   for (lobe_kind l : {lobe_kind::modified_schlick, lobe_kind::schlick, lobe_kind::cosine_power, lobe_kind::gaussian})

@@ -25,20 +25,23 @@
 // relative for all four normalizations (tools/prototype numbers are in docs/normalization.md);
 // the threshold 1/2 was chosen from 0.3..0.7 as the one where both branches stay below 1.5e-15.
 
+#include <cstddef>
 #include <cmath>
 #include <limits>
 
 #include "../common.hpp"
+
+#include "fp_push.hpp"
 
 namespace schlickbrdf {
 namespace detail {
 
 // |z| below this uses the series (see the file comment for why 1/2).
 template <class T>
-constexpr T rational_moment_series_limit = T(0.5);
+inline constexpr T rational_moment_series_limit = T(0.5);
 
 // Upper bound on series terms: at |z| < 1/2, double needs 57, long double 67; 200 leaves room.
-constexpr int rational_moment_max_terms = 200;
+inline constexpr int rational_moment_max_terms = 200;
 
 template <class T>
 SBRDF_FUNC T integer_power(T x, int e) {
@@ -48,7 +51,7 @@ SBRDF_FUNC T integer_power(T x, int e) {
 }
 
 template <class T, int D>
-SBRDF_FUNC T rational_moment(const T (&p)[D + 1], T n, T C, int k, T s0) {
+SBRDF_FUNC T rational_moment(const T (&p)[std::size_t(D) + 1], T n, T C, int k, T s0) {
   check_floating<T>();
   const T w0 = n * (T(1) - s0) + C * s0;  // same stable form as the lobe (MATH.md section 2)
   const T w1 = C;
@@ -59,7 +62,7 @@ SBRDF_FUNC T rational_moment(const T (&p)[D + 1], T n, T C, int k, T s0) {
     const T hs = T(0.5) * (T(1) - s0);
     const T m = T(0.5) * (w0 + w1);
     // r_i: coefficients of R(v) = P(sm + hs v) = sum_j p_j (sm + hs v)^j.
-    T r[D + 1];
+    T r[std::size_t(D) + 1];  // size_t bounds: no sign conversion under -Wsign-conversion
     T rmax = T(0);
     T hs_i = T(1);
     for (int i = 0; i <= D; ++i) {
@@ -99,9 +102,9 @@ SBRDF_FUNC T rational_moment(const T (&p)[D + 1], T n, T C, int k, T s0) {
   const T b = C - n;
   const T ss = -n / b;
   // e_q: Taylor coefficients of P about ss, by repeated synthetic division.
-  T a[D + 1];
+  T a[std::size_t(D) + 1];
   for (int i = 0; i <= D; ++i) a[i] = p[i];
-  T e[D + 1];
+  T e[std::size_t(D) + 1];
   for (int q = 0; q <= D; ++q) {
     int top = D - q;
     T acc = a[top];
@@ -134,3 +137,5 @@ SBRDF_FUNC T rational_moment(const T (&p)[D + 1], T n, T C, int k, T s0) {
 
 }  // namespace detail
 }  // namespace schlickbrdf
+
+#include "fp_pop.hpp"
