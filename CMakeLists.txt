@@ -1,15 +1,15 @@
 cmake_minimum_required(VERSION 3.20)
 
-# Version comes from the header so there is one source of truth.
-file(READ "${CMAKE_CURRENT_SOURCE_DIR}/include/schlickbrdf/version.hpp" _sbrdf_version_hpp)
-string(REGEX MATCH "VERSION_MAJOR ([0-9]+)" _ "${_sbrdf_version_hpp}")
-set(_major "${CMAKE_MATCH_1}")
-string(REGEX MATCH "VERSION_MINOR ([0-9]+)" _ "${_sbrdf_version_hpp}")
-set(_minor "${CMAKE_MATCH_1}")
-string(REGEX MATCH "VERSION_PATCH ([0-9]+)" _ "${_sbrdf_version_hpp}")
-set(_patch "${CMAKE_MATCH_1}")
+# The version comes from include/schlickbrdf/version.hpp, the one source of truth; the GLSL twin
+# shaders/schlickbrdf/version.glsl must say the same (checked here and by ctest version_*).
+include("${CMAKE_CURRENT_LIST_DIR}/cmake/SchlickbrdfVersion.cmake")
+schlickbrdf_read_version("${CMAKE_CURRENT_LIST_DIR}/include/schlickbrdf/version.hpp" SCHLICKBRDF _sbrdf_version)
+schlickbrdf_read_version("${CMAKE_CURRENT_LIST_DIR}/shaders/schlickbrdf/version.glsl" SBRDF _sbrdf_glsl_version)
+if(NOT _sbrdf_glsl_version STREQUAL _sbrdf_version)
+  message(FATAL_ERROR "schlickbrdf: version.hpp says ${_sbrdf_version}, version.glsl says ${_sbrdf_glsl_version}")
+endif()
 
-project(schlickbrdf VERSION ${_major}.${_minor}.${_patch} LANGUAGES CXX)
+project(schlickbrdf VERSION ${_sbrdf_version} LANGUAGES CXX)
 
 if(CMAKE_SOURCE_DIR STREQUAL PROJECT_SOURCE_DIR)
   set(SCHLICKBRDF_TOPLEVEL ON)
@@ -20,11 +20,17 @@ endif()
 option(SCHLICKBRDF_BUILD_TESTS "Build the schlickbrdf tests" ${SCHLICKBRDF_TOPLEVEL})
 option(SCHLICKBRDF_BUILD_EXAMPLES "Build the schlickbrdf programs" ${SCHLICKBRDF_TOPLEVEL})
 option(SCHLICKBRDF_BUILD_BENCH "Build the schlickbrdf benchmark" ${SCHLICKBRDF_TOPLEVEL})
-option(SCHLICKBRDF_INSTALL "Generate the install target" ${SCHLICKBRDF_TOPLEVEL})
+# ON in every mode, also as a subproject: a consumer that installs and exports its own target
+# linking schlickbrdf::schlickbrdf needs schlickbrdf in an installed export set (CMake refuses the
+# export otherwise). An application that only installs its binaries can turn it off.
+option(SCHLICKBRDF_INSTALL "Generate the install rules (headers, shaders, CMake and pkg-config files)" ON)
 
 include(GNUInstallDirs)
 
-find_package(glm REQUIRED)
+# GLM: a consumer that already has a glm::glm target (its own copy of GLM) keeps it.
+if(NOT TARGET glm::glm)
+  find_package(glm REQUIRED)
+endif()
 
 add_library(schlickbrdf INTERFACE)
 add_library(schlickbrdf::schlickbrdf ALIAS schlickbrdf)
@@ -32,7 +38,9 @@ target_include_directories(schlickbrdf INTERFACE
   $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
   $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
 target_compile_features(schlickbrdf INTERFACE cxx_std_17)
-target_link_libraries(schlickbrdf INTERFACE glm::glm)
+# GLM only in the build tree: the installed config adds glm::glm after find_dependency(glm), so an
+# export of schlickbrdf never names the consumer's own GLM target (cmake/schlickbrdfConfig.cmake.in).
+target_link_libraries(schlickbrdf INTERFACE $<BUILD_INTERFACE:glm::glm>)
 
 if(SCHLICKBRDF_TOPLEVEL)
   set(CMAKE_RUNTIME_OUTPUT_DIRECTORY "${CMAKE_BINARY_DIR}/bin")
@@ -50,6 +58,11 @@ if(SCHLICKBRDF_BUILD_TESTS)
   enable_testing()
 endif()
 
+# GLSL twins, first: the staging folder SCHLICKBRDF_SHADER_DIR (the shaders and the amalgamation
+# schlickbrdf_all.glsl, made at configure time) that the programs, tests and install rules use,
+# and with the tests their compile tests (shaders/CMakeLists.txt).
+add_subdirectory(shaders)
+
 if(SCHLICKBRDF_BUILD_EXAMPLES)
   add_subdirectory(examples)
 endif()
@@ -63,30 +76,10 @@ if(SCHLICKBRDF_BUILD_BENCH AND EXISTS "${CMAKE_CURRENT_SOURCE_DIR}/bench/CMakeLi
   add_subdirectory(bench)
 endif()
 
-# GLSL twins: the amalgamation schlickbrdf_all.glsl (installed with the shaders) and, with the
-# tests, their compile tests (shaders/CMakeLists.txt).
-add_subdirectory(shaders)
-
 if(SCHLICKBRDF_TOPLEVEL)
   schlickbrdf_check_warnings()
 endif()
 
 if(SCHLICKBRDF_INSTALL)
-  include(CMakePackageConfigHelpers)
-  install(TARGETS schlickbrdf EXPORT schlickbrdfTargets)
-  install(DIRECTORY include/schlickbrdf DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
-  install(DIRECTORY shaders/ DESTINATION ${CMAKE_INSTALL_DATADIR}/schlickbrdf/shaders
-          FILES_MATCHING PATTERN "*.glsl")
-  install(EXPORT schlickbrdfTargets NAMESPACE schlickbrdf::
-          DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/schlickbrdf)
-  configure_package_config_file(cmake/schlickbrdfConfig.cmake.in
-    "${CMAKE_CURRENT_BINARY_DIR}/schlickbrdfConfig.cmake"
-    INSTALL_DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/schlickbrdf
-    PATH_VARS CMAKE_INSTALL_DATADIR)
-  # Header-only: any architecture may consume it.
-  write_basic_package_version_file("${CMAKE_CURRENT_BINARY_DIR}/schlickbrdfConfigVersion.cmake"
-    COMPATIBILITY SameMinorVersion ARCH_INDEPENDENT)
-  install(FILES "${CMAKE_CURRENT_BINARY_DIR}/schlickbrdfConfig.cmake"
-                "${CMAKE_CURRENT_BINARY_DIR}/schlickbrdfConfigVersion.cmake"
-          DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/schlickbrdf)
+  include(cmake/SchlickbrdfInstall.cmake)
 endif()

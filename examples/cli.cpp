@@ -1,4 +1,4 @@
-// The `schlickbrdf` command line (CLI11): models, coef, albedo, report.
+// The `schlickbrdf` command line (CLI11): models, coef, albedo, report, --version.
 #include "cli.hpp"
 
 #include <CLI/CLI.hpp>
@@ -104,10 +104,16 @@ std::string parse_number(const std::string& text, const std::string& what, doubl
   return {};
 }
 
+std::string version_text() {
+  return "schlickbrdf " + std::to_string(SCHLICKBRDF_VERSION_MAJOR) + "." + std::to_string(SCHLICKBRDF_VERSION_MINOR) +
+         "." + std::to_string(SCHLICKBRDF_VERSION_PATCH);
+}
+
 int run(const std::vector<std::string>& args, std::ostream& out, std::ostream& err) {
   CLI::App app{"schlickbrdf: normalized modified Schlick and reference BRDF lobes"};
   app.name("schlickbrdf");
   app.require_subcommand(1);
+  app.set_version_flag("--version", version_text(), "Print the version of the program and the library it was built with");
 
   CLI::App* models_cmd = app.add_subcommand("models", "List the models: name, lobe, parametrization, methods");
 
@@ -140,7 +146,7 @@ int run(const std::vector<std::string>& args, std::ostream& out, std::ostream& e
   try {
     app.parse(rev);
   } catch (const CLI::Success& e) {
-    // --help: the help text is the requested output.
+    // --help and --version: the text is the requested output.
     std::ostringstream help_err;
     app.exit(e, out, help_err);
     return 0;

@@ -16,6 +16,9 @@ constexpr int exit_failure = 1;
 // Runs the program with args (args[0] is the program name). Returns the exit status.
 int run(const std::vector<std::string>& args, std::ostream& out, std::ostream& err);
 
+// "schlickbrdf <major>.<minor>.<patch>" from version.hpp: what `schlickbrdf --version` prints.
+std::string version_text();
+
 // Parses a double the way the CLI does: the whole string must be a number ("1e3", "0.5");
 // returns an empty string on success, else why not.
 std::string parse_number(const std::string& text, const std::string& what, double& value);

@@ -1,24 +1,46 @@
-# The GLSL twins: the generated single-file amalgamation (for OpenGL without #include support),
-# its install rule, and the GLSL compile tests (tests/glsl). The .glsl sources themselves are
-# installed by the top-level install(DIRECTORY shaders/ ...).
+# The GLSL twins as a user's shader compiler sees them, in the installed layout: a staging folder
+# with a copy of every .glsl under shaders/ and the generated single-file amalgamation
+# schlickbrdf_all.glsl (for OpenGL without #include support). Both are made at configure time, so
+# `cmake --install` works right after configure and SCHLICKBRDF_SHADER_DIR names a complete
+# folder in every way the library is consumed (installed, add_subdirectory, FetchContent).
+# With the tests, the GLSL compile tests (tests/glsl) are added from here.
 
 file(GLOB_RECURSE SBRDF_GLSL_SOURCES CONFIGURE_DEPENDS "${CMAKE_CURRENT_SOURCE_DIR}/*.glsl")
-set(SBRDF_GLSL_AMALGAMATION "${CMAKE_CURRENT_BINARY_DIR}/schlickbrdf_all.glsl")
-set(_sbrdf_amalgamate "${PROJECT_SOURCE_DIR}/cmake/SchlickbrdfAmalgamate.cmake")
-add_custom_command(
-  OUTPUT "${SBRDF_GLSL_AMALGAMATION}"
-  COMMAND "${CMAKE_COMMAND}" "-DINPUT=${CMAKE_CURRENT_SOURCE_DIR}/schlickbrdf.glsl"
-          "-DOUTPUT=${SBRDF_GLSL_AMALGAMATION}" -P "${_sbrdf_amalgamate}"
-  DEPENDS ${SBRDF_GLSL_SOURCES} "${_sbrdf_amalgamate}"
-  COMMENT "Amalgamating shaders/schlickbrdf.glsl -> schlickbrdf_all.glsl"
-  VERBATIM)
-add_custom_target(schlickbrdf_glsl_amalgamation ALL DEPENDS "${SBRDF_GLSL_AMALGAMATION}")
+set(_stage "${PROJECT_BINARY_DIR}/share/schlickbrdf/shaders")
 
-if(SCHLICKBRDF_INSTALL)
-  install(FILES "${SBRDF_GLSL_AMALGAMATION}" DESTINATION ${CMAKE_INSTALL_DATADIR}/schlickbrdf/shaders)
+# Copies (configure_file re-runs the configure step when a source changes); a staged file whose
+# source is gone is removed.
+set(_staged "")
+foreach(_src IN LISTS SBRDF_GLSL_SOURCES)
+  file(RELATIVE_PATH _rel "${CMAKE_CURRENT_SOURCE_DIR}" "${_src}")
+  configure_file("${_src}" "${_stage}/${_rel}" COPYONLY)
+  list(APPEND _staged "${_stage}/${_rel}")
+endforeach()
+set(SBRDF_GLSL_AMALGAMATION "${_stage}/schlickbrdf_all.glsl")
+file(GLOB_RECURSE _old "${_stage}/*.glsl")
+foreach(_f IN LISTS _old)
+  if(NOT _f IN_LIST _staged AND NOT _f STREQUAL SBRDF_GLSL_AMALGAMATION)
+    file(REMOVE "${_f}")
+  endif()
+endforeach()
+
+set(_amalgamate "${PROJECT_SOURCE_DIR}/cmake/SchlickbrdfAmalgamate.cmake")
+execute_process(
+  COMMAND "${CMAKE_COMMAND}" "-DINPUT=${_stage}/schlickbrdf.glsl" "-DOUTPUT=${SBRDF_GLSL_AMALGAMATION}"
+          -P "${_amalgamate}"
+  RESULT_VARIABLE _rc)
+if(_rc)
+  message(FATAL_ERROR "schlickbrdf: amalgamating the GLSL twins failed (${_rc})")
 endif()
+set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS "${_amalgamate}")
 
-# The GLSL compile tests (they read SBRDF_GLSL_AMALGAMATION and SBRDF_GLSL_SOURCES from here).
+# The folder for glslangValidator -I, for users of the build tree: a cache entry so that it is
+# seen from any directory of a consumer (add_subdirectory and FetchContent_MakeAvailable), and a
+# property of the target. The installed package sets both to share/schlickbrdf/shaders.
+set(SCHLICKBRDF_SHADER_DIR "${_stage}" CACHE INTERNAL
+    "schlickbrdf GLSL include folder (schlickbrdf.glsl, schlickbrdf/*.glsl, schlickbrdf_all.glsl)")
+set_target_properties(schlickbrdf PROPERTIES SCHLICKBRDF_SHADER_DIR "${_stage}")
+
 if(SCHLICKBRDF_BUILD_TESTS)
   add_subdirectory("${PROJECT_SOURCE_DIR}/tests/glsl" "${PROJECT_BINARY_DIR}/tests/glsl")
 endif()

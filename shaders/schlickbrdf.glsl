@@ -11,6 +11,7 @@
 #ifndef SBRDF_SCHLICKBRDF_GLSL
 #define SBRDF_SCHLICKBRDF_GLSL
 
+#include "schlickbrdf/version.glsl"
 #include "schlickbrdf/common.glsl"
 #include "schlickbrdf/modified_schlick.glsl"
 #include "schlickbrdf/schlick.glsl"

@@ -17,6 +17,7 @@ add_executable(schlickbrdf_tests ${SCHLICKBRDF_TEST_SOURCES})
 target_link_libraries(schlickbrdf_tests PRIVATE schlickbrdf_catch_main schlickbrdf::schlickbrdf schlickbrdf_cli
                       schlickbrdf_warnings)
 target_include_directories(schlickbrdf_tests PRIVATE "${CMAKE_CURRENT_SOURCE_DIR}")
+target_compile_definitions(schlickbrdf_tests PRIVATE "SBRDF_TEST_PROJECT_VERSION=\"${PROJECT_VERSION}\"")
 find_package(Boost 1.74 QUIET)
 if(Boost_FOUND)
   # Boost.Math's gauss_kronrod is an independent oracle for the quadrature tests only.
@@ -29,14 +30,22 @@ if(EXISTS "${CMAKE_CURRENT_SOURCE_DIR}/vulkan/CMakeLists.txt")
   add_subdirectory(vulkan)
 endif()
 add_subdirectory(fast_math)
-# A user project built against the installed tree (find_package) and as a subdirectory.
-foreach(mode find_package subdirectory)
+add_subdirectory(cuda)
+# Every way a user adds schlickbrdf to a build, each a project of its own configured, built and
+# run by the test (tests/consumer, run_consumer.cmake; README "Add it to your project"), with the
+# compiler of this build.
+foreach(mode find_package pkg_config subdirectory fetchcontent fetchcontent_system vendored_glm export strict)
   add_test(NAME consumer_${mode}
            COMMAND "${CMAKE_COMMAND}" -DMODE=${mode} "-DSOURCE_DIR=${PROJECT_SOURCE_DIR}"
-                   "-DBUILD_DIR=${PROJECT_BINARY_DIR}" "-DWORK_DIR=${PROJECT_BINARY_DIR}/consumer_${mode}"
-                   "-DGENERATOR=${CMAKE_GENERATOR}" -P "${CMAKE_CURRENT_SOURCE_DIR}/consumer/run_consumer.cmake")
+                   "-DWORK_DIR=${PROJECT_BINARY_DIR}/consumer/${mode}" "-DGENERATOR=${CMAKE_GENERATOR}"
+                   "-DCXX=${CMAKE_CXX_COMPILER}" -P "${CMAKE_CURRENT_SOURCE_DIR}/consumer/run_consumer.cmake")
+  set_tests_properties(consumer_${mode} PROPERTIES LABELS consumer TIMEOUT 300)
 endforeach()
-set_tests_properties(consumer_find_package consumer_subdirectory PROPERTIES LABELS consumer)
+# The README's build snippets are the consumer projects' own lines.
+add_test(NAME readme_snippets
+         COMMAND "${CMAKE_COMMAND}" "-DREADME=${PROJECT_SOURCE_DIR}/README.md" "-DROOT=${PROJECT_SOURCE_DIR}"
+                 -P "${CMAKE_CURRENT_SOURCE_DIR}/consumer/check_readme_snippets.cmake")
+set_tests_properties(readme_snippets PROPERTIES LABELS consumer)
 
 # The installed binary's contract, through the real process: exit status 2, nothing on stdout.
 add_test(NAME cli_bad_input_exit_status

@@ -106,13 +106,13 @@ void require_panel_error_bounds(const sb::gk15_result<T>& r, long double exact) 
 // the Kronrod value).
 template <class T, class F>
 T gauss7(F f, T a, T b) {
-  using table = sb::detail::gk15_table<T>;
+  constexpr sb::detail::gk15_table<T> table{};
   const T c = T(0.5) * (a + b);
   const T h = T(0.5) * (b - a);
-  T s = table::wg[3] * f(c);
+  T s = table.wg[3] * f(c);
   for (int j = 0; j < 3; ++j) {
-    const T x = h * table::xgk[2 * j + 1];
-    s += table::wg[j] * (f(c - x) + f(c + x));
+    const T x = h * table.xgk[2 * j + 1];
+    s += table.wg[j] * (f(c - x) + f(c + x));
   }
   return s * h;
 }

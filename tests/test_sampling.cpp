@@ -385,6 +385,77 @@ TEST_CASE("sampling: sample() pdf and weight agree with pdf() and brdf() at the 
   WARN("consistency: max relative error pdf " << worst_pdf << ", weight " << worst_weight);
 }
 
+// Sampler inputs at the ends of [0, 1]: xi = 0 (a QMC sequence's first point) and the largest value
+// below 1, with the smallest positive ones next to 0. Each sample is either valid, with its pdf and
+// weight equal to pdf(N, V, L) and brdf() N.L / pdf() recomputed at the returned L, or invalid with
+// weight 0 (sampling.hpp: u below sampling_min_cosine is invalid; before that rule xi1 = 0 gave
+// Phong a "valid" u = DBL_MIN^(1/(n+1)) whose recomputed pdf was 0.1 to 1e94 off in double).
+// Tolerance: ends_base_rel_tol, plus the rounding of the recomputed lobe cosine (about 2 eps,
+// absolute) times the log-slope |d ln p / du| of the lobe's density, which is at most 2n / u for
+// every lobe here (u^n: n / u; the rational lobes and the Gaussian: about 2n near the peak), i.e.
+// 4 n eps / u, and 8 eps for the rest of the arithmetic; half models recompute u from 1 + L.V,
+// which amplifies both by 1 / (1 + L.V) (as in the consistency test above). Measured: 1.24e-3 in
+// float at n = 1e4 (Gaussian at 45 degrees), 3e-4 for Phong n = 20 at xi1 = 0 (u = 2^-6, float),
+// below 1e-11 in double.
+constexpr double ends_base_rel_tol = 1e-5;
+const double ends_specularities[] = {0.5, 1, 1.25, 2, 20, 100, 1000, 10000};
+
+template <class T>
+double ends_rel_tol(double n, double u, double LoV, bool half) {
+  const double eps = std::numeric_limits<T>::epsilon();
+  const double amplification = half ? 1 / std::max(1 + LoV, 1e-300) : 1.0;
+  return ends_base_rel_tol + (4 * n / u + 8) * eps * amplification;
+}
+
+TEMPLATE_TEST_CASE("sampling: xi at the ends of [0, 1] gives a consistent sample or an invalid one of weight 0",
+                   "[sampling][edges]", float, double) {
+  using T = TestType;
+  using vec = glm::vec<3, T>;
+  const T one_below = std::nextafter(T(1), T(0));
+  const T xis1[] = {T(0), std::numeric_limits<T>::denorm_min(), std::numeric_limits<T>::min(), one_below};
+  const T xis2[] = {T(0), T(0.5), one_below};
+  int valid_count = 0, checked = 0;
+  sb::for_each_model([&](auto tag) {
+    constexpr sb::model M = decltype(tag)::value;
+    constexpr bool half = sb::info(M).param == sb::parametrization::half;
+    for (double n : ends_specularities) {
+      for (double ti : incidences_deg) {
+        const T t = T(deg(ti));
+        const vec N(T(0), T(0), T(1)), V(std::sin(t), T(0), std::cos(t));
+        const T coef = sb::model_traits<M>::norm(T(n));
+        for (T xi1 : xis1) {
+          for (T xi2 : xis2) {
+            const sb::sample_result<T> s = sb::sample<M>(N, V, T(n), coef, xi1, xi2);
+            ++checked;
+            INFO("model " << sb::info(M).name << ", n = " << n << ", theta_i = " << ti << " deg, xi = " << xi1 << ", "
+                          << xi2 << ": valid " << s.valid << ", pdf " << s.pdf << ", weight " << s.weight
+                          << ", u " << sb::sample_lobe<M>(xi1, T(n)).cos_theta);
+            REQUIRE(std::isfinite(s.pdf));
+            REQUIRE(std::isfinite(s.weight));
+            if (!s.valid) {
+              REQUIRE(s.weight == T(0));
+              continue;
+            }
+            ++valid_count;
+            const T p = sb::pdf<M>(N, V, s.L, T(n));
+            const T NoL = glm::dot(N, s.L);
+            const T w = sb::model_traits<M>::brdf(NoL, glm::dot(N, V), glm::dot(s.L, V), T(n), coef) * NoL / p;
+            const double u = double(sb::sample_lobe<M>(xi1, T(n)).cos_theta);
+            const double tol = ends_rel_tol<T>(n, u, double(glm::dot(s.L, V)), half);
+            CAPTURE(p, w, tol);
+            REQUIRE(std::fabs(double(s.pdf) - double(p)) <= tol * double(s.pdf));
+            REQUIRE(std::fabs(double(s.weight) - double(w)) <= tol * double(s.weight));
+          }
+        }
+      }
+    }
+  });
+  // Not vacuous: at xi1 = 1 - ulp the draw is at the lobe's peak, valid wherever L is above the
+  // horizon; xi1 = 0 is invalid for the rational lobes (u = 0) and valid for the cosine power at
+  // larger n and for the Gaussian (alpha = 0).
+  CHECK(valid_count > checked / 4);
+}
+
 TEST_CASE("sampling: the white furnace estimate agrees with the quadrature albedo", "[sampling]") {
   double worst_sigmas = 0;
   std::uint64_t seed = 5000;

@@ -20,6 +20,22 @@
 
 namespace schlickbrdf {
 
+namespace detail {
+// std::numeric_limits values as constants. A CUDA or HIP device function may read a constexpr
+// variable but not call a constexpr host function like numeric_limits<T>::max() (nvcc warns and
+// wants --expt-relaxed-constexpr), so the core reads these instead (tests/cuda).
+template <class T>
+inline constexpr T max_v = std::numeric_limits<T>::max();  // largest finite value
+template <class T>
+inline constexpr T min_v = std::numeric_limits<T>::min();  // smallest normal value
+template <class T>
+inline constexpr T epsilon_v = std::numeric_limits<T>::epsilon();
+template <class T>
+inline constexpr T infinity_v = std::numeric_limits<T>::infinity();
+template <class T>
+inline constexpr T quiet_nan_v = std::numeric_limits<T>::quiet_NaN();
+}  // namespace detail
+
 // pi to 21 significant digits; T(...) rounds decimal -> double -> T exactly as glslang does
 // for a GLSL literal, so both twins see the same constant (no f-suffixed literals here).
 template <class T>
@@ -67,7 +83,7 @@ SBRDF_FUNC T nonnegative(T x) {
 template <class T>
 SBRDF_FUNC T lobe_specularity(T n) {
   check_floating<T>();
-  const T max = std::numeric_limits<T>::max();
+  const T max = detail::max_v<T>;
   T m = n > T(0) && !detail::guarded_nan(n) ? n : T(0);
   return m < max && !detail::guarded_inf(m) ? m : max;
 }
@@ -99,7 +115,7 @@ inline constexpr T inv_sqrt2_v = T(0.707106781186547524401);
 template <class T>
 SBRDF_FUNC T floor_denominator(T x) {
   check_floating<T>();
-  T lo = std::numeric_limits<T>::min();
+  T lo = detail::min_v<T>;
   return x > lo && !detail::guarded_nan(x) ? x : lo;
 }
 
@@ -163,7 +179,7 @@ SBRDF_FUNC T reflect_cosine(T NoL, T NoV, T LoV) {
 template <class T>
 SBRDF_FUNC T half_cosine(T NoL, T NoV, T LoV) {
   check_floating<T>();
-  const T lo = std::numeric_limits<T>::min();
+  const T lo = detail::min_v<T>;
   T len2 = T(2) + T(2) * LoV;
   len2 = len2 < lo ? lo : len2;
   T u = (NoL + NoV) / std::sqrt(len2);

@@ -172,7 +172,7 @@ max_albedo_result<T> max_albedo(model m, T n, T coef, T rel_tol) {
   // Grid: 0..89 in 1-degree steps, then 89.9 (the range is open at 90).
   constexpr int grid = 91;
   T best_theta = T(0);
-  T best = -std::numeric_limits<T>::infinity();
+  T best = -detail::infinity_v<T>;
   for (int i = 0; i < grid; ++i) {
     T th = i < 90 ? T(i) : T(89.9);
     T v = rho(th);

@@ -66,7 +66,7 @@ SBRDF_FUNC T gaussian_dawson_series(T n, T ratio_numerator) {
   for (int k = 0; k < gaussian_series_max_terms; ++k) {
     term *= -ratio_numerator / (T(2 * k + 3) * n);
     sum += term;
-    if (std::abs(term) < std::numeric_limits<T>::epsilon() * T(0.125)) break;
+    if (std::abs(term) < detail::epsilon_v<T> * T(0.125)) break;
   }
   return sum;
 }

@@ -3,7 +3,6 @@
 // all iterate this table, so adding a model is one header, one GLSL file and one row here.
 // GLSL twin of the ids: shaders/schlickbrdf/models.glsl (SBRDF_MODEL_*; a test checks they agree).
 
-#include <array>
 #include <cstddef>
 #include <cstdint>
 #include <string_view>
@@ -48,7 +47,7 @@ enum class parametrization : int { reflect = 0, half = 1 };
 enum class norm_method : int { exact = 0, series = 1, paper = 2, blinn8 = 3, numeric = 4, fast = 5 };
 inline constexpr int norm_method_count = 6;
 
-constexpr std::uint32_t method_bit(norm_method m) { return 1u << static_cast<int>(m); }
+SBRDF_FUNC constexpr std::uint32_t method_bit(norm_method m) { return 1u << static_cast<int>(m); }
 
 struct model_info {
   model id;
@@ -65,7 +64,9 @@ struct model_info {
 inline constexpr std::uint32_t numeric_bit = method_bit(norm_method::numeric);
 inline constexpr std::uint32_t fast_bit = method_bit(norm_method::fast);
 
-inline constexpr std::array<model_info, model_count> model_table = {{
+// A plain array (not std::array): CUDA device code may read it in constant expressions, where
+// std::array::operator[] is a host function.
+inline constexpr model_info model_table[model_count] = {
     {model::modified_schlick, "modified_schlick", lobe_kind::modified_schlick,
      parametrization::reflect, method_bit(norm_method::exact) | method_bit(norm_method::paper) | numeric_bit | fast_bit,
      norm_method::exact, "sbrdf_modified_schlick_brdf", "sbrdf_modified_schlick_norm",
@@ -93,11 +94,11 @@ inline constexpr std::array<model_info, model_count> model_table = {{
     {model::gaussian_half, "gaussian_half", lobe_kind::gaussian, parametrization::half,
      method_bit(norm_method::series) | numeric_bit | fast_bit, norm_method::series,
      "sbrdf_gaussian_half_brdf", "sbrdf_gaussian_half_norm", "Ward 1992, half-vector variant"},
-}};
+};
 
-constexpr const model_info& info(model m) { return model_table[static_cast<std::size_t>(m)]; }
+SBRDF_FUNC constexpr const model_info& info(model m) { return model_table[static_cast<std::size_t>(m)]; }
 
-constexpr const char* lobe_name(lobe_kind l) {
+SBRDF_FUNC constexpr const char* lobe_name(lobe_kind l) {
   switch (l) {
     case lobe_kind::modified_schlick: return "modified_schlick";
     case lobe_kind::schlick: return "schlick";
@@ -107,11 +108,11 @@ constexpr const char* lobe_name(lobe_kind l) {
   return "?";
 }
 
-constexpr const char* parametrization_name(parametrization p) {
+SBRDF_FUNC constexpr const char* parametrization_name(parametrization p) {
   return p == parametrization::reflect ? "reflect" : "half";
 }
 
-constexpr const char* norm_method_name(norm_method m) {
+SBRDF_FUNC constexpr const char* norm_method_name(norm_method m) {
   switch (m) {
     case norm_method::exact: return "exact";
     case norm_method::series: return "series";
@@ -121,10 +122,6 @@ constexpr const char* norm_method_name(norm_method m) {
     case norm_method::fast: return "fast";
   }
   return "?";
-}
-
-constexpr bool supports(model m, norm_method method) {
-  return (info(m).methods & method_bit(method)) != 0;
 }
 
 // Lobe value of a lobe kind.
@@ -199,7 +196,7 @@ struct model_traits {
 
 // Calls f(std::integral_constant<model, M>{}) for every model in table order.
 template <class F>
-void for_each_model(F&& f) {
+SBRDF_FUNC void for_each_model(F&& f) {
   f(std::integral_constant<model, model::modified_schlick>{});
   f(std::integral_constant<model, model::modified_schlick_half>{});
   f(std::integral_constant<model, model::schlick>{});
@@ -212,7 +209,7 @@ void for_each_model(F&& f) {
 
 // Calls f(std::integral_constant<model, M>{}) for the model m and returns its result.
 template <class F>
-decltype(auto) visit_model(model m, F&& f) {
+SBRDF_FUNC constexpr decltype(auto) visit_model(model m, F&& f) {
   switch (m) {
     case model::modified_schlick: return f(std::integral_constant<model, model::modified_schlick>{});
     case model::modified_schlick_half: return f(std::integral_constant<model, model::modified_schlick_half>{});
@@ -224,6 +221,16 @@ decltype(auto) visit_model(model m, F&& f) {
     case model::gaussian_half: break;
   }
   return f(std::integral_constant<model, model::gaussian_half>{});
+}
+
+// True when model m has the normalization method (its `methods` column). The table is read at
+// compile time only, so a CUDA device function may call this too (model_table is host data).
+SBRDF_FUNC constexpr bool supports(model m, norm_method method) {
+  const std::uint32_t methods = visit_model(m, [](auto tag) {
+    constexpr std::uint32_t bits = info(decltype(tag)::value).methods;
+    return bits;
+  });
+  return (methods & method_bit(method)) != 0;
 }
 
 // Runtime BRDF of any model from the three cosines.

@@ -107,12 +107,14 @@ using quadrature_identity_t = typename quadrature_identity<T>::type;
 // Gauss-Kronrod G7/K15 tables on [-1, 1], symmetric: a node x is used as +x and -x.
 // Source: Piessens et al. 1983, QUADPACK dqk15 (arrays xgk, wgk, wg), rounded to 21 significant
 // digits; checked against mpmath: K15 integrates x^k with relative error < 1e-26 for k <= 22,
-// G7 < 1e-32 for k <= 13. Reusable by fixed composite rules.
+// G7 < 1e-32 for k <= 13. Reusable by fixed composite rules. Used as a constexpr object
+// (`constexpr gk15_table<T> table{};`), not through static members: a CUDA device function may not
+// index a host array at run time, but it may index its own constexpr local.
 template <class T>
 struct gk15_table {
   // Kronrod abscissae, QUADPACK dqk15 xgk: xgk[1], xgk[3], xgk[5] are the Gauss abscissae,
   // the others the Kronrod additions; xgk[7] = 0 is the centre.
-  static constexpr T xgk[8] = {
+  T xgk[8] = {
       T(0.991455371120812639207),
       T(0.949107912342758524526),
       T(0.864864423359769072790),
@@ -123,7 +125,7 @@ struct gk15_table {
       T(0.0),
   };
   // Kronrod weights, QUADPACK dqk15 wgk, one per entry of xgk (wgk[7] belongs to the centre).
-  static constexpr T wgk[8] = {
+  T wgk[8] = {
       T(0.0229353220105292249637),
       T(0.0630920926299785532907),
       T(0.104790010322250183840),
@@ -134,7 +136,7 @@ struct gk15_table {
       T(0.209482141084727828013),
   };
   // Gauss weights, QUADPACK dqk15 wg: wg[j] belongs to xgk[2j+1] (j = 0..2), wg[3] to the centre.
-  static constexpr T wg[4] = {
+  T wg[4] = {
       T(0.129484966168869693271),
       T(0.279705391489276667901),
       T(0.381830050505118944950),
@@ -147,8 +149,8 @@ struct gk15_table {
 template <class T>
 SBRDF_FUNC T gk15_epsilon() {
   check_floating<T>();
-  T e = std::numeric_limits<T>::epsilon();
-  T ed = T(std::numeric_limits<double>::epsilon());
+  T e = detail::epsilon_v<T>;
+  T ed = T(detail::epsilon_v<double>);
   return e > ed ? e : ed;
 }
 
@@ -184,9 +186,9 @@ struct compensated_sum {
 template <class T, class F>
 SBRDF_FUNC gk15_result<T> gauss_kronrod15(F&& f, T a, T b) {
   check_floating<T>();
-  using table = detail::gk15_table<T>;
+  constexpr detail::gk15_table<T> table{};
   const T epmach = detail::gk15_epsilon<T>();
-  const T uflow = std::numeric_limits<T>::min();
+  const T uflow = detail::min_v<T>;
 
   // Written as half-sums, so a = -max, b = max does not overflow.
   const T centr = T(0.5) * a + T(0.5) * b;
@@ -196,36 +198,36 @@ SBRDF_FUNC gk15_result<T> gauss_kronrod15(F&& f, T a, T b) {
   T fv1[7] = {};
   T fv2[7] = {};
   const T fc = static_cast<T>(f(centr));
-  T resg = fc * table::wg[3];
-  T resk = fc * table::wgk[7];
+  T resg = fc * table.wg[3];
+  T resk = fc * table.wgk[7];
   T resabs = std::fabs(resk);
   for (int j = 0; j < 3; ++j) {  // Gauss abscissae, shared by both rules
     const int jtw = 2 * j + 1;
-    const T absc = hlgth * table::xgk[jtw];
+    const T absc = hlgth * table.xgk[jtw];
     const T fval1 = static_cast<T>(f(centr - absc));
     const T fval2 = static_cast<T>(f(centr + absc));
     fv1[jtw] = fval1;
     fv2[jtw] = fval2;
     const T fsum = fval1 + fval2;
-    resg += table::wg[j] * fsum;
-    resk += table::wgk[jtw] * fsum;
-    resabs += table::wgk[jtw] * (std::fabs(fval1) + std::fabs(fval2));
+    resg += table.wg[j] * fsum;
+    resk += table.wgk[jtw] * fsum;
+    resabs += table.wgk[jtw] * (std::fabs(fval1) + std::fabs(fval2));
   }
   for (int j = 0; j < 4; ++j) {  // Kronrod-only abscissae
     const int jtwm1 = 2 * j;
-    const T absc = hlgth * table::xgk[jtwm1];
+    const T absc = hlgth * table.xgk[jtwm1];
     const T fval1 = static_cast<T>(f(centr - absc));
     const T fval2 = static_cast<T>(f(centr + absc));
     fv1[jtwm1] = fval1;
     fv2[jtwm1] = fval2;
     const T fsum = fval1 + fval2;
-    resk += table::wgk[jtwm1] * fsum;
-    resabs += table::wgk[jtwm1] * (std::fabs(fval1) + std::fabs(fval2));
+    resk += table.wgk[jtwm1] * fsum;
+    resabs += table.wgk[jtwm1] * (std::fabs(fval1) + std::fabs(fval2));
   }
   const T reskh = resk * T(0.5);  // mean of f on the panel: K/(2h) in the notation above
-  T resasc = table::wgk[7] * std::fabs(fc - reskh);
+  T resasc = table.wgk[7] * std::fabs(fc - reskh);
   for (int j = 0; j < 7; ++j) {
-    resasc += table::wgk[j] * (std::fabs(fv1[j] - reskh) + std::fabs(fv2[j] - reskh));
+    resasc += table.wgk[j] * (std::fabs(fv1[j] - reskh) + std::fabs(fv2[j] - reskh));
   }
 
   gk15_result<T> r;
@@ -260,10 +262,10 @@ SBRDF_FUNC integration_result<T> integrate(F&& f, T a, T b,
                                            detail::quadrature_identity_t<T> rel_tol,
                                            int max_intervals) {
   check_floating<T>();
-  const T inf = std::numeric_limits<T>::infinity();
-  const T nan = std::numeric_limits<T>::quiet_NaN();
-  const T eps = std::numeric_limits<T>::epsilon();  // of T: bisection is about representable points
-  const T uflow = std::numeric_limits<T>::min();
+  const T inf = detail::infinity_v<T>;
+  const T nan = detail::quiet_nan_v<T>;
+  const T eps = detail::epsilon_v<T>;  // of T: bisection is about representable points
+  const T uflow = detail::min_v<T>;
 
   integration_result<T> res;
   res.value = nan;

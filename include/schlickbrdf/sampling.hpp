@@ -38,11 +38,19 @@
 //  - n is clamped into [specularity_min, specularity_max] = [1e-6, 1e10] like the normalizations;
 //    there pdf and weight agree with brdf() (docs/sampling.md); below 1e-6 the rational lobes are
 //    not normalizable (n = 0 gives lobe ~ 1/u).
-//  - A sample is valid when N.L > 0, N.V > 0, u > 0 (and V.H > 0 for half models) and p(u) > 0.
-//    An invalid sample (typically L below the horizon: the lobe cone around R crosses it, or the
-//    mirror about H does) has weight exactly 0 and valid == false; its L and pdf are still the
-//    drawn direction and its density. The pdf integrates to 1 over the whole sphere, the part below
-//    the horizon included, so that an estimator that counts invalid samples as 0 is unbiased.
+//  - A sample is valid when N.L > 0, N.V > 0, u >= sampling_min_cosine (and V.H > 0 for half
+//    models) and p(u) > 0. An invalid sample (typically L below the horizon: the lobe cone around R
+//    crosses it, or the mirror about H does) has weight exactly 0 and valid == false; its L and pdf
+//    are still the drawn direction and its density. The pdf integrates to 1 over the whole sphere,
+//    the part below the horizon included, so that an estimator that counts invalid samples as 0 is
+//    unbiased, except for the band u < sampling_min_cosine (next point).
+//  - u below sampling_min_cosine = sqrt(eps) (2^-12 in float, 2^-26 in double) is invalid: L's
+//    cosines carry an absolute rounding of a few eps, so from L such a u is known only to a relative
+//    few eps / u, and a density that vanishes at u = 0 (u^n; the rational draws near n = c) read
+//    back at the recomputed u differs from the drawn one by n eps / u: at xi1 = 0, where the cosine
+//    power draw floors xi1 at the smallest normal number, pdf(N, V, L) was 0.1 (n = 20) to 1e94
+//    (n = 0.5) off in double before this rule. The lost band carries at most sampling_min_cosine^(n+1)
+//    of a cosine power's samples and a fraction measured in docs/sampling.md for the others.
 //  - pdf(N, V, L) is the density of exactly this procedure: for half models it uses |N.h| with
 //    h = (L + V) / |L + V| (the map H -> L is one-to-one from the hemisphere N.H >= 0 onto the
 //    sphere), so it is > 0 for directions with a valid BRDF value 0, as the sampler produces them.
@@ -103,8 +111,8 @@ namespace detail {
 // log(p/q) has |result| >= ln 3.
 template <class T>
 inline constexpr T sampling_series_limit = T(0.5);
-constexpr int exprel_terms(int digits) { return digits <= 24 ? 9 : digits <= 53 ? 16 : 18; }
-constexpr int atanh_series_terms(int digits) { return digits <= 24 ? 12 : digits <= 53 ? 26 : 32; }
+SBRDF_FUNC constexpr int exprel_terms(int digits) { return digits <= 24 ? 9 : digits <= 53 ? 16 : 18; }
+SBRDF_FUNC constexpr int atanh_series_terms(int digits) { return digits <= 24 ? 12 : digits <= 53 ? 26 : 32; }
 
 // exprel(x) = (exp(x) - 1) / x, 1 at x = 0: the Taylor series sum_k x^k / (k+1)! for |x| < 1/2,
 // (exp(x) - 1) / x elsewhere. Finite for every x below ln(FLT_MAX) = 88.7.
@@ -193,7 +201,7 @@ struct sample_result {
   glm::vec<3, T, Q> L;  // the drawn direction (unit for unit N, V)
   T pdf;                // its solid-angle density, = pdf(N, V, L, n)
   T weight;             // f(L, V) (N.L) / pdf; exactly 0 when !valid
-  bool valid;           // N.L > 0, N.V > 0, u > 0 (V.H > 0), pdf > 0
+  bool valid;           // N.L > 0, N.V > 0, u >= sampling_min_cosine (V.H > 0), pdf > 0
 };
 
 namespace detail {
@@ -219,6 +227,11 @@ constexpr double sqrt_epsilon_power_of_two(int digits) {
 // no valid sample's weight changes. The float pdf stays <= 2e10 / (8 pi 2^-12) < 4e12.
 template <class T>
 inline constexpr T half_pdf_vh_floor = T(detail::sqrt_epsilon_power_of_two(std::numeric_limits<T>::digits));
+
+// Smallest lobe cosine u of a valid sample: sqrt(eps) as a power of two, 2^-12 in float, 2^-26 in
+// double (the edges list in the file comment says why). Below it the sample is invalid (weight 0).
+template <class T>
+inline constexpr T sampling_min_cosine = T(detail::sqrt_epsilon_power_of_two(std::numeric_limits<T>::digits));
 
 namespace detail {
 
@@ -335,7 +348,7 @@ SBRDF_FUNC lobe_sample<T> finish_lobe_sample(T u, T omu, T density, T ratio) {
 // interval model cannot decide for the many results near 0.
 template <class T>
 SBRDF_FUNC bool finite_value(T x) {
-  const T m = std::numeric_limits<T>::max();
+  const T m = detail::max_v<T>;
   return x >= -m && x <= m && !guarded_nonfinite(x);
 }
 
@@ -457,7 +470,7 @@ template <class T>
 SBRDF_FUNC lobe_sample<T> cosine_power_sample_lobe(T xi, T n) {
   check_floating<T>();
   T x = saturate(xi);
-  const T lo = std::numeric_limits<T>::min();
+  const T lo = detail::min_v<T>;
   x = x > lo ? x : lo;
   T np1 = clamp_specularity(n) + T(1);
   T t = detail::log_ratio(x, T(1)) / np1;
@@ -542,7 +555,7 @@ SBRDF_FUNC sample_result<T, Q> sample_reflect(const glm::vec<3, T, Q>& N, const 
   T NoL = dot3(N, L);
   T pdf = ls.density / (T(2) * pi_v<T>);
   T weight = coef * (T(2) * pi_v<T>) * ls.ratio * NoL;
-  bool valid = NoL > T(0) && NoV > T(0) && ls.cos_theta > T(0) && pdf > T(0);
+  bool valid = NoL > T(0) && NoV > T(0) && ls.cos_theta >= sampling_min_cosine<T> && pdf > T(0);
   return finish_sample(N, L, pdf, weight, valid);
 }
 
@@ -565,7 +578,7 @@ SBRDF_FUNC sample_result<T, Q> sample_half(const glm::vec<3, T, Q>& N, const glm
   aVoH = aVoH > half_pdf_vh_floor<T> ? aVoH : half_pdf_vh_floor<T>;
   T pdf = ls.density / (T(8) * pi_v<T> * aVoH);
   T weight = coef * (T(8) * pi_v<T>) * ls.ratio * NoL * VoH;
-  bool valid = NoL > T(0) && NoV > T(0) && VoH > T(0) && ls.cos_theta > T(0) && pdf > T(0);
+  bool valid = NoL > T(0) && NoV > T(0) && VoH > T(0) && ls.cos_theta >= sampling_min_cosine<T> && pdf > T(0);
   return finish_sample(N, L, pdf, weight, valid);
 }
 
@@ -867,7 +880,7 @@ sampling_efficiency_result<T> sampling_efficiency(model m, T n, T theta_i, std::
   const acc count = acc(samples);
   const acc var = samples > 1 ? m2 / (count - 1) : acc(0);
   const acc sd = std::sqrt(var);
-  const acc rel = mean > 0 ? sd / mean : std::numeric_limits<acc>::infinity();
+  const acc rel = mean > 0 ? sd / mean : detail::infinity_v<acc>;
   return {T(rel), T(mean), T(sd / std::sqrt(count)), T(acc(invalid) / count), samples};
 }
 

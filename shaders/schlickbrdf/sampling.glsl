@@ -112,12 +112,16 @@ struct sbrdf_sample_result {
   vec3 L;        // the drawn direction
   float pdf;     // its solid-angle density
   float weight;  // f (N.L) / pdf; exactly 0 when !valid
-  bool valid;    // N.L > 0, N.V > 0, u > 0 (V.H > 0), pdf > 0
+  bool valid;    // N.L > 0, N.V > 0, u >= sbrdf_sampling_min_cosine (V.H > 0), pdf > 0
 };
 
 // V.H floor of the half-vector pdf: sqrt(eps) as a power of two, 2^-12 (sampling.hpp: V.H from
 // sqrt((1 + L.V) / 2) means nothing below it; keeps the pdf < 4e12).
 const float sbrdf_half_pdf_vh_floor = 0.000244140625;
+
+// Smallest lobe cosine of a valid sample, the same 2^-12 (sampling.hpp: below it L's rounded
+// cosines do not determine u well enough for pdf(N, V, L) to agree with the drawn density).
+const float sbrdf_sampling_min_cosine = 0.000244140625;
 
 // ---- detail ----
 
@@ -369,7 +373,7 @@ sbrdf_sample_result sbrdf_sample_reflect(vec3 N, vec3 V, sbrdf_lobe_sample ls, f
   float NoL = sbrdf_dot3(N, L);
   SBRDF_PRECISE float pdf = ls.density / (2.0 * sbrdf_pi_v);
   SBRDF_PRECISE float weight = coef * (2.0 * sbrdf_pi_v) * ls.ratio * NoL;
-  bool valid = NoL > 0.0 && NoV > 0.0 && ls.cos_theta > 0.0 && pdf > 0.0;
+  bool valid = NoL > 0.0 && NoV > 0.0 && ls.cos_theta >= sbrdf_sampling_min_cosine && pdf > 0.0;
   return sbrdf_finish_sample(N, L, pdf, weight, valid);
 }
 
@@ -389,7 +393,7 @@ sbrdf_sample_result sbrdf_sample_half(vec3 N, vec3 V, sbrdf_lobe_sample ls, floa
   aVoH = aVoH > sbrdf_half_pdf_vh_floor ? aVoH : sbrdf_half_pdf_vh_floor;
   SBRDF_PRECISE float pdf = ls.density / (8.0 * sbrdf_pi_v * aVoH);
   SBRDF_PRECISE float weight = coef * (8.0 * sbrdf_pi_v) * ls.ratio * NoL * VoH;
-  bool valid = NoL > 0.0 && NoV > 0.0 && VoH > 0.0 && ls.cos_theta > 0.0 && pdf > 0.0;
+  bool valid = NoL > 0.0 && NoV > 0.0 && VoH > 0.0 && ls.cos_theta >= sbrdf_sampling_min_cosine && pdf > 0.0;
   return sbrdf_finish_sample(N, L, pdf, weight, valid);
 }
 

@@ -3,7 +3,6 @@
 #   glsl_compile_gl330_{vert,frag}           OpenGL GLSL 3.30 core against the amalgamation
 #   glsl_compile_gl430_comp                  OpenGL GLSL 4.30 core (compute needs 4.30)
 #   glsl_library_rules                       no #version / #extension, include guards
-#   glsl_consumer_find_package               a user shader against the installed tree
 # Each test shader calls every public function through call_all.glsl.
 
 find_program(SBRDF_GLSLANG_VALIDATOR NAMES glslangValidator
@@ -38,9 +37,9 @@ add_test(NAME glsl_library_rules
          COMMAND "${CMAKE_COMMAND}" "-DFILES=${SBRDF_GLSL_SOURCES}"
                  -P "${CMAKE_CURRENT_SOURCE_DIR}/check_library_rules.cmake")
 
-add_test(NAME glsl_consumer_find_package
-         COMMAND "${CMAKE_COMMAND}" "-DSOURCE_DIR=${PROJECT_SOURCE_DIR}" "-DBUILD_DIR=${PROJECT_BINARY_DIR}"
-                 "-DWORK_DIR=${PROJECT_BINARY_DIR}/consumer_glsl" "-DGENERATOR=${CMAKE_GENERATOR}"
-                 "-DGLSLANG=${SBRDF_GLSLANG_VALIDATOR}"
-                 -P "${PROJECT_SOURCE_DIR}/tests/consumer/run_glsl_consumer.cmake")
-set_tests_properties(glsl_consumer_find_package PROPERTIES LABELS consumer)
+math(EXPR _sbrdf_expected_version
+     "${PROJECT_VERSION_MAJOR} * 10000 + ${PROJECT_VERSION_MINOR} * 100 + ${PROJECT_VERSION_PATCH}")
+add_test(NAME version_glsl
+         COMMAND "${SBRDF_GLSLANG_VALIDATOR}" -V --target-env vulkan1.1 "-I${SCHLICKBRDF_SHADER_DIR}"
+                 "-DSBRDF_EXPECTED_VERSION=${_sbrdf_expected_version}"
+                 -o "${CMAKE_CURRENT_BINARY_DIR}/version.spv" "${CMAKE_CURRENT_SOURCE_DIR}/version.comp")

@@ -976,7 +976,7 @@ TEST_CASE("GLSL parity: importance sampling", "[parity][vulkan]") {
 
 TEST_CASE("GLSL parity: constants, ids and the supports table agree bit for bit", "[parity][vulkan]") {
   SBRDF_VK_RUNNER_OR_SKIP(runner);
-  using table = detail::gk15_table<float>;
+  constexpr detail::gk15_table<float> table{};
   // In the order of tests/vulkan/shaders/parity_constants.comp.
   std::vector<std::pair<const char*, float>> expected = {
       {"pi_v", pi_v<float>},
@@ -994,8 +994,8 @@ TEST_CASE("GLSL parity: constants, ids and the supports table agree bit for bit"
       {"detail::gaussian_half_panels", float(detail::gaussian_half_panels)},
       {"detail::gaussian_series_max_terms", float(detail::gaussian_series_max_terms)},
   };
-  for (int i = 0; i < 8; ++i) expected.push_back({"gk15_table::xgk", table::xgk[i]});
-  for (int i = 0; i < 8; ++i) expected.push_back({"gk15_table::wgk", table::wgk[i]});
+  for (int i = 0; i < 8; ++i) expected.push_back({"gk15_table::xgk", table.xgk[i]});
+  for (int i = 0; i < 8; ++i) expected.push_back({"gk15_table::wgk", table.wgk[i]});
   for (int m = 0; m < model_count; ++m) expected.push_back({model_table[std::size_t(m)].name, float(int(model_table[std::size_t(m)].id))});
   expected.push_back({"model_count", float(model_count)});
   for (lobe_kind l : {lobe_kind::modified_schlick, lobe_kind::schlick, lobe_kind::cosine_power, lobe_kind::gaussian})

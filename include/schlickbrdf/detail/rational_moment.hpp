@@ -81,7 +81,7 @@ SBRDF_FUNC T rational_moment(const T (&p)[std::size_t(D) + 1], T n, T C, int k, 
     }
     T total = T(0);
     T zj = T(1);  // (-z)^j
-    const T stop = std::numeric_limits<T>::epsilon() / T(8);
+    const T stop = detail::epsilon_v<T> / T(8);
     for (int j = 0; j < rational_moment_max_terms; ++j) {
       T inner = T(0);
       for (int i = 0; i <= D; ++i) {
