@@ -42,6 +42,17 @@ namespace sb = schlickbrdf;
 
 namespace {
 
+// Bit-for-bit identities between differently compiled call sites: batch = scalar, the vector API
+// = the BRDF of its dot products, reciprocity through vectors, mirror() within 16 eps. An IEEE
+// build promises them; a -ffast-math build (tests/fast_math compiles this file with it) does not:
+// the compiler may contract, reorder or vectorize each site differently, and GLM's own vector
+// operators are compiled with the user's flags (docs/edges.md, "Builds with -ffast-math").
+// Reciprocity from the cosines holds in both (the product N.L N.V is formed once).
+inline constexpr bool exact_identities = !sb::detail::bit_guards;
+// Rounding allowance of the accuracy bounds, in eps: a -ffast-math build may replace sqrt by a
+// reciprocal-square-root estimate (Clang 14 put acos_poly 4.2 eps off acos at x = -0.047 in float).
+inline constexpr double rounding_eps = sb::detail::bit_guards ? 8 : 4;
+
 struct stats {
   std::uint64_t inputs = 0;     // function evaluations checked
   std::uint64_t failures = 0;
@@ -198,7 +209,7 @@ void check_scalar(generator<T>& g, stats& s) {
   T a = sb::acos_poly(u);
   ++s.inputs;
   if (sbrdf_test::is_finite(u) && !(a >= 0 && a <= sb::pi_v<T> * bound_slack<T>)) fail(s, "acos_poly outside [0, pi]", "acos_poly", u, T(0), T(0), T(0), a);
-  if (sbrdf_test::is_finite(u) && u >= T(-1) && u <= T(1) && !(std::abs(double(a) - std::acos(double(u))) <= 2.2e-8 + 4 * double(std::numeric_limits<T>::epsilon())))
+  if (sbrdf_test::is_finite(u) && u >= T(-1) && u <= T(1) && !(std::abs(double(a) - std::acos(double(u))) <= 2.2e-8 + rounding_eps * double(std::numeric_limits<T>::epsilon())))
     fail(s, "acos_poly off acos by more than 2.2e-8 + rounding", "acos_poly", u, T(0), T(0), T(0), a);
   T cl = sb::clamp_specularity(n);
   ++s.inputs;
@@ -217,13 +228,6 @@ void check_scalar(generator<T>& g, stats& s) {
 
 using sbrdf_test::same;
 
-// Bit-for-bit identities between differently compiled call sites: batch = scalar, the vector API
-// = the BRDF of its dot products, reciprocity through vectors, mirror() within 16 eps. An IEEE
-// build promises them; a -ffast-math build (tests/fast_math compiles this file with it) does not:
-// the compiler may contract, reorder or vectorize each site differently, and GLM's own vector
-// operators are compiled with the user's flags (docs/edges.md, "Builds with -ffast-math").
-// Reciprocity from the cosines holds in both (the product N.L N.V is formed once).
-inline constexpr bool exact_identities = !sb::detail::bit_guards;
 
 // The batch API equals the scalar API element by element, for any input (NaN included), at a
 // length that exercises the vectorized body and the remainder loop.

@@ -6,8 +6,8 @@
 //
 // The guards (saturate, nonnegative, lobe_specularity, clamp_specularity, floor_denominator,
 // acos_poly's clamp, half_cosine, above_horizon) read NaN and infinity through IEEE comparisons;
-// under -ffast-math they first test the bit pattern (detail::guarded_nan, detail/float_bits.hpp),
-// because a finite-math compiler may fold or reorder those comparisons.
+// under -ffast-math they test the bit pattern instead (detail::greater_than, detail::guarded_nan,
+// detail/float_bits.hpp), because a finite-math compiler may fold or reorder those comparisons.
 
 #include <cmath>
 #include <limits>
@@ -63,7 +63,7 @@ SBRDF_FUNC void check_floating() {
 template <class T>
 SBRDF_FUNC T saturate(T x) {
   check_floating<T>();
-  T y = x > T(0) && !detail::guarded_nan(x) ? x : T(0);
+  T y = detail::greater_than(x, T(0)) ? x : T(0);
   return y < T(1) ? y : T(1);
 }
 
@@ -72,7 +72,7 @@ SBRDF_FUNC T saturate(T x) {
 template <class T>
 SBRDF_FUNC T nonnegative(T x) {
   check_floating<T>();
-  return x > T(0) && !detail::guarded_nan(x) ? x : T(0);
+  return detail::greater_than(x, T(0)) ? x : T(0);
 }
 
 // The specularity as a lobe uses it: max(n, 0) capped at the largest finite value, as selects.
@@ -84,8 +84,9 @@ template <class T>
 SBRDF_FUNC T lobe_specularity(T n) {
   check_floating<T>();
   const T max = detail::max_v<T>;
-  T m = n > T(0) && !detail::guarded_nan(n) ? n : T(0);
-  return m < max && !detail::guarded_inf(m) ? m : max;
+  T m = detail::greater_than(n, T(0)) ? n : T(0);
+  m = m < max ? m : max;
+  return detail::guarded_inf(m) ? max : m;
 }
 
 // Domain of the specularity n in which every normalization is accurate and finite in float
@@ -101,7 +102,7 @@ inline constexpr T specularity_max = T(1e10);
 template <class T>
 SBRDF_FUNC T clamp_specularity(T n) {
   check_floating<T>();
-  T m = n > specularity_min<T> && !detail::guarded_nan(n) ? n : specularity_min<T>;
+  T m = detail::greater_than(n, specularity_min<T>) ? n : specularity_min<T>;
   return m < specularity_max<T> ? m : specularity_max<T>;
 }
 
@@ -116,7 +117,7 @@ template <class T>
 SBRDF_FUNC T floor_denominator(T x) {
   check_floating<T>();
   T lo = detail::min_v<T>;
-  return x > lo && !detail::guarded_nan(x) ? x : lo;
+  return detail::greater_than(x, lo) ? x : lo;
 }
 
 // Inverse cosine on [-1, 1] from + - * / sqrt only, Abramowitz & Stegun 1964, "Handbook of
@@ -128,7 +129,8 @@ SBRDF_FUNC T floor_denominator(T x) {
 template <class T>
 SBRDF_FUNC T acos_poly(T x) {
   check_floating<T>();
-  T xc = x < T(1) && !detail::guarded_nan(x) ? x : T(1);
+  T xc = x < T(1) ? x : T(1);
+  xc = detail::guarded_nan(x) ? T(1) : xc;
   xc = xc > T(-1) ? xc : T(-1);
   T ax = xc < T(0) ? -xc : xc;
   T p = T(-0.0012624911);
@@ -151,7 +153,8 @@ SBRDF_FUNC T lobe_acos(T x) {
   if constexpr (is_float_twin<T>::value) {
     return acos_poly(x);
   } else {
-    T xc = x < T(1) && !detail::guarded_nan(x) ? x : T(1);
+    T xc = x < T(1) ? x : T(1);
+    xc = detail::guarded_nan(x) ? T(1) : xc;
     xc = xc > T(-1) ? xc : T(-1);
     return std::acos(xc);
   }
@@ -186,14 +189,15 @@ SBRDF_FUNC T half_cosine(T NoL, T NoV, T LoV) {
   // Under the bit guards (-ffast-math) NaN is mapped to 0 explicitly: there GCC 12 rewrites the
   // floor's test 2 + 2 LoV < min into LoV < (min - 2) / 2 = -1, which skips the floor at L = -V
   // (0/0 = NaN), and its unordered compare takes the floor for NaN LoV (u huge, the peak).
-  return detail::guarded_nan(LoV) || detail::guarded_nan(u) ? T(0) : u;
+  u = detail::guarded_nan(LoV) ? T(0) : u;
+  return detail::guarded_nan(u) ? T(0) : u;
 }
 
 // True when both directions are strictly above the horizon; a BRDF is 0 otherwise.
 template <class T>
 SBRDF_FUNC bool above_horizon(T NoL, T NoV) {
   check_floating<T>();
-  return NoL > T(0) && NoV > T(0) && !detail::guarded_nan(NoL) && !detail::guarded_nan(NoV);
+  return detail::greater_than(NoL, T(0)) && detail::greater_than(NoV, T(0));
 }
 
 }  // namespace schlickbrdf

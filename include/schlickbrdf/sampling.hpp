@@ -349,7 +349,8 @@ SBRDF_FUNC lobe_sample<T> finish_lobe_sample(T u, T omu, T density, T ratio) {
 template <class T>
 SBRDF_FUNC bool finite_value(T x) {
   const T m = detail::max_v<T>;
-  return x >= -m && x <= m && !guarded_nonfinite(x);
+  const bool within = x >= -m && x <= m;
+  return guarded_nonfinite(x) ? false : within;
 }
 
 // The last step of every sample: the weight is 0 unless valid, and a sample whose L, pdf or

@@ -1,18 +1,19 @@
 # ctest readme_snippets: every block between "[readme:NAME]" and "[/readme]" in the consumer
-# projects appears in README.md verbatim (leading indentation removed), so the README's snippets
-# are lines that a ctest builds. -DREADME=<README.md> -DROOT=<source tree>
+# projects (tests/consumer, tests/cuda) appears in README.md verbatim (leading indentation
+# removed), so the README's snippets are lines that a ctest builds. -DREADME=<README.md> -DROOT=<source tree>
 file(READ "${README}" readme)
-file(GLOB_RECURSE sources "${ROOT}/tests/consumer/*")
+file(GLOB_RECURSE sources "${ROOT}/tests/consumer/*" "${ROOT}/tests/cuda/*")
 set(count 0)
 foreach(src IN LISTS sources)
   file(STRINGS "${src}" lines)
   set(name "")
   foreach(line IN LISTS lines)
-    if(line MATCHES "\\[readme:([a-z_]+)\\]")
-      set(name "${CMAKE_MATCH_1}")
+    # Marker lines hold only the marker after a comment sign: # [readme:NAME] ... # [/readme]
+    if(line MATCHES "^[ ]*(#|//) \\[readme:([a-z_]+)\\]$")
+      set(name "${CMAKE_MATCH_2}")
       set(block "")
       set(indent "")
-    elseif(line MATCHES "\\[/readme\\]")
+    elseif(line MATCHES "^[ ]*(#|//) \\[/readme\\]$")
       if(name STREQUAL "")
         message(FATAL_ERROR "${src}: [/readme] without [readme:NAME]")
       endif()
@@ -35,7 +36,7 @@ foreach(src IN LISTS sources)
     endif()
   endforeach()
 endforeach()
-if(count LESS 6)
-  message(FATAL_ERROR "only ${count} README snippets found in tests/consumer (expected at least 6)")
+if(count LESS 8)
+  message(FATAL_ERROR "only ${count} README snippets found in tests/consumer (expected at least 8)")
 endif()
 message(STATUS "${count} README snippets match")

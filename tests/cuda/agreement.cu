@@ -9,8 +9,10 @@
 // same function compiled for the host (the C++ float instantiation) and prints the largest
 // relative difference per quantity; its exit status is 0 when every result is finite where the
 // host's is. It is built with --fmad=false so that only the device's math functions differ.
-#define SBRDF_FUNC __host__ __device__ inline
+// [readme:cuda]
+#define SBRDF_FUNC __host__ __device__ inline  // before the first schlickbrdf include
 #include <schlickbrdf/schlickbrdf.hpp>
+// [/readme]
 
 #include <cmath>
 #include <cstdio>

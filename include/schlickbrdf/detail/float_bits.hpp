@@ -28,29 +28,69 @@
 
 #include "fp_push.hpp"
 
+// The bits of a float or double as an unsigned integer of its size: __builtin_bit_cast (GCC 11,
+// Clang 9, nvcc), or std::memcpy where the compiler lacks it (both compile to a register move).
+#if defined(__has_builtin)
+#if __has_builtin(__builtin_bit_cast)
+#define SBRDF_HAS_BUILTIN_BIT_CAST 1
+#endif
+#endif
+
 namespace schlickbrdf {
 namespace detail {
+
+template <class U, class T>
+SBRDF_FUNC U bits_of(T x) {
+  static_assert(sizeof(U) == sizeof(T), "schlickbrdf: bits_of needs an unsigned type of the same size");
+#if defined(SBRDF_HAS_BUILTIN_BIT_CAST)
+  return __builtin_bit_cast(U, x);
+#else
+  U b;
+  std::memcpy(&b, &x, sizeof b);
+  return b;
+#endif
+}
 
 // What the exponent and mantissa fields say: finite, infinite or NaN.
 enum class float_class : int { finite = 0, infinite = 1, nan = 2 };
 
-// Classification from the bits of x. The field masks are those of the formats named above; the
-// exponent field all ones marks infinity (mantissa 0) or NaN (mantissa != 0). x87 keeps an
-// explicit integer bit (bit 63 of the mantissa), which is not part of that test.
+// float and double: the bits with the sign cleared compare like the magnitude, and the pattern of
+// infinity (exponent all ones, mantissa 0) separates finite (below), infinite (equal) and NaN
+// (above). One integer compare per test and no branch, so loops over the guards vectorize
+// (a branchy classification on the loop-invariant n made GCC 12 give up on brdf_batch).
+template <class T>
+inline constexpr bool ieee_binary32_or_64 =
+    (sizeof(T) == 4 && std::numeric_limits<T>::digits == 24) || (sizeof(T) == 8 && std::numeric_limits<T>::digits == 53);
+
+template <class T>
+SBRDF_FUNC auto ieee_magnitude(T x) {
+  if constexpr (sizeof(T) == 4) {
+    return bits_of<std::uint32_t>(x) & 0x7fffffffu;
+  } else {
+    return bits_of<std::uint64_t>(x) & 0x7fffffffffffffffu;
+  }
+}
+
+template <class T>
+SBRDF_FUNC auto ieee_infinity_bits() {
+  if constexpr (sizeof(T) == 4) {
+    return std::uint32_t{0x7f800000u};
+  } else {
+    return std::uint64_t{0x7ff0000000000000u};
+  }
+}
+
+// Classification from the bits of x. The exponent field all ones marks infinity (mantissa 0) or
+// NaN (mantissa != 0). x87 keeps an explicit integer bit (bit 63 of the mantissa), which is not
+// part of that test.
 template <class T>
 SBRDF_FUNC float_class classify_bits(T x) {
   static_assert(std::is_floating_point<T>::value, "schlickbrdf: classify_bits needs a floating-point type");
   constexpr int digits = std::numeric_limits<T>::digits;
-  if constexpr (sizeof(T) == 4 && digits == 24) {
-    std::uint32_t b;
-    std::memcpy(&b, &x, sizeof b);
-    if ((b & 0x7f800000u) != 0x7f800000u) return float_class::finite;
-    return (b & 0x007fffffu) != 0u ? float_class::nan : float_class::infinite;
-  } else if constexpr (sizeof(T) == 8 && digits == 53) {
-    std::uint64_t b;
-    std::memcpy(&b, &x, sizeof b);
-    if ((b & 0x7ff0000000000000u) != 0x7ff0000000000000u) return float_class::finite;
-    return (b & 0x000fffffffffffffu) != 0u ? float_class::nan : float_class::infinite;
+  if constexpr (ieee_binary32_or_64<T>) {
+    const auto m = ieee_magnitude(x);
+    const auto inf = ieee_infinity_bits<T>();
+    return m < inf ? float_class::finite : (m == inf ? float_class::infinite : float_class::nan);
   } else if constexpr (digits == 64 && sizeof(T) >= 10) {
     // x87 extended, little endian: 64-bit mantissa, then 15-bit exponent and the sign.
     std::uint64_t mantissa;
@@ -76,12 +116,29 @@ SBRDF_FUNC float_class classify_bits(T x) {
 
 template <class T>
 SBRDF_FUNC bool is_nan(T x) {
-  return classify_bits(x) == float_class::nan;
+  if constexpr (ieee_binary32_or_64<T>) {
+    return ieee_magnitude(x) > ieee_infinity_bits<T>();
+  } else {
+    return classify_bits(x) == float_class::nan;
+  }
 }
 
 template <class T>
 SBRDF_FUNC bool is_finite(T x) {
-  return classify_bits(x) == float_class::finite;
+  if constexpr (ieee_binary32_or_64<T>) {
+    return ieee_magnitude(x) < ieee_infinity_bits<T>();
+  } else {
+    return classify_bits(x) == float_class::finite;
+  }
+}
+
+template <class T>
+SBRDF_FUNC bool is_inf(T x) {
+  if constexpr (ieee_binary32_or_64<T>) {
+    return ieee_magnitude(x) == ieee_infinity_bits<T>();
+  } else {
+    return classify_bits(x) == float_class::infinite;
+  }
 }
 
 // The tests the evaluation guards use: the bit tests above when SBRDF_BIT_GUARDS is 1, else the
@@ -105,7 +162,7 @@ SBRDF_FUNC bool guarded_nan(T x) {
 template <class T>
 SBRDF_FUNC bool guarded_inf(T x) {
   if constexpr (bit_guards && std::is_floating_point<T>::value) {
-    return classify_bits(x) == float_class::infinite;
+    return is_inf(x);
   } else {
     static_cast<void>(x);
     return false;
@@ -120,6 +177,32 @@ SBRDF_FUNC bool guarded_nonfinite(T x) {
   } else {
     static_cast<void>(x);
     return false;
+  }
+}
+
+// x > t for a threshold t >= 0, false for NaN also under the bit guards. There, for float and
+// double, one unsigned compare of the bit patterns: x > t >= 0 holds exactly when bits(x) lies in
+// (bits(t), bits(+inf)], i.e. bits(x) - bits(t) - 1 < bits(+inf) - bits(t) with wrap-around
+// (negative x and NaN have larger patterns). A separate NaN select on the loop-invariant n made
+// GCC 12 keep a branch in brdf_batch, which then did not vectorize under -ffast-math.
+// A subnormal x counts as 0 there, as the processor reads it once a -ffast-math link has set
+// denormals-are-zero (crtfastmath.o): otherwise N.V = 5e-324 was "above the horizon" for the
+// guard and 0 for the arithmetic that follows it.
+template <class T>
+SBRDF_FUNC bool greater_than(T x, T t) {
+  if constexpr (bit_guards && std::is_floating_point<T>::value) {
+    if constexpr (ieee_binary32_or_64<T>) {
+      using U = decltype(ieee_infinity_bits<T>());
+      const U bx = bits_of<U>(x);
+      const U bt0 = bits_of<U>(t);
+      const U below_normal = bits_of<U>(std::numeric_limits<T>::min()) - 1u;
+      const U bt = bt0 > below_normal ? bt0 : below_normal;
+      return bx - bt - 1u < ieee_infinity_bits<T>() - bt;
+    } else {
+      return x > t && !is_nan(x);
+    }
+  } else {
+    return x > t;
   }
 }
 
