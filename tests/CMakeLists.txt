@@ -13,7 +13,7 @@ endif()
 add_library(schlickbrdf_catch_main OBJECT main.cpp)
 target_link_libraries(schlickbrdf_catch_main PRIVATE schlickbrdf_warnings)
 target_compile_options(schlickbrdf_catch_main PRIVATE "$<$<CXX_COMPILER_ID:GNU,Clang,AppleClang>:-O0>")
-add_executable(schlickbrdf_tests ${SCHLICKBRDF_TEST_SOURCES})
+add_executable(schlickbrdf_tests ${SCHLICKBRDF_TEST_SOURCES} other_translation_unit.cpp)
 target_link_libraries(schlickbrdf_tests PRIVATE schlickbrdf_catch_main schlickbrdf::schlickbrdf schlickbrdf_cli
                       schlickbrdf_warnings)
 target_include_directories(schlickbrdf_tests PRIVATE "${CMAKE_CURRENT_SOURCE_DIR}")
