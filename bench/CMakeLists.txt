@@ -50,7 +50,7 @@ if(Vulkan_FOUND AND SBRDF_GLSLANG_VALIDATOR AND SBRDF_BENCH_SHADERS)
   set(SBRDF_BENCH_LOCAL_SIZE 64)
   sbrdf_add_spirv_header(sbrdf_bench_shaders
     OUTPUT_DIR "${CMAKE_CURRENT_BINARY_DIR}/spirv"
-    INCLUDE_DIRS "${CMAKE_CURRENT_SOURCE_DIR}/shaders" "${PROJECT_SOURCE_DIR}/shaders"
+    INCLUDE_DIRS "${CMAKE_CURRENT_SOURCE_DIR}/shaders" "${SCHLICKBRDF_SHADER_DIR}"
     SHADERS ${SBRDF_BENCH_SHADERS}
     DEFINES "SBRDF_LOCAL_SIZE=${SBRDF_BENCH_LOCAL_SIZE}")
   target_link_libraries(schlickbrdf_bench PRIVATE sbrdf_vk_runner sbrdf_bench_shaders)

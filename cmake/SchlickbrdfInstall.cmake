@@ -16,7 +16,7 @@ set(_sbrdf_docdir "${CMAKE_INSTALL_DATAROOTDIR}/doc/schlickbrdf")
 
 install(TARGETS schlickbrdf EXPORT schlickbrdfTargets)
 install(DIRECTORY "${PROJECT_SOURCE_DIR}/include/schlickbrdf" DESTINATION "${CMAKE_INSTALL_INCLUDEDIR}")
-install(DIRECTORY "${SCHLICKBRDF_SHADER_DIR}/" DESTINATION "${_sbrdf_shaderdir}" FILES_MATCHING PATTERN "*.glsl")
+install(DIRECTORY "${SCHLICKBRDF_SHADER_DIR}/" DESTINATION "${_sbrdf_shaderdir}" FILES_MATCHING PATTERN "*.glsl" PATTERN "*.inc")
 install(FILES "${PROJECT_SOURCE_DIR}/LICENSE" "${PROJECT_SOURCE_DIR}/README.md" "${PROJECT_SOURCE_DIR}/CHANGELOG.md"
         DESTINATION "${_sbrdf_docdir}")
 install(EXPORT schlickbrdfTargets NAMESPACE schlickbrdf:: DESTINATION "${SCHLICKBRDF_INSTALL_CMAKEDIR}")

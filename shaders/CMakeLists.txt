@@ -6,18 +6,37 @@
 # With the tests, the GLSL compile tests (tests/glsl) are added from here.
 
 file(GLOB_RECURSE SBRDF_GLSL_SOURCES CONFIGURE_DEPENDS "${CMAKE_CURRENT_SOURCE_DIR}/*.glsl")
+file(GLOB_RECURSE SBRDF_GLSL_TEMPLATES CONFIGURE_DEPENDS "${CMAKE_CURRENT_SOURCE_DIR}/*.glsl.in")
 set(_stage "${PROJECT_BINARY_DIR}/share/schlickbrdf/shaders")
+set(_model_list "${PROJECT_SOURCE_DIR}/include/schlickbrdf/model_list.inc")
 
-# Copies (configure_file re-runs the configure step when a source changes); a staged file whose
-# source is gone is removed.
+# Copies (configure_file re-runs the configure step when a source changes), the templates
+# expanded from the model list (model_list.inc is staged beside them: the GLSL files do not
+# include it, but a user's shader may), and a staged file whose source is gone is removed.
+include("${PROJECT_SOURCE_DIR}/cmake/SchlickbrdfGlslTemplates.cmake")
+schlickbrdf_read_model_list("${_model_list}")
 set(_staged "")
 foreach(_src IN LISTS SBRDF_GLSL_SOURCES)
   file(RELATIVE_PATH _rel "${CMAKE_CURRENT_SOURCE_DIR}" "${_src}")
   configure_file("${_src}" "${_stage}/${_rel}" COPYONLY)
   list(APPEND _staged "${_stage}/${_rel}")
 endforeach()
+foreach(_src IN LISTS SBRDF_GLSL_TEMPLATES)
+  file(RELATIVE_PATH _rel "${CMAKE_CURRENT_SOURCE_DIR}" "${_src}")
+  string(REGEX REPLACE "[.]in$" "" _rel "${_rel}")
+  schlickbrdf_expand_glsl_template("${_src}" "${_stage}/${_rel}")
+  list(APPEND _staged "${_stage}/${_rel}")
+  set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS "${_src}")
+endforeach()
+configure_file("${_model_list}" "${_stage}/schlickbrdf/model_list.inc" COPYONLY)
+list(APPEND _staged "${_stage}/schlickbrdf/model_list.inc")
+set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS
+             "${_model_list}" "${PROJECT_SOURCE_DIR}/cmake/SchlickbrdfGlslTemplates.cmake")
+# The GLSL files as a shader compiler sees them (the expanded templates included).
+set(SBRDF_GLSL_STAGED "${_staged}")
+list(FILTER SBRDF_GLSL_STAGED INCLUDE REGEX "[.]glsl$")
 set(SBRDF_GLSL_AMALGAMATION "${_stage}/schlickbrdf_all.glsl")
-file(GLOB_RECURSE _old "${_stage}/*.glsl")
+file(GLOB_RECURSE _old "${_stage}/*.glsl" "${_stage}/*.inc")
 foreach(_f IN LISTS _old)
   if(NOT _f IN_LIST _staged AND NOT _f STREQUAL SBRDF_GLSL_AMALGAMATION)
     file(REMOVE "${_f}")

@@ -13,10 +13,8 @@
 
 #include "schlickbrdf/version.glsl"
 #include "schlickbrdf/common.glsl"
-#include "schlickbrdf/modified_schlick.glsl"
-#include "schlickbrdf/schlick.glsl"
-#include "schlickbrdf/cosine_power.glsl"
-#include "schlickbrdf/gaussian.glsl"
+#include "schlickbrdf/sampling_math.glsl"
+#include "schlickbrdf/lobes.glsl"
 #include "schlickbrdf/fast_norm.glsl"
 #include "schlickbrdf/models.glsl"
 #include "schlickbrdf/sampling.glsl"

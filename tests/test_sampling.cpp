@@ -20,6 +20,7 @@
 
 #include <schlickbrdf/energy.hpp>
 #include <schlickbrdf/sampling.hpp>
+#include <schlickbrdf/sampling_efficiency.hpp>
 
 namespace sb = schlickbrdf;
 

@@ -18,7 +18,7 @@ target_compile_options(sbrdf_example_scene PRIVATE $<$<CXX_COMPILER_ID:GNU,Clang
 
 sbrdf_add_spirv_header(sbrdf_example_shaders
   OUTPUT_DIR "${CMAKE_CURRENT_BINARY_DIR}/spirv"
-  INCLUDE_DIRS "${PROJECT_SOURCE_DIR}/shaders" "${CMAKE_CURRENT_SOURCE_DIR}/shaders"
+  INCLUDE_DIRS "${SCHLICKBRDF_SHADER_DIR}" "${CMAKE_CURRENT_SOURCE_DIR}/shaders"
   SHADERS shaders/spheres.vert shaders/spheres.frag shaders/text.vert shaders/text.frag)
 
 add_library(sbrdf_example_vk STATIC vk_context.cpp vk_context.hpp sphere_renderer.cpp sphere_renderer.hpp)

@@ -22,6 +22,7 @@
 #include <cmath>
 
 #include "common.hpp"
+#include "detail/sampling_math.hpp"
 
 #include "detail/fp_push.hpp"
 
@@ -57,20 +58,32 @@ SBRDF_FUNC T blinn_phong_norm_blinn8(T n) {
   return (clamp_specularity(n) + T(8)) / (T(8) * pi_v<T>);
 }
 
-// BRDF of `phong`: coef * (R.V)^n; 0 below the horizon.
+// Importance sampling of the lobe cosine (sampling.hpp says how a sample is made): draw u from xi
+// and the density of u per du on [0, 1] (0 for u <= 0, u > 1 read as 1).
+// cosine_power lobe u^n: u = x^(1/(n+1)), p = (n + 1) u^n = (n + 1) x / u, lobe / p = 1 / (n + 1).
+// With t = ln(x) / (n + 1) <= 0: 1 - u = -t exprel(t), u = 1 - (1 - u) for t >= -1/2 and exp(t)
+// below (where u <= 0.61 and 1 - u would cancel). x is floored at the smallest normal number so
+// that ln(x) is finite (x = 0 would give u = 0, a point of zero lobe).
 template <class T>
-SBRDF_FUNC T phong_brdf(T NoL, T NoV, T LoV, T n, T coef) {
+SBRDF_FUNC lobe_sample<T> cosine_power_sample_lobe(T xi, T n) {
   check_floating<T>();
-  T f = coef * cosine_power_lobe(reflect_cosine(NoL, NoV, LoV), n);
-  return above_horizon(NoL, NoV) ? f : T(0);
+  T x = saturate(xi);
+  const T lo = detail::min_v<T>;
+  x = x > lo ? x : lo;
+  T np1 = clamp_specularity(n) + T(1);
+  T t = detail::log_ratio(x, T(1)) / np1;
+  T omu = -t * detail::exprel(t);
+  T u = t < -detail::sampling_series_limit<T> ? std::exp(t) : T(1) - omu;
+  T density = np1 * x / u;
+  T ratio = T(1) / np1;
+  return detail::finish_lobe_sample(u, omu, density, ratio);
 }
 
-// BRDF of `blinn_phong`: coef * (N.H)^n; 0 below the horizon.
 template <class T>
-SBRDF_FUNC T blinn_phong_brdf(T NoL, T NoV, T LoV, T n, T coef) {
+SBRDF_FUNC T cosine_power_lobe_pdf(T u, T n) {
   check_floating<T>();
-  T f = coef * cosine_power_lobe(half_cosine(NoL, NoV, LoV), n);
-  return above_horizon(NoL, NoV) ? f : T(0);
+  T nc = clamp_specularity(n);
+  return (nc + T(1)) * cosine_power_lobe(u, nc);
 }
 
 }  // namespace schlickbrdf

@@ -28,6 +28,7 @@
 #include <limits>
 
 #include "common.hpp"
+#include "detail/sampling_math.hpp"
 #include "quadrature.hpp"
 
 #include "detail/fp_push.hpp"
@@ -118,20 +119,60 @@ SBRDF_FUNC T gaussian_half_norm(T n) {
   return T(1) / gaussian_half_energy(n);
 }
 
-// BRDF of `gaussian`: coef * exp(-n acos(R.V)^2); 0 below the horizon.
+namespace detail {
+
+// pi^2 / 4 to 21 digits: the Gaussian lobe's alpha_max^2 (alpha_max = pi / 2, the horizon of u).
 template <class T>
-SBRDF_FUNC T gaussian_brdf(T NoL, T NoV, T LoV, T n, T coef) {
+inline constexpr T quarter_pi_squared_v = T(2.46740110027233965471);
+
+}  // namespace detail
+
+// Importance sampling of the lobe cosine (sampling.hpp says how a sample is made): draw u from xi
+// and the density of u per du on [0, 1] (0 for u <= 0, u > 1 read as 1).
+// gaussian lobe exp(-n alpha^2): alpha^2 = -ln(e) / n with e = exp(-n alpha^2) = 1 - x K,
+// K = 1 - exp(-n pi^2/4) = n G, G = (pi^2/4) exprel(-n pi^2/4). e is formed as
+// (1 - x) + x exp(-n pi^2/4) (no cancellation), and ln(e) = 2 z atanh_series(z) with
+// z = (e - 1) / (e + 1) = -x K / (2 - x K) while |z| < 1/2, log(e) below. alpha is held at pi/2.
+// p = 2 (alpha / sin alpha) e / G, lobe / p = G / (2 alpha / sin alpha); alpha / sin alpha -> 1.
+template <class T>
+SBRDF_FUNC lobe_sample<T> gaussian_sample_lobe(T xi, T n) {
   check_floating<T>();
-  T f = coef * gaussian_lobe(reflect_cosine(NoL, NoV, LoV), n);
-  return above_horizon(NoL, NoV) ? f : T(0);
+  const T q = detail::quarter_pi_squared_v<T>;
+  T x = saturate(xi);
+  T omx = T(1) - x;
+  T nc = clamp_specularity(n);
+  T x0 = nc * q;
+  T G = q * detail::exprel(-x0);
+  T K = nc * G;
+  T y = x * K;
+  T e = omx + x * std::exp(-x0);
+  T z = -y / (T(2) - y);
+  T az = z < T(0) ? -z : z;
+  T lne = az < detail::sampling_series_limit<T> ? T(2) * z * detail::atanh_series(z) : std::log(e);
+  T a2 = -lne / nc;
+  T alpha = std::sqrt(nonnegative(a2));
+  const T half_pi = T(0.5) * pi_v<T>;
+  alpha = alpha < half_pi ? alpha : half_pi;
+  T s = std::sin(alpha);
+  T r = s > T(0) ? alpha / s : T(1);
+  T density = T(2) * r * e / G;
+  T ratio = G / (T(2) * r);
+  T u = saturate(std::cos(alpha));  // cos(float(pi/2)) = -4.4e-8 (float, xi -> 1): held at 0
+  return {u, s, density, ratio};
 }
 
-// BRDF of `gaussian_half`: coef * exp(-n acos(N.H)^2); 0 below the horizon.
 template <class T>
-SBRDF_FUNC T gaussian_half_brdf(T NoL, T NoV, T LoV, T n, T coef) {
+SBRDF_FUNC T gaussian_lobe_pdf(T u, T n) {
   check_floating<T>();
-  T f = coef * gaussian_lobe(half_cosine(NoL, NoV, LoV), n);
-  return above_horizon(NoL, NoV) ? f : T(0);
+  const T q = detail::quarter_pi_squared_v<T>;
+  T uc = saturate(u);
+  T nc = clamp_specularity(n);
+  T alpha = lobe_acos(uc);
+  T s = std::sqrt((T(1) - uc) * (T(1) + uc));
+  T r = s > T(0) ? alpha / s : T(1);
+  T G = q * detail::exprel(-nc * q);
+  T density = T(2) * r * gaussian_lobe(uc, nc) / G;
+  return uc > T(0) ? density : T(0);
 }
 
 }  // namespace schlickbrdf

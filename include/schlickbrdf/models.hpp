@@ -1,39 +1,30 @@
 #pragma once
-// The one table of models. Tests, the benchmark, the GLSL parity harness, the CLI and its report
-// all iterate this table, so adding a model is one header, one GLSL file and one row here.
-// GLSL twin of the ids: shaders/schlickbrdf/models.glsl (SBRDF_MODEL_*; a test checks they agree).
+// The models: everything here is expanded from the one list, model_list.inc (one row per model,
+// lobe, lobe cosine and normalization method): the enums, model_table, the per-model BRDFs
+// <model>_brdf, model_traits<M> (the compile-time view), for_each_model / visit_model and the
+// runtime dispatchers brdf(m, ...), norm(m, n), norm_analytic(m, method, n), supports.
+// GLSL twin: shaders/schlickbrdf/models.glsl.in, expanded from the same rows at configure time.
+// Adding a model: docs/adding-a-model.md.
 
 #include <cstddef>
 #include <cstdint>
-#include <string_view>
 #include <type_traits>
 
 #include "common.hpp"
-#include "cosine_power.hpp"
 #include "fast_norm.hpp"
-#include "gaussian.hpp"
-#include "modified_schlick.hpp"
-#include "schlick.hpp"
+#include "lobes.hpp"
+#include "model_list.inc"
 
 #include "detail/fp_push.hpp"
 
 namespace schlickbrdf {
 
-// Integer ids are shared with GLSL; keep them dense and in table order.
-enum class model : int {
-  modified_schlick = 0,
-  modified_schlick_half = 1,
-  schlick = 2,
-  schlick_half = 3,
-  phong = 4,
-  blinn_phong = 5,
-  gaussian = 6,
-  gaussian_half = 7,
-};
-inline constexpr int model_count = 8;
-
-enum class lobe_kind : int { modified_schlick = 0, schlick = 1, cosine_power = 2, gaussian = 3 };
-enum class parametrization : int { reflect = 0, half = 1 };
+// SBRDF_DETAIL_IF(flag, yes, no): yes when the 0/1 column `flag` of a row is 1, else no; the
+// branch not taken is never compiled (a model without a fast normalization has no
+// <model>_norm_fast to call).
+#define SBRDF_DETAIL_IF_0(yes, no) no
+#define SBRDF_DETAIL_IF_1(yes, no) yes
+#define SBRDF_DETAIL_IF(flag, yes, no) SBRDF_DETAIL_IF_##flag(yes, no)
 
 // How a normalization coefficient is obtained.
 //  exact:   closed form (series branches included), double-precision accurate.
@@ -44,8 +35,39 @@ enum class parametrization : int { reflect = 0, half = 1 };
 //  numeric: the adaptive Gauss-Kronrod integral itself (every model; energy.hpp).
 //  fast:    the cheap branch-free approximation for shaders (fast_norm.hpp; below 4.5e-5
 //           relative on n in [1, 1e4]; not for n < 1 on the reflect lobes).
-enum class norm_method : int { exact = 0, series = 1, paper = 2, blinn8 = 3, numeric = 4, fast = 5 };
-inline constexpr int norm_method_count = 6;
+enum class norm_method : int {
+#define SBRDF_X(name, id) name = id,
+  SBRDF_NORM_METHOD_LIST(SBRDF_X)
+#undef SBRDF_X
+};
+#define SBRDF_X(name, id) +1
+inline constexpr int norm_method_count = 0 SBRDF_NORM_METHOD_LIST(SBRDF_X);
+#undef SBRDF_X
+
+enum class lobe_kind : int {
+#define SBRDF_X(name, id) name = id,
+  SBRDF_LOBE_LIST(SBRDF_X)
+#undef SBRDF_X
+};
+#define SBRDF_X(name, id) +1
+inline constexpr int lobe_count = 0 SBRDF_LOBE_LIST(SBRDF_X);
+#undef SBRDF_X
+
+enum class parametrization : int {
+#define SBRDF_X(name, id) name = id,
+  SBRDF_PARAMETRIZATION_LIST(SBRDF_X)
+#undef SBRDF_X
+};
+
+// Integer ids are shared with GLSL (SBRDF_MODEL_<NAME>): dense and in row order (checked below).
+enum class model : int {
+#define SBRDF_X(name, id, ...) name = id,
+  SBRDF_MODEL_LIST(SBRDF_X)
+#undef SBRDF_X
+};
+#define SBRDF_X(...) +1
+inline constexpr int model_count = 0 SBRDF_MODEL_LIST(SBRDF_X);
+#undef SBRDF_X
 
 SBRDF_FUNC constexpr std::uint32_t method_bit(norm_method m) { return 1u << static_cast<int>(m); }
 
@@ -56,171 +78,188 @@ struct model_info {
   parametrization param;
   std::uint32_t methods;       // method_bit() of every supported norm_method
   norm_method default_method;  // the accurate one
-  const char* glsl_brdf;       // GLSL twin of the BRDF from cosines
-  const char* glsl_norm;       // GLSL twin of the default normalization
   const char* citation;
 };
 
-inline constexpr std::uint32_t numeric_bit = method_bit(norm_method::numeric);
-inline constexpr std::uint32_t fast_bit = method_bit(norm_method::fast);
+namespace detail {
+// The methods column of a row: the six 0/1 flags in norm_method order.
+SBRDF_FUNC constexpr std::uint32_t method_bits(int exact, int series, int paper, int blinn8, int numeric, int fast) {
+  const int flags[] = {exact, series, paper, blinn8, numeric, fast};
+  std::uint32_t bits = 0;
+  for (int k = 0; k < 6; ++k) bits |= flags[k] != 0 ? method_bit(static_cast<norm_method>(k)) : 0u;
+  return bits;
+}
+}  // namespace detail
 
 // A plain array (not std::array): CUDA device code may read it in constant expressions, where
 // std::array::operator[] is a host function.
 inline constexpr model_info model_table[model_count] = {
-    {model::modified_schlick, "modified_schlick", lobe_kind::modified_schlick,
-     parametrization::reflect, method_bit(norm_method::exact) | method_bit(norm_method::paper) | numeric_bit | fast_bit,
-     norm_method::exact, "sbrdf_modified_schlick_brdf", "sbrdf_modified_schlick_norm",
-     "the modified Schlick paper (see docs/paper.md)"},
-    {model::modified_schlick_half, "modified_schlick_half", lobe_kind::modified_schlick,
-     parametrization::half, method_bit(norm_method::exact) | numeric_bit | fast_bit, norm_method::exact,
-     "sbrdf_modified_schlick_half_brdf", "sbrdf_modified_schlick_half_norm",
-     "the modified Schlick paper, half-vector variant"},
-    {model::schlick, "schlick", lobe_kind::schlick, parametrization::reflect,
-     method_bit(norm_method::exact) | numeric_bit | fast_bit, norm_method::exact, "sbrdf_schlick_brdf",
-     "sbrdf_schlick_norm", "Schlick 1994, \"A Fast Alternative to Phong's Specular Model\""},
-    {model::schlick_half, "schlick_half", lobe_kind::schlick, parametrization::half,
-     method_bit(norm_method::exact) | numeric_bit | fast_bit, norm_method::exact, "sbrdf_schlick_half_brdf",
-     "sbrdf_schlick_half_norm", "Schlick 1994, half-vector variant"},
-    {model::phong, "phong", lobe_kind::cosine_power, parametrization::reflect,
-     method_bit(norm_method::exact) | numeric_bit, norm_method::exact, "sbrdf_phong_brdf",
-     "sbrdf_phong_norm", "Phong 1975, \"Illumination for Computer Generated Pictures\""},
-    {model::blinn_phong, "blinn_phong", lobe_kind::cosine_power, parametrization::half,
-     method_bit(norm_method::exact) | method_bit(norm_method::blinn8) | numeric_bit,
-     norm_method::exact, "sbrdf_blinn_phong_brdf", "sbrdf_blinn_phong_norm",
-     "Blinn 1977, \"Models of Light Reflection for Computer Synthesized Pictures\""},
-    {model::gaussian, "gaussian", lobe_kind::gaussian, parametrization::reflect,
-     method_bit(norm_method::series) | numeric_bit | fast_bit, norm_method::series, "sbrdf_gaussian_brdf",
-     "sbrdf_gaussian_norm", "Ward 1992, \"Measuring and Modeling Anisotropic Reflection\""},
-    {model::gaussian_half, "gaussian_half", lobe_kind::gaussian, parametrization::half,
-     method_bit(norm_method::series) | numeric_bit | fast_bit, norm_method::series,
-     "sbrdf_gaussian_half_brdf", "sbrdf_gaussian_half_norm", "Ward 1992, half-vector variant"},
+#define SBRDF_X(name, id, lobe, param, exact, series, paper, blinn8, numeric, fast, default_method, citation) \
+  {model::name,                                                                                               \
+   #name,                                                                                                      \
+   lobe_kind::lobe,                                                                                            \
+   parametrization::param,                                                                                     \
+   detail::method_bits(exact, series, paper, blinn8, numeric, fast),                                           \
+   norm_method::default_method,                                                                                \
+   citation},
+    SBRDF_MODEL_LIST(SBRDF_X)
+#undef SBRDF_X
 };
+
+namespace detail {
+SBRDF_FUNC constexpr bool ids_are_row_numbers() {
+  for (int i = 0; i < model_count; ++i)
+    if (static_cast<int>(model_table[i].id) != i) return false;
+  return true;
+}
+}  // namespace detail
+static_assert(detail::ids_are_row_numbers(), "model_list.inc: model ids must be 0, 1, 2, ... in row order");
 
 SBRDF_FUNC constexpr const model_info& info(model m) { return model_table[static_cast<std::size_t>(m)]; }
 
 SBRDF_FUNC constexpr const char* lobe_name(lobe_kind l) {
   switch (l) {
-    case lobe_kind::modified_schlick: return "modified_schlick";
-    case lobe_kind::schlick: return "schlick";
-    case lobe_kind::cosine_power: return "cosine_power";
-    case lobe_kind::gaussian: return "gaussian";
+#define SBRDF_X(name, id) \
+  case lobe_kind::name: return #name;
+    SBRDF_LOBE_LIST(SBRDF_X)
+#undef SBRDF_X
   }
   return "?";
 }
 
 SBRDF_FUNC constexpr const char* parametrization_name(parametrization p) {
-  return p == parametrization::reflect ? "reflect" : "half";
-}
-
-SBRDF_FUNC constexpr const char* norm_method_name(norm_method m) {
-  switch (m) {
-    case norm_method::exact: return "exact";
-    case norm_method::series: return "series";
-    case norm_method::paper: return "paper";
-    case norm_method::blinn8: return "blinn8";
-    case norm_method::numeric: return "numeric";
-    case norm_method::fast: return "fast";
+  switch (p) {
+#define SBRDF_X(name, id) \
+  case parametrization::name: return #name;
+    SBRDF_PARAMETRIZATION_LIST(SBRDF_X)
+#undef SBRDF_X
   }
   return "?";
 }
 
-// Lobe value of a lobe kind.
+SBRDF_FUNC constexpr const char* norm_method_name(norm_method m) {
+  switch (m) {
+#define SBRDF_X(name, id) \
+  case norm_method::name: return #name;
+    SBRDF_NORM_METHOD_LIST(SBRDF_X)
+#undef SBRDF_X
+  }
+  return "?";
+}
+
+// Lobe value of a lobe kind (0 for a kind outside the list).
 template <class T>
 SBRDF_FUNC T lobe(lobe_kind l, T u, T n) {
   switch (l) {
-    case lobe_kind::modified_schlick: return modified_schlick_lobe(u, n);
-    case lobe_kind::schlick: return schlick_lobe(u, n);
-    case lobe_kind::cosine_power: return cosine_power_lobe(u, n);
-    case lobe_kind::gaussian: return gaussian_lobe(u, n);
+#define SBRDF_X(name, id) \
+  case lobe_kind::name: return name##_lobe(u, n);
+    SBRDF_LOBE_LIST(SBRDF_X)
+#undef SBRDF_X
   }
   return T(0);
 }
 
-// Lobe cosine of a parametrization from N.L, N.V, L.V.
+// Lobe cosine of a parametrization from N.L, N.V, L.V; a value outside the list is the last one
+// (half), as it always was.
 template <class T>
 SBRDF_FUNC T lobe_cosine(parametrization p, T NoL, T NoV, T LoV) {
-  return p == parametrization::reflect ? reflect_cosine(NoL, NoV, LoV) : half_cosine(NoL, NoV, LoV);
+  switch (p) {
+#define SBRDF_X(name, id) \
+  case parametrization::name: return name##_cosine(NoL, NoV, LoV);
+    SBRDF_PARAMETRIZATION_LIST(SBRDF_X)
+#undef SBRDF_X
+  }
+  return half_cosine(NoL, NoV, LoV);
 }
+
+// <model>_brdf(NoL, NoV, LoV, n, coef): the BRDF of each model from the three cosines (N.L, N.V,
+// L.V of unit vectors pointing away from the surface), coef * <lobe>_lobe(<param>_cosine(...), n),
+// and exactly 0 when L or V is not strictly above the horizon (the lobe's header documents the
+// lobe, its normalizations and its edges). Written once here for every row.
+#define SBRDF_X(name, id, lobe, param, ...)                        \
+  template <class T>                                               \
+  SBRDF_FUNC T name##_brdf(T NoL, T NoV, T LoV, T n, T coef) {     \
+    check_floating<T>();                                           \
+    T f = coef * lobe##_lobe(param##_cosine(NoL, NoV, LoV), n);    \
+    return above_horizon(NoL, NoV) ? f : T(0);                     \
+  }
+SBRDF_MODEL_LIST(SBRDF_X)
+#undef SBRDF_X
 
 // Compile-time view of one model: the benchmark and tests instantiate loops per model through
-// for_each_model, so the dispatch below never sits inside a hot loop.
+// for_each_model, so no dispatch sits inside a hot loop.
+//   brdf(NoL, NoV, LoV, n, coef)   <model>_brdf
+//   lobe(u, n)                     the lobe's <lobe>_lobe
+//   sample_lobe(xi, n), lobe_pdf(u, n)   the lobe's draw of u and its density (sampling.hpp uses them)
+//   norm(n)                        <model>_norm, the accurate normalization (default_method)
+//   norm_fast(n)                   <model>_norm_fast, or 0 for the models without one
+//   norm_by(method, n)             the analytic method's normalization, 0 where the model lacks it
 template <model M>
-struct model_traits {
-  static constexpr model id = M;
-  template <class T>
-  static SBRDF_FUNC T brdf(T NoL, T NoV, T LoV, T n, T coef) {
-    if constexpr (M == model::modified_schlick) return modified_schlick_brdf(NoL, NoV, LoV, n, coef);
-    else if constexpr (M == model::modified_schlick_half) return modified_schlick_half_brdf(NoL, NoV, LoV, n, coef);
-    else if constexpr (M == model::schlick) return schlick_brdf(NoL, NoV, LoV, n, coef);
-    else if constexpr (M == model::schlick_half) return schlick_half_brdf(NoL, NoV, LoV, n, coef);
-    else if constexpr (M == model::phong) return phong_brdf(NoL, NoV, LoV, n, coef);
-    else if constexpr (M == model::blinn_phong) return blinn_phong_brdf(NoL, NoV, LoV, n, coef);
-    else if constexpr (M == model::gaussian) return gaussian_brdf(NoL, NoV, LoV, n, coef);
-    else return gaussian_half_brdf(NoL, NoV, LoV, n, coef);
-  }
-  template <class T>
-  static SBRDF_FUNC T lobe(T u, T n) {
-    constexpr lobe_kind L = info(M).lobe;
-    if constexpr (L == lobe_kind::modified_schlick) return modified_schlick_lobe(u, n);
-    else if constexpr (L == lobe_kind::schlick) return schlick_lobe(u, n);
-    else if constexpr (L == lobe_kind::cosine_power) return cosine_power_lobe(u, n);
-    else return gaussian_lobe(u, n);
-  }
-  // The accurate normalization (info(M).default_method).
-  template <class T>
-  static SBRDF_FUNC T norm(T n) {
-    if constexpr (M == model::modified_schlick) return modified_schlick_norm(n);
-    else if constexpr (M == model::modified_schlick_half) return modified_schlick_half_norm(n);
-    else if constexpr (M == model::schlick) return schlick_norm(n);
-    else if constexpr (M == model::schlick_half) return schlick_half_norm(n);
-    else if constexpr (M == model::phong) return phong_norm(n);
-    else if constexpr (M == model::blinn_phong) return blinn_phong_norm(n);
-    else if constexpr (M == model::gaussian) return gaussian_norm(n);
-    else return gaussian_half_norm(n);
-  }
-  // The cheap shader normalization (norm_method::fast); 0 for the models without one.
-  template <class T>
-  static SBRDF_FUNC T norm_fast(T n) {
-    if constexpr (M == model::modified_schlick) return modified_schlick_norm_fast(n);
-    else if constexpr (M == model::modified_schlick_half) return modified_schlick_half_norm_fast(n);
-    else if constexpr (M == model::schlick) return schlick_norm_fast(n);
-    else if constexpr (M == model::schlick_half) return schlick_half_norm_fast(n);
-    else if constexpr (M == model::gaussian) return gaussian_norm_fast(n);
-    else if constexpr (M == model::gaussian_half) return gaussian_half_norm_fast(n);
-    else {
-      static_cast<void>(n);
-      return T(0);  // not T(0) * n, which is NaN for n = NaN or infinity
-    }
-  }
-};
+struct model_traits;
 
-// Calls f(std::integral_constant<model, M>{}) for every model in table order.
+#define SBRDF_X(name, id_, lobe_, param_, has_exact, has_series, has_paper, has_blinn8, has_numeric, has_fast, default_, cite_) \
+  template <>                                                                                                   \
+  struct model_traits<model::name> {                                                                            \
+    static constexpr model id = model::name;                                                                    \
+    template <class T>                                                                                          \
+    static SBRDF_FUNC T brdf(T NoL, T NoV, T LoV, T n, T coef) {                                                \
+      return name##_brdf(NoL, NoV, LoV, n, coef);                                                               \
+    }                                                                                                           \
+    template <class T>                                                                                          \
+    static SBRDF_FUNC T lobe(T u, T n) {                                                                        \
+      return lobe_##_lobe(u, n);                                                                                \
+    }                                                                                                           \
+    template <class T>                                                                                          \
+    static SBRDF_FUNC lobe_sample<T> sample_lobe(T xi, T n) {                                                   \
+      return lobe_##_sample_lobe(xi, n);                                                                        \
+    }                                                                                                           \
+    template <class T>                                                                                          \
+    static SBRDF_FUNC T lobe_pdf(T u, T n) {                                                                    \
+      return lobe_##_lobe_pdf(u, n);                                                                            \
+    }                                                                                                           \
+    template <class T>                                                                                          \
+    static SBRDF_FUNC T norm(T n) {                                                                             \
+      return name##_norm(n);                                                                                    \
+    }                                                                                                           \
+    template <class T>                                                                                          \
+    static SBRDF_FUNC T norm_fast([[maybe_unused]] T n) {                                                       \
+      return SBRDF_DETAIL_IF(has_fast, name##_norm_fast(n), T(0));                                                  \
+    }                                                                                                           \
+    template <class T>                                                                                          \
+    static SBRDF_FUNC T norm_by(norm_method method, [[maybe_unused]] T n) {                                     \
+      switch (method) {                                                                                         \
+        case norm_method::exact: return SBRDF_DETAIL_IF(has_exact, name##_norm(n), T(0));                           \
+        case norm_method::series: return SBRDF_DETAIL_IF(has_series, name##_norm(n), T(0));                         \
+        case norm_method::paper: return SBRDF_DETAIL_IF(has_paper, name##_norm_paper(n), T(0));                     \
+        case norm_method::blinn8: return SBRDF_DETAIL_IF(has_blinn8, name##_norm_blinn8(n), T(0));                  \
+        case norm_method::fast: return SBRDF_DETAIL_IF(has_fast, name##_norm_fast(n), T(0));                        \
+        case norm_method::numeric: break;                                                                       \
+      }                                                                                                         \
+      return T(0);                                                                                              \
+    }                                                                                                           \
+  };
+SBRDF_MODEL_LIST(SBRDF_X)
+#undef SBRDF_X
+
+// Calls f(std::integral_constant<model, M>{}) for every model in row order.
 template <class F>
 SBRDF_FUNC void for_each_model(F&& f) {
-  f(std::integral_constant<model, model::modified_schlick>{});
-  f(std::integral_constant<model, model::modified_schlick_half>{});
-  f(std::integral_constant<model, model::schlick>{});
-  f(std::integral_constant<model, model::schlick_half>{});
-  f(std::integral_constant<model, model::phong>{});
-  f(std::integral_constant<model, model::blinn_phong>{});
-  f(std::integral_constant<model, model::gaussian>{});
-  f(std::integral_constant<model, model::gaussian_half>{});
+#define SBRDF_X(name, ...) f(std::integral_constant<model, model::name>{});
+  SBRDF_MODEL_LIST(SBRDF_X)
+#undef SBRDF_X
 }
 
-// Calls f(std::integral_constant<model, M>{}) for the model m and returns its result.
+// Calls f(std::integral_constant<model, M>{}) for the model m and returns its result. An id
+// outside the table is the last model, as it always was (and in GLSL).
 template <class F>
 SBRDF_FUNC constexpr decltype(auto) visit_model(model m, F&& f) {
   switch (m) {
-    case model::modified_schlick: return f(std::integral_constant<model, model::modified_schlick>{});
-    case model::modified_schlick_half: return f(std::integral_constant<model, model::modified_schlick_half>{});
-    case model::schlick: return f(std::integral_constant<model, model::schlick>{});
-    case model::schlick_half: return f(std::integral_constant<model, model::schlick_half>{});
-    case model::phong: return f(std::integral_constant<model, model::phong>{});
-    case model::blinn_phong: return f(std::integral_constant<model, model::blinn_phong>{});
-    case model::gaussian: return f(std::integral_constant<model, model::gaussian>{});
-    case model::gaussian_half: break;
+#define SBRDF_X(name, ...) \
+  case model::name: return f(std::integral_constant<model, model::name>{});
+    SBRDF_MODEL_LIST(SBRDF_X)
+#undef SBRDF_X
   }
-  return f(std::integral_constant<model, model::gaussian_half>{});
+  return f(std::integral_constant<model, static_cast<model>(model_count - 1)>{});
 }
 
 // True when model m has the normalization method (its `methods` column). The table is read at
@@ -250,12 +289,7 @@ SBRDF_FUNC T norm(model m, T n) {
 // validate.hpp's check_method rejects beforehand with a message.
 template <class T>
 SBRDF_FUNC T norm_analytic(model m, norm_method method, T n) {
-  if (!supports(m, method) || method == norm_method::numeric) return T(0);
-  if (method == norm_method::paper) return modified_schlick_norm_paper(n);
-  if (method == norm_method::blinn8) return blinn_phong_norm_blinn8(n);
-  if (method == norm_method::fast)
-    return visit_model(m, [&](auto tag) { return model_traits<decltype(tag)::value>::norm_fast(n); });
-  return norm(m, n);
+  return visit_model(m, [&](auto tag) { return model_traits<decltype(tag)::value>::norm_by(method, n); });
 }
 
 }  // namespace schlickbrdf

@@ -20,6 +20,7 @@
 // paper (the paper's fitted formula, kept to reproduce it; it does not conserve energy).
 
 #include "common.hpp"
+#include "detail/sampling_math.hpp"
 #include "detail/rational_moment.hpp"
 
 #include "detail/fp_push.hpp"
@@ -95,21 +96,68 @@ SBRDF_FUNC T modified_schlick_half_norm(T n) {
   return T(1) / (T(8) * pi_v<T> * modified_schlick_half_moment(n));
 }
 
-// BRDF of `modified_schlick` from the three cosines (N.L, N.V, L.V of unit vectors pointing
-// away from the surface): coef * lobe(R.V); 0 when L or V is not strictly above the horizon.
+namespace detail {
+
+// lambda of the second stage for the modified Schlick lobe. The target density of v is
+// proportional to lobe / q (u for q = n c / w^2; the lobe itself for n < c, where q is uniform);
+// lambda was fitted to the value that minimizes the second moment of lobe / p over n (docs/sampling.md):
+//     n >= c: (n - c) / (n + 4c);   n < c: min(1, 2 z^1.5), z = (c - n) / (c + n),
+// within 0.04% of the optimum's second moment for every n, and within 1-4% of exact inversion.
 template <class T>
-SBRDF_FUNC T modified_schlick_brdf(T NoL, T NoV, T LoV, T n, T coef) {
-  check_floating<T>();
-  T f = coef * modified_schlick_lobe(reflect_cosine(NoL, NoV, LoV), n);
-  return above_horizon(NoL, NoV) ? f : T(0);
+SBRDF_FUNC T modified_schlick_warp_lambda(T n) {
+  const T c = modified_schlick_c<T>;
+  if (n >= c) return (n - c) / (n + T(4) * c);
+  T z = (c - n) / (c + n);
+  T l = T(2) * z * std::sqrt(z);
+  return l < T(1) ? l : T(1);
 }
 
-// BRDF of `modified_schlick_half`: coef * lobe(N.H); 0 below the horizon.
+}  // namespace detail
+
+// Importance sampling of the lobe cosine (sampling.hpp says how a sample is made): draw u from xi
+// and the density of u per du on [0, 1] (0 for u <= 0, u > 1 read as 1). The rational lobes (this
+// and schlick.hpp) draw in two stages: v from linear_warp, then u = Q^-1(v) for a proposal q with a
+// closed-form CDF Q (uniform where the lobe is broad), so p(u) = (lambda + 2 (1 - lambda) Q(u)) q(u).
+// modified_schlick lobe 2u / (c w^2), w = n (1 - u) + c u:
+//   n >= c: q = n c / w^2 (lobe / q = 2u / (n c^2)),  n < c: q = 1;  lambda: modified_schlick_warp_lambda.
 template <class T>
-SBRDF_FUNC T modified_schlick_half_brdf(T NoL, T NoV, T LoV, T n, T coef) {
+SBRDF_FUNC lobe_sample<T> modified_schlick_sample_lobe(T xi, T n) {
   check_floating<T>();
-  T f = coef * modified_schlick_lobe(half_cosine(NoL, NoV, LoV), n);
-  return above_horizon(NoL, NoV) ? f : T(0);
+  const T c = modified_schlick_c<T>;
+  T x = saturate(xi);
+  T nc = clamp_specularity(n);
+  T lambda = detail::modified_schlick_warp_lambda(nc);
+  detail::unit_draw<T> dv = detail::linear_warp(x, lambda);
+  T pv = detail::linear_warp_density(dv.v, lambda);
+  if (nc >= c) {
+    detail::proposal_draw<T> d = detail::inverse_square_draw(dv.v, dv.omv, nc, c);
+    T density = pv * d.k / (d.w * d.w);
+    T ratio = T(2) * d.u / (c * d.k * pv);
+    ratio = pv > T(0) ? ratio : T(0);  // pv = 0 only at v = u = 0 for lambda = 0 (n = c): 0/0
+    return detail::finish_lobe_sample(d.u, d.omu, density, ratio);
+  }
+  T w = nc * dv.omv + c * dv.v;  // >= n > 0
+  T ratio = T(2) * dv.v / (c * w * w * pv);
+  ratio = pv > T(0) ? ratio : T(0);
+  return detail::finish_lobe_sample(dv.v, dv.omv, pv, ratio);
+}
+
+template <class T>
+SBRDF_FUNC T modified_schlick_lobe_pdf(T u, T n) {
+  check_floating<T>();
+  const T c = modified_schlick_c<T>;
+  T uc = saturate(u);
+  T nc = clamp_specularity(n);
+  T lambda = detail::modified_schlick_warp_lambda(nc);
+  T density;
+  if (nc >= c) {
+    T w = nc * (T(1) - uc) + c * uc;  // >= c > 0
+    T v = c * uc / w;
+    density = detail::linear_warp_density(v, lambda) * (nc * c) / (w * w);
+  } else {
+    density = detail::linear_warp_density(uc, lambda);
+  }
+  return uc > T(0) ? density : T(0);
 }
 
 }  // namespace schlickbrdf

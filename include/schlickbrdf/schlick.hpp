@@ -16,6 +16,7 @@
 // n -> infinity: coef ~ n / (2 pi (ln n - 3/2)) grows more slowly than Phong's (n + 2) / (2 pi).
 
 #include "common.hpp"
+#include "detail/sampling_math.hpp"
 #include "detail/rational_moment.hpp"
 
 #include "detail/fp_push.hpp"
@@ -66,20 +67,64 @@ SBRDF_FUNC T schlick_half_norm(T n) {
   return T(1) / (T(8) * pi_v<T> * schlick_half_moment(n));
 }
 
-// BRDF of `schlick`: coef * lobe(R.V); 0 below the horizon.
+namespace detail {
+
+// lambda of the second stage for the Schlick lobe (fitted like the above, within 0.07%):
+//     n > 1: L^2 / (L^2 + 3L + 6), L = ln n;   n <= 1: (1 - n) / (1 + 5n).
 template <class T>
-SBRDF_FUNC T schlick_brdf(T NoL, T NoV, T LoV, T n, T coef) {
-  check_floating<T>();
-  T f = coef * schlick_lobe(reflect_cosine(NoL, NoV, LoV), n);
-  return above_horizon(NoL, NoV) ? f : T(0);
+SBRDF_FUNC T schlick_warp_lambda(T n, T L) {
+  if (n > T(1)) return L * L / (L * L + T(3) * L + T(6));
+  return (T(1) - n) / (T(1) + T(5) * n);
 }
 
-// BRDF of `schlick_half`: coef * lobe(N.H); 0 below the horizon.
+}  // namespace detail
+
+// Importance sampling of the lobe cosine (sampling.hpp says how a sample is made): draw u from xi
+// and the density of u per du on [0, 1] (0 for u <= 0, u > 1 read as 1).
+// schlick lobe u / w, w = n (1 - u) + u:
+//   n > 1: q = k / w, k = (1 - n) / ln(1 / n) (lobe / q = u / k),  n <= 1: q = 1;  lambda: schlick_warp_lambda.
 template <class T>
-SBRDF_FUNC T schlick_half_brdf(T NoL, T NoV, T LoV, T n, T coef) {
+SBRDF_FUNC lobe_sample<T> schlick_sample_lobe(T xi, T n) {
   check_floating<T>();
-  T f = coef * schlick_lobe(half_cosine(NoL, NoV, LoV), n);
-  return above_horizon(NoL, NoV) ? f : T(0);
+  T x = saturate(xi);
+  T nc = clamp_specularity(n);
+  if (nc > T(1)) {
+    T l = detail::log_ratio(T(1), nc);  // ln(1/n) < 0
+    T lambda = detail::schlick_warp_lambda(nc, -l);
+    detail::unit_draw<T> dv = detail::linear_warp(x, lambda);
+    T pv = detail::linear_warp_density(dv.v, lambda);
+    detail::proposal_draw<T> d = detail::inverse_linear_draw(dv.v, dv.omv, nc, T(1), l);
+    T density = pv * d.k / d.w;
+    T ratio = d.u / (d.k * pv);
+    ratio = pv > T(0) ? ratio : T(0);
+    return detail::finish_lobe_sample(d.u, d.omu, density, ratio);
+  }
+  T lambda = detail::schlick_warp_lambda(nc, T(0));
+  detail::unit_draw<T> dv = detail::linear_warp(x, lambda);
+  T pv = detail::linear_warp_density(dv.v, lambda);
+  T w = nc * dv.omv + dv.v;  // >= n > 0
+  T ratio = dv.v / (w * pv);
+  ratio = pv > T(0) ? ratio : T(0);  // pv = 0 only at v = u = 0 for lambda = 0 (n = 1): 0/0
+  return detail::finish_lobe_sample(dv.v, dv.omv, pv, ratio);
+}
+
+template <class T>
+SBRDF_FUNC T schlick_lobe_pdf(T u, T n) {
+  check_floating<T>();
+  T uc = saturate(u);
+  T nc = clamp_specularity(n);
+  T density;
+  if (nc > T(1)) {
+    T l = detail::log_ratio(T(1), nc);
+    T lambda = detail::schlick_warp_lambda(nc, -l);
+    T w = nc * (T(1) - uc) + uc;  // in [1, n]
+    T v = detail::log_ratio(w, nc) / l;
+    T k = (T(1) - nc) / l;
+    density = detail::linear_warp_density(v, lambda) * k / w;
+  } else {
+    density = detail::linear_warp_density(uc, detail::schlick_warp_lambda(nc, T(0)));
+  }
+  return uc > T(0) ? density : T(0);
 }
 
 }  // namespace schlickbrdf

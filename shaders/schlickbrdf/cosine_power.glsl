@@ -24,6 +24,7 @@
 #define SBRDF_COSINE_POWER_GLSL
 
 #include "common.glsl"
+#include "sampling_math.glsl"
 
 float sbrdf_cosine_power_lobe(float u, float n) {
   float uc = sbrdf_saturate(u);
@@ -50,16 +51,27 @@ float sbrdf_blinn_phong_norm_blinn8(float n) {
   return coef;
 }
 
-// BRDF of `phong`: coef * (R.V)^n; 0 below the horizon.
-float sbrdf_phong_brdf(float NoL, float NoV, float LoV, float n, float coef) {
-  SBRDF_PRECISE float f = coef * sbrdf_cosine_power_lobe(sbrdf_reflect_cosine(NoL, NoV, LoV), n);
-  return sbrdf_above_horizon(NoL, NoV) ? f : 0.0;
+// Importance sampling of the lobe cosine (C++: the same functions in the lobe's header).
+// u = x^(1/(n+1)) (Lafortune and Willems 1994); x floored at FLT_MIN so ln(x) is finite.
+sbrdf_lobe_sample sbrdf_cosine_power_sample_lobe(float xi, float n) {
+  float x = sbrdf_saturate(xi);
+  const float lo = sbrdf_float_min;
+  x = x > lo ? x : lo;
+  SBRDF_PRECISE float np1 = sbrdf_clamp_specularity(n) + 1.0;
+  SBRDF_PRECISE float t = sbrdf_log_ratio(x, 1.0) / np1;
+  SBRDF_PRECISE float omu = -t * sbrdf_exprel(t);
+  SBRDF_PRECISE float u_series = 1.0 - omu;
+  SBRDF_PRECISE float u_exp = exp(t);
+  float u = t < -sbrdf_sampling_series_limit ? u_exp : u_series;
+  SBRDF_PRECISE float density = np1 * x / u;
+  SBRDF_PRECISE float ratio = 1.0 / np1;
+  return sbrdf_finish_lobe_sample(u, omu, density, ratio);
 }
 
-// BRDF of `blinn_phong`: coef * (N.H)^n; 0 below the horizon.
-float sbrdf_blinn_phong_brdf(float NoL, float NoV, float LoV, float n, float coef) {
-  SBRDF_PRECISE float f = coef * sbrdf_cosine_power_lobe(sbrdf_half_cosine(NoL, NoV, LoV), n);
-  return sbrdf_above_horizon(NoL, NoV) ? f : 0.0;
+float sbrdf_cosine_power_lobe_pdf(float u, float n) {
+  float nc = sbrdf_clamp_specularity(n);
+  SBRDF_PRECISE float d = (nc + 1.0) * sbrdf_cosine_power_lobe(u, nc);
+  return d;
 }
 
 #endif  // SBRDF_COSINE_POWER_GLSL

@@ -28,6 +28,7 @@
 #define SBRDF_GAUSSIAN_GLSL
 
 #include "common.glsl"
+#include "sampling_math.glsl"
 
 float sbrdf_gaussian_lobe(float u, float n) {
   float uc = sbrdf_saturate(u);
@@ -169,16 +170,51 @@ float sbrdf_gaussian_half_norm(float n) {
   return coef;
 }
 
-// BRDF of `gaussian`: coef * exp(-n acos(R.V)^2); 0 below the horizon.
-float sbrdf_gaussian_brdf(float NoL, float NoV, float LoV, float n, float coef) {
-  SBRDF_PRECISE float f = coef * sbrdf_gaussian_lobe(sbrdf_reflect_cosine(NoL, NoV, LoV), n);
-  return sbrdf_above_horizon(NoL, NoV) ? f : 0.0;
+// pi^2 / 4: the Gaussian lobe's alpha_max^2.
+const float sbrdf_quarter_pi_squared_v = 2.46740110027233965471;
+
+// Importance sampling of the lobe cosine (C++: the same functions in the lobe's header).
+// alpha^2 = -ln(1 - x K) / n, K = 1 - exp(-n pi^2/4); alpha held at pi/2.
+sbrdf_lobe_sample sbrdf_gaussian_sample_lobe(float xi, float n) {
+  const float q = sbrdf_quarter_pi_squared_v;
+  float x = sbrdf_saturate(xi);
+  SBRDF_PRECISE float omx = 1.0 - x;
+  float nc = sbrdf_clamp_specularity(n);
+  SBRDF_PRECISE float x0 = nc * q;
+  SBRDF_PRECISE float G = q * sbrdf_exprel(-x0);
+  SBRDF_PRECISE float K = nc * G;
+  SBRDF_PRECISE float y = x * K;
+  SBRDF_PRECISE float e = omx + x * exp(-x0);
+  SBRDF_PRECISE float z = -y / (2.0 - y);
+  float az = z < 0.0 ? -z : z;
+  SBRDF_PRECISE float lne_series = 2.0 * z * sbrdf_atanh_series(z);
+  SBRDF_PRECISE float lne_direct = log(e);
+  float lne = az < sbrdf_sampling_series_limit ? lne_series : lne_direct;
+  SBRDF_PRECISE float a2 = -lne / nc;
+  SBRDF_PRECISE float alpha = sqrt(sbrdf_nonnegative(a2));
+  const float half_pi = 0.5 * sbrdf_pi_v;
+  alpha = alpha < half_pi ? alpha : half_pi;
+  SBRDF_PRECISE float cu = cos(alpha);
+  float u = sbrdf_saturate(cu);  // cos(float(pi/2)) = -4.4e-8 (xi -> 1): held at 0
+  SBRDF_PRECISE float s = sin(alpha);
+  SBRDF_PRECISE float rq = alpha / s;
+  float r = s > 0.0 ? rq : 1.0;
+  SBRDF_PRECISE float density = 2.0 * r * e / G;
+  SBRDF_PRECISE float ratio = G / (2.0 * r);
+  return sbrdf_lobe_sample(u, s, density, ratio);
 }
 
-// BRDF of `gaussian_half`: coef * exp(-n acos(N.H)^2); 0 below the horizon.
-float sbrdf_gaussian_half_brdf(float NoL, float NoV, float LoV, float n, float coef) {
-  SBRDF_PRECISE float f = coef * sbrdf_gaussian_lobe(sbrdf_half_cosine(NoL, NoV, LoV), n);
-  return sbrdf_above_horizon(NoL, NoV) ? f : 0.0;
+float sbrdf_gaussian_lobe_pdf(float u, float n) {
+  const float q = sbrdf_quarter_pi_squared_v;
+  float uc = sbrdf_saturate(u);
+  float nc = sbrdf_clamp_specularity(n);
+  float alpha = sbrdf_lobe_acos(uc);
+  SBRDF_PRECISE float s = sqrt((1.0 - uc) * (1.0 + uc));
+  SBRDF_PRECISE float rq = alpha / s;
+  float r = s > 0.0 ? rq : 1.0;
+  SBRDF_PRECISE float G = q * sbrdf_exprel(-nc * q);
+  SBRDF_PRECISE float density = 2.0 * r * sbrdf_gaussian_lobe(uc, nc) / G;
+  return uc > 0.0 ? density : 0.0;
 }
 
 #endif  // SBRDF_GAUSSIAN_GLSL

@@ -21,6 +21,7 @@
 #define SBRDF_MODIFIED_SCHLICK_GLSL
 
 #include "common.glsl"
+#include "sampling_math.glsl"
 
 // c = 1 + 1/4: the paper's constant; makes lobe(1) = 2/c^3 and puts the removable singularity
 // of the closed form at n = c.
@@ -79,17 +80,49 @@ float sbrdf_modified_schlick_half_norm(float n) {
   return coef;
 }
 
-// BRDF of `modified_schlick` from the three cosines (N.L, N.V, L.V of unit vectors pointing
-// away from the surface): coef * lobe(R.V); 0 when L or V is not strictly above the horizon.
-float sbrdf_modified_schlick_brdf(float NoL, float NoV, float LoV, float n, float coef) {
-  SBRDF_PRECISE float f = coef * sbrdf_modified_schlick_lobe(sbrdf_reflect_cosine(NoL, NoV, LoV), n);
-  return sbrdf_above_horizon(NoL, NoV) ? f : 0.0;
+float sbrdf_modified_schlick_warp_lambda(float n) {
+  const float c = sbrdf_modified_schlick_c;
+  SBRDF_PRECISE float hi = (n - c) / (n + 4.0 * c);
+  if (n >= c) return hi;
+  SBRDF_PRECISE float z = (c - n) / (c + n);
+  SBRDF_PRECISE float l = 2.0 * z * sqrt(z);
+  return l < 1.0 ? l : 1.0;
 }
 
-// BRDF of `modified_schlick_half`: coef * lobe(N.H); 0 below the horizon.
-float sbrdf_modified_schlick_half_brdf(float NoL, float NoV, float LoV, float n, float coef) {
-  SBRDF_PRECISE float f = coef * sbrdf_modified_schlick_lobe(sbrdf_half_cosine(NoL, NoV, LoV), n);
-  return sbrdf_above_horizon(NoL, NoV) ? f : 0.0;
+// Importance sampling of the lobe cosine (C++: the same functions in the lobe's header).
+sbrdf_lobe_sample sbrdf_modified_schlick_sample_lobe(float xi, float n) {
+  const float c = sbrdf_modified_schlick_c;
+  float x = sbrdf_saturate(xi);
+  float nc = sbrdf_clamp_specularity(n);
+  float lambda = sbrdf_modified_schlick_warp_lambda(nc);
+  sbrdf_unit_draw dv = sbrdf_linear_warp(x, lambda);
+  float pv = sbrdf_linear_warp_density(dv.v, lambda);
+  if (nc >= c) {
+    sbrdf_proposal_draw d = sbrdf_inverse_square_draw(dv.v, dv.omv, nc, c);
+    SBRDF_PRECISE float density = pv * d.k / (d.w * d.w);
+    SBRDF_PRECISE float ratio = 2.0 * d.u / (c * d.k * pv);
+    return sbrdf_finish_lobe_sample(d.u, d.omu, density, pv > 0.0 ? ratio : 0.0);  // 0/0 at n = c, v = 0
+  }
+  SBRDF_PRECISE float w = nc * dv.omv + c * dv.v;
+  SBRDF_PRECISE float ratio = 2.0 * dv.v / (c * w * w * pv);
+  return sbrdf_finish_lobe_sample(dv.v, dv.omv, pv, pv > 0.0 ? ratio : 0.0);
+}
+
+float sbrdf_modified_schlick_lobe_pdf(float u, float n) {
+  const float c = sbrdf_modified_schlick_c;
+  float uc = sbrdf_saturate(u);
+  float nc = sbrdf_clamp_specularity(n);
+  float lambda = sbrdf_modified_schlick_warp_lambda(nc);
+  float density;
+  if (nc >= c) {
+    SBRDF_PRECISE float w = nc * (1.0 - uc) + c * uc;
+    SBRDF_PRECISE float v = c * uc / w;
+    SBRDF_PRECISE float d = sbrdf_linear_warp_density(v, lambda) * (nc * c) / (w * w);
+    density = d;
+  } else {
+    density = sbrdf_linear_warp_density(uc, lambda);
+  }
+  return uc > 0.0 ? density : 0.0;
 }
 
 #endif  // SBRDF_MODIFIED_SCHLICK_GLSL

@@ -17,6 +17,7 @@
 #define SBRDF_SCHLICK_GLSL
 
 #include "common.glsl"
+#include "sampling_math.glsl"
 
 float sbrdf_schlick_lobe(float u, float n) {
   float uc = sbrdf_saturate(u);
@@ -54,16 +55,50 @@ float sbrdf_schlick_half_norm(float n) {
   return coef;
 }
 
-// BRDF of `schlick`: coef * lobe(R.V); 0 below the horizon.
-float sbrdf_schlick_brdf(float NoL, float NoV, float LoV, float n, float coef) {
-  SBRDF_PRECISE float f = coef * sbrdf_schlick_lobe(sbrdf_reflect_cosine(NoL, NoV, LoV), n);
-  return sbrdf_above_horizon(NoL, NoV) ? f : 0.0;
+float sbrdf_schlick_warp_lambda(float n, float L) {
+  SBRDF_PRECISE float hi = L * L / (L * L + 3.0 * L + 6.0);
+  SBRDF_PRECISE float lo = (1.0 - n) / (1.0 + 5.0 * n);
+  return n > 1.0 ? hi : lo;
 }
 
-// BRDF of `schlick_half`: coef * lobe(N.H); 0 below the horizon.
-float sbrdf_schlick_half_brdf(float NoL, float NoV, float LoV, float n, float coef) {
-  SBRDF_PRECISE float f = coef * sbrdf_schlick_lobe(sbrdf_half_cosine(NoL, NoV, LoV), n);
-  return sbrdf_above_horizon(NoL, NoV) ? f : 0.0;
+// Importance sampling of the lobe cosine (C++: the same functions in the lobe's header).
+sbrdf_lobe_sample sbrdf_schlick_sample_lobe(float xi, float n) {
+  float x = sbrdf_saturate(xi);
+  float nc = sbrdf_clamp_specularity(n);
+  if (nc > 1.0) {
+    float l = sbrdf_log_ratio(1.0, nc);
+    float lambda = sbrdf_schlick_warp_lambda(nc, -l);
+    sbrdf_unit_draw dv = sbrdf_linear_warp(x, lambda);
+    float pv = sbrdf_linear_warp_density(dv.v, lambda);
+    sbrdf_proposal_draw d = sbrdf_inverse_linear_draw(dv.v, dv.omv, nc, 1.0, l);
+    SBRDF_PRECISE float density = pv * d.k / d.w;
+    SBRDF_PRECISE float ratio = d.u / (d.k * pv);
+    return sbrdf_finish_lobe_sample(d.u, d.omu, density, pv > 0.0 ? ratio : 0.0);
+  }
+  float lambda = sbrdf_schlick_warp_lambda(nc, 0.0);
+  sbrdf_unit_draw dv = sbrdf_linear_warp(x, lambda);
+  float pv = sbrdf_linear_warp_density(dv.v, lambda);
+  SBRDF_PRECISE float w = nc * dv.omv + dv.v;
+  SBRDF_PRECISE float ratio = dv.v / (w * pv);
+  return sbrdf_finish_lobe_sample(dv.v, dv.omv, pv, pv > 0.0 ? ratio : 0.0);  // 0/0 at n = 1, v = 0
+}
+
+float sbrdf_schlick_lobe_pdf(float u, float n) {
+  float uc = sbrdf_saturate(u);
+  float nc = sbrdf_clamp_specularity(n);
+  float density;
+  if (nc > 1.0) {
+    float l = sbrdf_log_ratio(1.0, nc);
+    float lambda = sbrdf_schlick_warp_lambda(nc, -l);
+    SBRDF_PRECISE float w = nc * (1.0 - uc) + uc;
+    SBRDF_PRECISE float v = sbrdf_log_ratio(w, nc) / l;
+    SBRDF_PRECISE float k = (1.0 - nc) / l;
+    SBRDF_PRECISE float d = sbrdf_linear_warp_density(v, lambda) * k / w;
+    density = d;
+  } else {
+    density = sbrdf_linear_warp_density(uc, sbrdf_schlick_warp_lambda(nc, 0.0));
+  }
+  return uc > 0.0 ? density : 0.0;
 }
 
 #endif  // SBRDF_SCHLICK_GLSL

@@ -15,7 +15,7 @@ endif()
 foreach(stage vert frag comp)
   add_test(NAME glsl_compile_vulkan450_${stage}
            COMMAND "${SBRDF_GLSLANG_VALIDATOR}" -V --target-env vulkan1.1 --spirv-val
-                   "-I${PROJECT_SOURCE_DIR}/shaders"
+                   "-I${SCHLICKBRDF_SHADER_DIR}"
                    -o "${CMAKE_CURRENT_BINARY_DIR}/vulkan450_${stage}.spv"
                    "${CMAKE_CURRENT_SOURCE_DIR}/vulkan450.${stage}")
 endforeach()
@@ -34,7 +34,7 @@ foreach(shader gl330.vert gl330.frag gl430.comp)
 endforeach()
 
 add_test(NAME glsl_library_rules
-         COMMAND "${CMAKE_COMMAND}" "-DFILES=${SBRDF_GLSL_SOURCES}"
+         COMMAND "${CMAKE_COMMAND}" "-DFILES=${SBRDF_GLSL_STAGED}"
                  -P "${CMAKE_CURRENT_SOURCE_DIR}/check_library_rules.cmake")
 
 math(EXPR _sbrdf_expected_version
