@@ -10,22 +10,6 @@
 namespace schlickbrdf::bench {
 namespace {
 
-// The cheap shader approximations (fast_norm.hpp) of the models that have one.
-template <model M>
-constexpr bool has_fast_norm = M == model::modified_schlick || M == model::modified_schlick_half ||
-                               M == model::schlick || M == model::schlick_half || M == model::gaussian ||
-                               M == model::gaussian_half;
-
-template <model M, class T>
-T fast_norm(T n) {
-  if constexpr (M == model::modified_schlick) return modified_schlick_norm_fast(n);
-  else if constexpr (M == model::modified_schlick_half) return modified_schlick_half_norm_fast(n);
-  else if constexpr (M == model::schlick) return schlick_norm_fast(n);
-  else if constexpr (M == model::schlick_half) return schlick_half_norm_fast(n);
-  else if constexpr (M == model::gaussian) return gaussian_norm_fast(n);
-  else return gaussian_half_norm_fast(n);
-}
-
 template <class T, class F>
 void bm_norm(benchmark::State& st, F norm_of) {
   const std::vector<T>& nv = inputs<T>().specularity;
@@ -40,6 +24,12 @@ void add_norm(int id, const char* method, F norm_of) {
   add_case(cpu_case("norm", method, type_name<T>(), id), [norm_of](benchmark::State& st) { bm_norm<T>(st, norm_of); });
 }
 
+template <model M, norm_method Method, class T>
+void add_method_norm() {
+  if constexpr (supports(M, Method))
+    add_norm<T>(static_cast<int>(M), norm_method_name(Method), [](T n) { return model_traits<M>::norm_by(Method, n); });
+}
+
 template <class T>
 void register_norms() {
   for_each_bench_model([&](auto tag) {
@@ -49,11 +39,11 @@ void register_norms() {
     } else {
       constexpr model M = static_cast<model>(ID);
       add_norm<T>(ID, norm_method_name(info(M).default_method), [](T n) { return model_traits<M>::norm(n); });
-      if constexpr (M == model::modified_schlick)
-        add_norm<T>(ID, "paper", [](T n) { return modified_schlick_norm_paper(n); });
-      if constexpr (M == model::blinn_phong)
-        add_norm<T>(ID, "blinn8", [](T n) { return blinn_phong_norm_blinn8(n); });
-      if constexpr (has_fast_norm<M>) add_norm<T>(ID, "fast", [](T n) { return fast_norm<M>(n); });
+      // The model's other analytic methods (model_list.inc's columns): the paper's fit, blinn8,
+      // and the cheap shader approximation (fast_norm.hpp).
+      add_method_norm<M, norm_method::paper, T>();
+      add_method_norm<M, norm_method::blinn8, T>();
+      add_method_norm<M, norm_method::fast, T>();
     }
   });
 }

@@ -139,18 +139,10 @@ template <class T>
 constexpr T bound_slack = T(1) + T(16) * std::numeric_limits<T>::epsilon();
 
 // Stated relative-error bound of each fast normalization against the exact one on n in [1, 1e4]
-// (fast_norm.hpp's table; 0 for the models without a fast normalization), plus 1% for points
-// between the 12001 grid points the bounds were measured on.
+// (fast_norm.hpp, <model>_norm_fast_accuracy; 0 for the models without a fast normalization),
+// plus 1% for points between the 12001 grid points the bounds were measured on.
 inline double fast_norm_bound(sb::model m) {
-  switch (m) {
-    case sb::model::modified_schlick: return 3.3e-5 * 1.01;
-    case sb::model::modified_schlick_half: return 2.2e-5 * 1.01;
-    case sb::model::schlick: return 4.1e-5 * 1.01;
-    case sb::model::schlick_half: return 4.1e-5 * 1.01;
-    case sb::model::gaussian: return 4.5e-5 * 1.01;
-    case sb::model::gaussian_half: return 3.2e-5 * 1.01;
-    default: return 0;
-  }
+  return sb::visit_model(m, [](auto tag) { return sb::model_traits<decltype(tag)::value>::fast_accuracy.in_range * 1.01; });
 }
 
 // Lobes, every analytic normalization, the BRDF from cosines, reciprocity, the helpers.

@@ -9,11 +9,9 @@
 #include <limits>
 #include <sstream>
 #include <string>
+#include <vector>
 
-#include <schlickbrdf/fast_norm.hpp>
-#include <schlickbrdf/gaussian.hpp>
-#include <schlickbrdf/modified_schlick.hpp>
-#include <schlickbrdf/schlick.hpp>
+#include <schlickbrdf/models.hpp>
 
 namespace sb = schlickbrdf;
 
@@ -39,30 +37,22 @@ struct fast_case {
   double (*fast_double)(double);
   float (*fast_float)(float);
   double (*exact)(double);
-  // Stated bounds of the relative error: the maximum measured by tools/fit_fast_norm.py and by
-  // this file over double and float, plus 5%, rounded up to two digits (docs/fast_norm.md).
-  double bound_in;  // n in [1, 1e4]
-  double bound_lo;  // n in [1e-3, 1)
-  double bound_hi;  // n in (1e4, 1e8]
-  // max over [1e-6, 1e10] of (sum |terms| / |result|) of the final sum P + log(m) Q (or P),
-  // as printed by tools/fit_fast_norm.py, rounded up.
-  double condition;
+  // Stated bounds of the relative error and the condition number of the final sum
+  // (<model>_norm_fast_accuracy in fast_norm.hpp; docs/fast_norm.md).
+  sb::fast_norm_accuracy stated;
 };
 
-const fast_case fast_cases[] = {
-    {"modified_schlick", sb::modified_schlick_norm_fast<double>, sb::modified_schlick_norm_fast<float>,
-     sb::modified_schlick_norm<double>, 3.3e-5, 0.23, 1.1e-5, 19},
-    {"modified_schlick_half", sb::modified_schlick_half_norm_fast<double>,
-     sb::modified_schlick_half_norm_fast<float>, sb::modified_schlick_half_norm<double>, 2.2e-5, 7.3e-4, 1.1e-5, 20},
-    {"schlick", sb::schlick_norm_fast<double>, sb::schlick_norm_fast<float>, sb::schlick_norm<double>,
-     4.1e-5, 5.3e-2, 6.0e-6, 10},
-    {"schlick_half", sb::schlick_half_norm_fast<double>, sb::schlick_half_norm_fast<float>,
-     sb::schlick_half_norm<double>, 4.1e-5, 8.4e-4, 1.4e-5, 16},
-    {"gaussian", sb::gaussian_norm_fast<double>, sb::gaussian_norm_fast<float>, sb::gaussian_norm<double>,
-     4.5e-5, 2.7e-2, 6.5e-7, 7},
-    {"gaussian_half", sb::gaussian_half_norm_fast<double>, sb::gaussian_half_norm_fast<float>,
-     sb::gaussian_half_norm<double>, 3.2e-5, 3.3e-4, 1.5e-6, 8},
-};
+// Every model of the list that has a fast normalization.
+std::vector<fast_case> fast_cases() {
+  std::vector<fast_case> v;
+  sb::for_each_model([&](auto tag) {
+    using traits = sb::model_traits<decltype(tag)::value>;
+    if constexpr (traits::has_fast_norm)
+      v.push_back({sb::info(traits::id).name, traits::template norm_fast<double>, traits::template norm_fast<float>,
+                   traits::template norm<double>, traits::fast_accuracy});
+  });
+  return v;
+}
 
 // i-th of `count` points spaced evenly in log10 from lo to hi (both included).
 double log_point(double lo, double hi, int i, int count) {
@@ -107,27 +97,27 @@ std::string describe(bool in_float, const char* range, const worst_point& w) {
 
 TEST_CASE("fast_norm: relative error against the exact normalization on 1 to 1e4 is below the stated bound",
           "[known_values][fast_norm]") {
-  for (const fast_case& fc : fast_cases) {
-    CAPTURE(fc.name, fc.bound_in);
-    CHECK(fc.bound_in < required_rel_error);
+  for (const fast_case& fc : fast_cases()) {
+    CAPTURE(fc.name, fc.stated.in_range);
+    CHECK(fc.stated.in_range < required_rel_error);
     for (bool in_float : {false, true}) {
       worst_point w = worst_error(fc, in_float, 1, 1e4, grid_in, false, false);
       INFO(describe(in_float, "", w));
-      CHECK(w.err <= fc.bound_in);
+      CHECK(w.err <= fc.stated.in_range);
     }
   }
 }
 
 TEST_CASE("fast_norm: documented accuracy outside 1 to 1e4", "[known_values][fast_norm]") {
-  for (const fast_case& fc : fast_cases) {
-    CAPTURE(fc.name, fc.bound_lo, fc.bound_hi);
+  for (const fast_case& fc : fast_cases()) {
+    CAPTURE(fc.name, fc.stated.below, fc.stated.above);
     for (bool in_float : {false, true}) {
       worst_point lo = worst_error(fc, in_float, 1e-3, 1, grid_lo, false, true);
       INFO(describe(in_float, " on [1e-3, 1)", lo));
-      CHECK(lo.err <= fc.bound_lo);
+      CHECK(lo.err <= fc.stated.below);
       worst_point hi = worst_error(fc, in_float, 1e4, 1e8, grid_hi, true, false);
       INFO(describe(in_float, " on (1e4, 1e8]", hi));
-      CHECK(hi.err <= fc.bound_hi);
+      CHECK(hi.err <= fc.stated.above);
     }
   }
 }
@@ -141,7 +131,7 @@ TEST_CASE("fast_norm: finite and positive for every n, in double and float", "[k
                                     dlim::denorm_min(), 1e-300, 1e-7, 1e11, 1e300, dlim::max()};
   const float float_specials[] = {0.0f, -0.0f, -1.0f, -flim::infinity(), flim::infinity(), flim::quiet_NaN(),
                                   flim::denorm_min(), flim::min(), 1e-7f, 1e11f, 1e30f, flim::max()};
-  for (const fast_case& fc : fast_cases) {
+  for (const fast_case& fc : fast_cases()) {
     CAPTURE(fc.name);
     int bad = 0;
     double first_bad_n = 0, first_bad_value = 0;
@@ -170,9 +160,9 @@ TEST_CASE("fast_norm: finite and positive for every n, in double and float", "[k
 
 TEST_CASE("fast_norm: float tracks double within a few eps times the condition number",
           "[known_values][fast_norm]") {
-  for (const fast_case& fc : fast_cases) {
-    CAPTURE(fc.name, fc.condition);
-    const double tol = float_tracking_eps * double(FLT_EPSILON) * fc.condition;
+  for (const fast_case& fc : fast_cases()) {
+    CAPTURE(fc.name, fc.stated.condition);
+    const double tol = float_tracking_eps * double(FLT_EPSILON) * fc.stated.condition;
     worst_point w;
     for (int i = 0; i < grid_all; ++i) {
       float nf = float(log_point(1e-6, 1e10, i, grid_all));

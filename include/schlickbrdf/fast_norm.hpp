@@ -61,6 +61,25 @@
 
 namespace schlickbrdf {
 
+// The stated accuracy of a fast normalization against the exact <model>_norm: the relative-error
+// bounds of the table above (the larger of the double and the float maximum + 5%, rounded up to
+// two digits), which tests/test_fast_norm.cpp checks, and the condition number of the final sum
+// P + log(m) Q (or P), max over [1e-6, 1e10] of sum |terms| / |result|, rounded up, which bounds
+// how far float may be from double. model_traits<M>::fast_accuracy reads <model>_norm_fast_accuracy.
+struct fast_norm_accuracy {
+  double in_range;   // n in [1, 1e4]
+  double below;      // n in [1e-3, 1)
+  double above;      // n in (1e4, 1e8]
+  double condition;
+};
+
+inline constexpr fast_norm_accuracy modified_schlick_norm_fast_accuracy{3.3e-5, 0.23, 1.1e-5, 19};
+inline constexpr fast_norm_accuracy modified_schlick_half_norm_fast_accuracy{2.2e-5, 7.3e-4, 1.1e-5, 20};
+inline constexpr fast_norm_accuracy schlick_norm_fast_accuracy{4.1e-5, 5.3e-2, 6.0e-6, 10};
+inline constexpr fast_norm_accuracy schlick_half_norm_fast_accuracy{4.1e-5, 8.4e-4, 1.4e-5, 16};
+inline constexpr fast_norm_accuracy gaussian_norm_fast_accuracy{4.5e-5, 2.7e-2, 6.5e-7, 7};
+inline constexpr fast_norm_accuracy gaussian_half_norm_fast_accuracy{3.2e-5, 3.3e-4, 1.5e-6, 8};
+
 // Fast `modified_schlick_norm`: m / (P(x) + log(m) Q(x)), m = n + 1.5.
 // P(0) = 2.56 pi = 4 pi / c^2 and Q(0) = 0: 1/coef ~ 2 pi * 1.28 / n with no ln(n)/n term.
 // Relative error <= 3.3e-5 on [1, 1e4] (measured 3.08e-5; extrema at n = 1 and 5.8).

@@ -58,6 +58,9 @@ enum class parametrization : int {
   SBRDF_PARAMETRIZATION_LIST(SBRDF_X)
 #undef SBRDF_X
 };
+#define SBRDF_X(name, id) +1
+inline constexpr int parametrization_count = 0 SBRDF_PARAMETRIZATION_LIST(SBRDF_X);
+#undef SBRDF_X
 
 // Integer ids are shared with GLSL (SBRDF_MODEL_<NAME>): dense and in row order (checked below).
 enum class model : int {
@@ -193,6 +196,7 @@ SBRDF_MODEL_LIST(SBRDF_X)
 //   sample_lobe(xi, n), lobe_pdf(u, n)   the lobe's draw of u and its density (sampling.hpp uses them)
 //   norm(n)                        <model>_norm, the accurate normalization (default_method)
 //   norm_fast(n)                   <model>_norm_fast, or 0 for the models without one
+//   has_fast_norm, fast_accuracy   whether it has one, and <model>_norm_fast_accuracy (fast_norm.hpp)
 //   norm_by(method, n)             the analytic method's normalization, 0 where the model lacks it
 template <model M>
 struct model_traits;
@@ -201,6 +205,9 @@ struct model_traits;
   template <>                                                                                                   \
   struct model_traits<model::name> {                                                                            \
     static constexpr model id = model::name;                                                                    \
+    static constexpr bool has_fast_norm = has_fast != 0;                                                        \
+    static constexpr fast_norm_accuracy fast_accuracy =                                                         \
+        SBRDF_DETAIL_IF(has_fast, name##_norm_fast_accuracy, (fast_norm_accuracy{0, 0, 0, 0}));                 \
     template <class T>                                                                                          \
     static SBRDF_FUNC T brdf(T NoL, T NoV, T LoV, T n, T coef) {                                                \
       return name##_brdf(NoL, NoV, LoV, n, coef);                                                               \

@@ -3,7 +3,8 @@
 #   glsl_compile_gl330_{vert,frag}           OpenGL GLSL 3.30 core against the amalgamation
 #   glsl_compile_gl430_comp                  OpenGL GLSL 4.30 core (compute needs 4.30)
 #   glsl_library_rules                       no #version / #extension, include guards
-# Each test shader calls every public function through call_all.glsl.
+# Each test shader calls every public function through call_all.glsl, expanded here from
+# call_all.glsl.in with the rows of model_list.inc (the same expander as the library's templates).
 
 find_program(SBRDF_GLSLANG_VALIDATOR NAMES glslangValidator
   DOC "glslangValidator used to compile the schlickbrdf GLSL shaders to SPIR-V")
@@ -12,10 +13,15 @@ if(NOT SBRDF_GLSLANG_VALIDATOR)
   return()
 endif()
 
+set(_call_all "${CMAKE_CURRENT_BINARY_DIR}/call_all.glsl")
+schlickbrdf_expand_glsl_template("${CMAKE_CURRENT_SOURCE_DIR}/call_all.glsl.in" "${_call_all}")
+set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS
+             "${CMAKE_CURRENT_SOURCE_DIR}/call_all.glsl.in")
+
 foreach(stage vert frag comp)
   add_test(NAME glsl_compile_vulkan450_${stage}
            COMMAND "${SBRDF_GLSLANG_VALIDATOR}" -V --target-env vulkan1.1 --spirv-val
-                   "-I${SCHLICKBRDF_SHADER_DIR}"
+                   "-I${SCHLICKBRDF_SHADER_DIR}" "-I${CMAKE_CURRENT_BINARY_DIR}"
                    -o "${CMAKE_CURRENT_BINARY_DIR}/vulkan450_${stage}.spv"
                    "${CMAKE_CURRENT_SOURCE_DIR}/vulkan450.${stage}")
 endforeach()
@@ -28,7 +34,7 @@ foreach(shader gl330.vert gl330.frag gl430.comp)
   add_test(NAME glsl_compile_${name}
            COMMAND "${CMAKE_COMMAND}" "-DGLSLANG=${SBRDF_GLSLANG_VALIDATOR}"
                    "-DSHADER=${CMAKE_CURRENT_SOURCE_DIR}/${shader}"
-                   "-DPARTS=${SBRDF_GLSL_AMALGAMATION}|${CMAKE_CURRENT_SOURCE_DIR}/call_all.glsl"
+                   "-DPARTS=${SBRDF_GLSL_AMALGAMATION}|${_call_all}"
                    "-DOUTPUT=${CMAKE_CURRENT_BINARY_DIR}/${shader}"
                    -P "${CMAKE_CURRENT_SOURCE_DIR}/compile_amalgamated.cmake")
 endforeach()

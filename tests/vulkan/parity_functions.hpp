@@ -34,12 +34,9 @@ gk15_result<basic_vk_float<R>> gauss_kronrod15(F&& f, basic_vk_float<R> a, basic
 
 }  // namespace schlickbrdf::parity
 
-#include "schlickbrdf/cosine_power.hpp"
 #include "schlickbrdf/detail/rational_moment.hpp"
-#include "schlickbrdf/gaussian.hpp"
+#include "schlickbrdf/lobes.hpp"
 #include "schlickbrdf/models.hpp"
-#include "schlickbrdf/modified_schlick.hpp"
-#include "schlickbrdf/schlick.hpp"
 #include "schlickbrdf/vector.hpp"
 #include "schlickbrdf/sampling.hpp"
 #include "schlickbrdf/fast_norm.hpp"
@@ -112,10 +109,10 @@ template <class T>
 T parity_eval_lobes(int fn, const float* a) {
   auto x = [a](int k) { return as_input<T>(a[k]); };
   switch (fn) {
-    case SBRDF_PARITY_MODIFIED_SCHLICK_LOBE: return modified_schlick_lobe(x(0), x(1));
-    case SBRDF_PARITY_SCHLICK_LOBE: return schlick_lobe(x(0), x(1));
-    case SBRDF_PARITY_COSINE_POWER_LOBE: return cosine_power_lobe(x(0), x(1));
-    case SBRDF_PARITY_GAUSSIAN_LOBE: return gaussian_lobe(x(0), x(1));
+#define SBRDF_X(name, id) \
+  case SBRDF_PARITY_LOBE_OF(id): return name##_lobe(x(0), x(1));
+    SBRDF_LOBE_LIST(SBRDF_X)
+#undef SBRDF_X
     case SBRDF_PARITY_LOBE: return lobe(static_cast<lobe_kind>(as_int(a[0])), x(1), x(2));
     case SBRDF_PARITY_LOBE_COSINE:
       return lobe_cosine(static_cast<parametrization>(as_int(a[0])), x(1), x(2), x(3));
@@ -131,23 +128,19 @@ T parity_eval_norms(int fn, const float* a) {
   const T n = x(0);
   switch (fn) {
     case SBRDF_PARITY_MODIFIED_SCHLICK_MOMENT: return modified_schlick_moment(n);
-    case SBRDF_PARITY_MODIFIED_SCHLICK_NORM: return modified_schlick_norm(n);
-    case SBRDF_PARITY_MODIFIED_SCHLICK_NORM_PAPER: return modified_schlick_norm_paper(n);
     case SBRDF_PARITY_MODIFIED_SCHLICK_HALF_MOMENT: return modified_schlick_half_moment(n);
-    case SBRDF_PARITY_MODIFIED_SCHLICK_HALF_NORM: return modified_schlick_half_norm(n);
     case SBRDF_PARITY_SCHLICK_MOMENT: return schlick_moment(n);
-    case SBRDF_PARITY_SCHLICK_NORM: return schlick_norm(n);
     case SBRDF_PARITY_SCHLICK_HALF_MOMENT: return schlick_half_moment(n);
-    case SBRDF_PARITY_SCHLICK_HALF_NORM: return schlick_half_norm(n);
-    case SBRDF_PARITY_PHONG_NORM: return phong_norm(n);
-    case SBRDF_PARITY_BLINN_PHONG_NORM: return blinn_phong_norm(n);
-    case SBRDF_PARITY_BLINN_PHONG_NORM_BLINN8: return blinn_phong_norm_blinn8(n);
     case SBRDF_PARITY_GAUSSIAN_ENERGY: return gaussian_energy(n);
     case SBRDF_PARITY_GAUSSIAN_HALF_ENERGY: return gaussian_half_energy(n);
-    case SBRDF_PARITY_GAUSSIAN_NORM: return gaussian_norm(n);
-    case SBRDF_PARITY_GAUSSIAN_HALF_NORM: return gaussian_half_norm(n);
     case SBRDF_PARITY_GAUSSIAN_DAWSON_SERIES: return detail::gaussian_dawson_series(n, x(1));
     case SBRDF_PARITY_GAUSSIAN_PANEL_INTEGRAL: return detail::gaussian_panel_integral(n, x(1), x(2), as_int(a[3]));
+#define SBRDF_X(name, id, lobe, param, has_exact, has_series, has_paper, has_blinn8, has_numeric, has_fast, ...) \
+  case SBRDF_PARITY_NORM_OF(id): return name##_norm(n);                                                   \
+    SBRDF_DETAIL_IF(has_paper, case SBRDF_PARITY_NORM_PAPER_OF(id) : return name##_norm_paper(n);, )       \
+    SBRDF_DETAIL_IF(has_blinn8, case SBRDF_PARITY_NORM_BLINN8_OF(id) : return name##_norm_blinn8(n);, )
+    SBRDF_MODEL_LIST(SBRDF_X)
+#undef SBRDF_X
     case SBRDF_PARITY_NORM: return norm(static_cast<model>(as_int(a[1])), n);
     case SBRDF_PARITY_NORM_ANALYTIC:
       return norm_analytic(static_cast<model>(as_int(a[1])), static_cast<norm_method>(as_int(a[2])), n);
@@ -162,14 +155,10 @@ T parity_eval_brdf(int fn, const float* a) {
   const T NoL = as_input<T>(a[0]), NoV = as_input<T>(a[1]), LoV = as_input<T>(a[2]);
   const T n = as_input<T>(a[3]), coef = as_input<T>(a[4]);
   switch (fn) {
-    case SBRDF_PARITY_MODIFIED_SCHLICK_BRDF: return modified_schlick_brdf(NoL, NoV, LoV, n, coef);
-    case SBRDF_PARITY_MODIFIED_SCHLICK_HALF_BRDF: return modified_schlick_half_brdf(NoL, NoV, LoV, n, coef);
-    case SBRDF_PARITY_SCHLICK_BRDF: return schlick_brdf(NoL, NoV, LoV, n, coef);
-    case SBRDF_PARITY_SCHLICK_HALF_BRDF: return schlick_half_brdf(NoL, NoV, LoV, n, coef);
-    case SBRDF_PARITY_PHONG_BRDF: return phong_brdf(NoL, NoV, LoV, n, coef);
-    case SBRDF_PARITY_BLINN_PHONG_BRDF: return blinn_phong_brdf(NoL, NoV, LoV, n, coef);
-    case SBRDF_PARITY_GAUSSIAN_BRDF: return gaussian_brdf(NoL, NoV, LoV, n, coef);
-    case SBRDF_PARITY_GAUSSIAN_HALF_BRDF: return gaussian_half_brdf(NoL, NoV, LoV, n, coef);
+#define SBRDF_X(name, id, ...) \
+  case SBRDF_PARITY_BRDF_OF(id): return name##_brdf(NoL, NoV, LoV, n, coef);
+    SBRDF_MODEL_LIST(SBRDF_X)
+#undef SBRDF_X
     case SBRDF_PARITY_BRDF: return brdf(static_cast<model>(as_int(a[5])), NoL, NoV, LoV, n, coef);
     default: break;
   }
@@ -183,14 +172,10 @@ T parity_eval_vec(int fn, const float* a) {
   const T n = as_input<T>(a[9]), coef = as_input<T>(a[10]);
   switch (fn) {
     case SBRDF_PARITY_BRDF_VEC: return brdf(static_cast<model>(as_int(a[11])), N, L, V, n, coef);
-    case SBRDF_PARITY_MODIFIED_SCHLICK_BRDF_VEC: return brdf<model::modified_schlick>(N, L, V, n, coef);
-    case SBRDF_PARITY_MODIFIED_SCHLICK_HALF_BRDF_VEC: return brdf<model::modified_schlick_half>(N, L, V, n, coef);
-    case SBRDF_PARITY_SCHLICK_BRDF_VEC: return brdf<model::schlick>(N, L, V, n, coef);
-    case SBRDF_PARITY_SCHLICK_HALF_BRDF_VEC: return brdf<model::schlick_half>(N, L, V, n, coef);
-    case SBRDF_PARITY_PHONG_BRDF_VEC: return brdf<model::phong>(N, L, V, n, coef);
-    case SBRDF_PARITY_BLINN_PHONG_BRDF_VEC: return brdf<model::blinn_phong>(N, L, V, n, coef);
-    case SBRDF_PARITY_GAUSSIAN_BRDF_VEC: return brdf<model::gaussian>(N, L, V, n, coef);
-    case SBRDF_PARITY_GAUSSIAN_HALF_BRDF_VEC: return brdf<model::gaussian_half>(N, L, V, n, coef);
+#define SBRDF_X(name, id, ...) \
+  case SBRDF_PARITY_BRDF_VEC_OF(id): return brdf<model::name>(N, L, V, n, coef);
+    SBRDF_MODEL_LIST(SBRDF_X)
+#undef SBRDF_X
     default: break;
   }
   return T(std::numeric_limits<double>::quiet_NaN());
@@ -207,12 +192,10 @@ template <class T>
 T parity_eval_fast_norm(int fn, const float* a) {
   const T n = as_input<T>(a[0]);
   switch (fn) {
-    case SBRDF_PARITY_MODIFIED_SCHLICK_NORM_FAST: return modified_schlick_norm_fast(n);
-    case SBRDF_PARITY_MODIFIED_SCHLICK_HALF_NORM_FAST: return modified_schlick_half_norm_fast(n);
-    case SBRDF_PARITY_SCHLICK_NORM_FAST: return schlick_norm_fast(n);
-    case SBRDF_PARITY_SCHLICK_HALF_NORM_FAST: return schlick_half_norm_fast(n);
-    case SBRDF_PARITY_GAUSSIAN_NORM_FAST: return gaussian_norm_fast(n);
-    case SBRDF_PARITY_GAUSSIAN_HALF_NORM_FAST: return gaussian_half_norm_fast(n);
+#define SBRDF_X(name, id, lobe, param, has_exact, has_series, has_paper, has_blinn8, has_numeric, has_fast, ...) \
+  SBRDF_DETAIL_IF(has_fast, case SBRDF_PARITY_NORM_FAST_OF(id) : return name##_norm_fast(n);, )
+    SBRDF_MODEL_LIST(SBRDF_X)
+#undef SBRDF_X
     default: break;
   }
   return T(std::numeric_limits<double>::quiet_NaN());
@@ -246,32 +229,18 @@ T parity_eval_sampling(int fn, int c, const float* a) {
       detail::unit_draw<T> d = detail::linear_warp(x(0), x(1));
       return c == 0 ? d.v : d.omv;
     }
-    case SBRDF_PARITY_MODIFIED_SCHLICK_SAMPLE_LOBE: return lobe_component(modified_schlick_sample_lobe(x(0), x(1)));
-    case SBRDF_PARITY_SCHLICK_SAMPLE_LOBE: return lobe_component(schlick_sample_lobe(x(0), x(1)));
-    case SBRDF_PARITY_COSINE_POWER_SAMPLE_LOBE: return lobe_component(cosine_power_sample_lobe(x(0), x(1)));
-    case SBRDF_PARITY_GAUSSIAN_SAMPLE_LOBE: return lobe_component(gaussian_sample_lobe(x(0), x(1)));
-    case SBRDF_PARITY_MODIFIED_SCHLICK_LOBE_PDF: return modified_schlick_lobe_pdf(x(0), x(1));
-    case SBRDF_PARITY_SCHLICK_LOBE_PDF: return schlick_lobe_pdf(x(0), x(1));
-    case SBRDF_PARITY_COSINE_POWER_LOBE_PDF: return cosine_power_lobe_pdf(x(0), x(1));
-    case SBRDF_PARITY_GAUSSIAN_LOBE_PDF: return gaussian_lobe_pdf(x(0), x(1));
+#define SBRDF_X(name, id)                                                                   \
+  case SBRDF_PARITY_SAMPLE_LOBE_OF(id): return lobe_component(name##_sample_lobe(x(0), x(1))); \
+  case SBRDF_PARITY_LOBE_PDF_OF(id): return name##_lobe_pdf(x(0), x(1));
+    SBRDF_LOBE_LIST(SBRDF_X)
+#undef SBRDF_X
+#define SBRDF_X(name, id, ...)                                                                               \
+  case SBRDF_PARITY_SAMPLE_OF(id): return result_component(name##_sample(N(), V(), x(7), x(8), x(9), x(10))); \
+  case SBRDF_PARITY_PDF_OF(id): return name##_pdf(x(1), x(2), x(3), x(4));
+    SBRDF_MODEL_LIST(SBRDF_X)
+#undef SBRDF_X
     case SBRDF_PARITY_SAMPLE:
       return result_component(sample(static_cast<model>(as_int(a[0])), N(), V(), x(7), x(8), x(9), x(10)));
-    case SBRDF_PARITY_MODIFIED_SCHLICK_SAMPLE: return result_component(modified_schlick_sample(N(), V(), x(7), x(8), x(9), x(10)));
-    case SBRDF_PARITY_MODIFIED_SCHLICK_HALF_SAMPLE: return result_component(modified_schlick_half_sample(N(), V(), x(7), x(8), x(9), x(10)));
-    case SBRDF_PARITY_SCHLICK_SAMPLE: return result_component(schlick_sample(N(), V(), x(7), x(8), x(9), x(10)));
-    case SBRDF_PARITY_SCHLICK_HALF_SAMPLE: return result_component(schlick_half_sample(N(), V(), x(7), x(8), x(9), x(10)));
-    case SBRDF_PARITY_PHONG_SAMPLE: return result_component(phong_sample(N(), V(), x(7), x(8), x(9), x(10)));
-    case SBRDF_PARITY_BLINN_PHONG_SAMPLE: return result_component(blinn_phong_sample(N(), V(), x(7), x(8), x(9), x(10)));
-    case SBRDF_PARITY_GAUSSIAN_SAMPLE: return result_component(gaussian_sample(N(), V(), x(7), x(8), x(9), x(10)));
-    case SBRDF_PARITY_GAUSSIAN_HALF_SAMPLE: return result_component(gaussian_half_sample(N(), V(), x(7), x(8), x(9), x(10)));
-    case SBRDF_PARITY_MODIFIED_SCHLICK_PDF: return modified_schlick_pdf(x(1), x(2), x(3), x(4));
-    case SBRDF_PARITY_MODIFIED_SCHLICK_HALF_PDF: return modified_schlick_half_pdf(x(1), x(2), x(3), x(4));
-    case SBRDF_PARITY_SCHLICK_PDF: return schlick_pdf(x(1), x(2), x(3), x(4));
-    case SBRDF_PARITY_SCHLICK_HALF_PDF: return schlick_half_pdf(x(1), x(2), x(3), x(4));
-    case SBRDF_PARITY_PHONG_PDF: return phong_pdf(x(1), x(2), x(3), x(4));
-    case SBRDF_PARITY_BLINN_PHONG_PDF: return blinn_phong_pdf(x(1), x(2), x(3), x(4));
-    case SBRDF_PARITY_GAUSSIAN_PDF: return gaussian_pdf(x(1), x(2), x(3), x(4));
-    case SBRDF_PARITY_GAUSSIAN_HALF_PDF: return gaussian_half_pdf(x(1), x(2), x(3), x(4));
     case SBRDF_PARITY_SAMPLE_LOBE:
       return visit_model(static_cast<model>(as_int(a[0])),
                          [&](auto tag) { return lobe_component(sample_lobe<decltype(tag)::value>(x(1), x(2))); });

@@ -98,7 +98,7 @@ input_set share(std::vector<float> v) { return std::make_shared<const std::vecto
 
 struct function_case {
   int id = 0;
-  const char* name = "";
+  std::string name;
   group g = group::common;
   int arity = 1;
   int out_arity = 1;
@@ -405,7 +405,7 @@ std::vector<std::vector<float>> run_group(compute_runner& runner, const std::vec
                                                        schlickbrdf::gpu::test::groups_for(max_count),
                                                        std::uint32_t(jobs.size()));
     if (per_function_timing())
-      std::printf("parity: GPU %s: pipeline %.0f ms, dispatch %.0f ms, %.0f ms of process CPU time\n", cases[first].name,
+      std::printf("parity: GPU %s: pipeline %.0f ms, dispatch %.0f ms, %.0f ms of process CPU time\n", cases[first].name.c_str(),
                   t.pipeline_ms, t.dispatch_ms, 1000.0 * double(std::clock() - c0) / CLOCKS_PER_SEC);
     timing.pipeline_ms += t.pipeline_ms;
     timing.upload_ms += t.upload_ms;
@@ -449,7 +449,7 @@ void check_function(const function_case& f, const std::vector<float>& gpu) {
     model = m.str();
   }
   std::printf("parity: | %s | %zu | %u | %.2g | %zu | %s | %s | %zu | %.3g / %.3g | %zu | %zu | %zu | %zu | %.3g | %.0f ms |\n",
-              f.name, s.count, s.max_ulp, s.max_rel_cpu, s.mismatches, format_bound(f.bound).c_str(), model.c_str(),
+              f.name.c_str(), s.count, s.max_ulp, s.max_rel_cpu, s.mismatches, format_bound(f.bound).c_str(), model.c_str(),
               s.sampled, median_bound, s.max_rel_bound, s.outside, s.subnormal_log, s.ambiguous, s.unbounded,
               s.max_rel_double, cpu_ms);
   std::fflush(stdout);
@@ -471,7 +471,7 @@ void check_function(const function_case& f, const std::vector<float>& gpu) {
     // 0 (the two choices the Vulkan rules allow); counted, not failed (docs/parity.md).
     std::printf("parity:   %s: %zu input(s) outside the Vulkan interval with a subnormal log/pow argument, "
                 "first: %s\n",
-                f.name, s.subnormal_log, describe_values(f, gpu, s.subnormal_log_at).c_str());
+                f.name.c_str(), s.subnormal_log, describe_values(f, gpu, s.subnormal_log_at).c_str());
   }
   CHECK(s.capped == 0);
   CHECK(s.nan_results == 0);
@@ -493,11 +493,11 @@ void run_cases(const std::vector<function_case>& cases) {
   SBRDF_CHECK_NO_VALIDATION_MESSAGES(runner);
 }
 
-function_case make_case(int id, const char* name, group g, int arity, input_set inputs, transcription_bound bound = kExact,
+function_case make_case(int id, std::string name, group g, int arity, input_set inputs, transcription_bound bound = kExact,
                         std::size_t stride = 1, std::size_t edge_block = 0, int out_arity = 1) {
   function_case f;
   f.id = id;
-  f.name = name;
+  f.name = std::move(name);
   f.g = g;
   f.arity = arity;
   f.out_arity = out_arity;
@@ -507,6 +507,33 @@ function_case make_case(int id, const char* name, group g, int arity, input_set 
   f.edge_block = edge_block;
   return f;
 }
+
+// What each lobe's GLSL functions call besides + - * / sqrt: it decides how the checks hold them
+// (kExact: bit for bit against the C++ float twin) and how densely the expensive intervals are
+// sampled. A lobe of model_list.inc missing here gets the widest bounds: its functions are still
+// checked against the Vulkan rules on every input (check 2), only not bit for bit
+// (docs/adding-a-model.md).
+enum class norm_cost { plain, moment, panels };  // stride choice of a normalization's intervals
+struct lobe_parity {
+  transcription_bound lobe = kAll;         // <lobe>_lobe, and every BRDF built on it
+  transcription_bound sample_lobe = kSampling;
+  transcription_bound lobe_pdf = kSampling;
+  transcription_bound norm[2] = {kAll, kAll};  // <model>_norm of the reflect and the half model
+  norm_cost cost = norm_cost::plain;
+  transcription_bound norm_fast = kAll;
+};
+
+lobe_parity parity_of(lobe_kind l) {
+  switch (l) {
+    case lobe_kind::modified_schlick: return {kExact, kExact, kExact, {kLog, kLog}, norm_cost::moment, kLog};
+    case lobe_kind::schlick: return {kExact, kLogExp, kLog, {kLog, kLog}, norm_cost::moment, kLog};
+    case lobe_kind::cosine_power: return {kPow, kLogExp, kPow, {kExact, kExp2}, norm_cost::plain, kAll};
+    case lobe_kind::gaussian: return {kExp, kSampling, kExp, {kExpSin, kExpSin}, norm_cost::panels, kExact};
+  }
+  return {};
+}
+
+lobe_parity parity_of(model m) { return parity_of(info(m).lobe); }
 
 // ---------------------------------------------------------------------------------------------
 // Inputs per function.
@@ -721,17 +748,19 @@ TEST_CASE("GLSL parity: lobes", "[parity][vulkan]") {
   const std::vector<float> g = grid_u_n();
   const std::vector<float> tr = triples_flat(kInputs);
   std::vector<float> lun, lc;
-  for (std::size_t i = 0; i < kInputs; ++i) lun.insert(lun.end(), {float(i % 4), g[2 * i], g[2 * i + 1]});
+  for (std::size_t i = 0; i < kInputs; ++i)
+    lun.insert(lun.end(), {float(i % std::size_t(lobe_count)), g[2 * i], g[2 * i + 1]});
   for (std::size_t i = 0; i < kInputs; ++i) lc.insert(lc.end(), {float(i % 2), tr[3 * i], tr[3 * i + 1], tr[3 * i + 2]});
   const input_set un = share(g);
-  run_cases({
-      make_case(SBRDF_PARITY_MODIFIED_SCHLICK_LOBE, "modified_schlick_lobe", group::lobes, 2, un),
-      make_case(SBRDF_PARITY_SCHLICK_LOBE, "schlick_lobe", group::lobes, 2, un),
-      make_case(SBRDF_PARITY_COSINE_POWER_LOBE, "cosine_power_lobe", group::lobes, 2, un, kPow),
-      make_case(SBRDF_PARITY_GAUSSIAN_LOBE, "gaussian_lobe", group::lobes, 2, un, kExp),
-      make_case(SBRDF_PARITY_LOBE, "lobe(kind, u, n)", group::lobes, 3, share(lun), kAll),
-      make_case(SBRDF_PARITY_LOBE_COSINE, "lobe_cosine(param, ...)", group::lobes, 4, share(lc)),
-  });
+  std::vector<function_case> cases;
+  for (int l = 0; l < lobe_count; ++l) {
+    const lobe_kind kind = lobe_kind(l);
+    cases.push_back(make_case(SBRDF_PARITY_LOBE_OF(l), std::string(lobe_name(kind)) + "_lobe", group::lobes, 2, un,
+                              parity_of(kind).lobe));
+  }
+  cases.push_back(make_case(SBRDF_PARITY_LOBE, "lobe(kind, u, n)", group::lobes, 3, share(lun), kAll));
+  cases.push_back(make_case(SBRDF_PARITY_LOBE_COSINE, "lobe_cosine(param, ...)", group::lobes, 4, share(lc)));
+  run_cases(cases);
 }
 
 TEST_CASE("GLSL parity: normalizations, moments and energies", "[parity][vulkan]") {
@@ -739,23 +768,14 @@ TEST_CASE("GLSL parity: normalizations, moments and energies", "[parity][vulkan]
   const input_set n = share(nv);
   const std::size_t e = specularity_edge_block(kNeighbours);
   const std::size_t g = specularity_edges().size();  // the neighbourhoods of 16, 64 are strided too
-  run_cases({
+  // The lobes' own moments and energies, then every model's normalizations.
+  std::vector<function_case> cases = {
       make_case(SBRDF_PARITY_MODIFIED_SCHLICK_MOMENT, "modified_schlick_moment", group::norms, 1, n, kLog, kMomentStride, e),
-      make_case(SBRDF_PARITY_MODIFIED_SCHLICK_NORM, "modified_schlick_norm", group::norms, 1, n, kLog, kMomentStride, e),
-      make_case(SBRDF_PARITY_MODIFIED_SCHLICK_NORM_PAPER, "modified_schlick_norm_paper", group::norms, 1, n),
       make_case(SBRDF_PARITY_MODIFIED_SCHLICK_HALF_MOMENT, "modified_schlick_half_moment", group::norms, 1, n, kLog, kMomentStride, e),
-      make_case(SBRDF_PARITY_MODIFIED_SCHLICK_HALF_NORM, "modified_schlick_half_norm", group::norms, 1, n, kLog, kMomentStride, e),
       make_case(SBRDF_PARITY_SCHLICK_MOMENT, "schlick_moment", group::norms, 1, n, kLog, kMomentStride, e),
-      make_case(SBRDF_PARITY_SCHLICK_NORM, "schlick_norm", group::norms, 1, n, kLog, kMomentStride, e),
       make_case(SBRDF_PARITY_SCHLICK_HALF_MOMENT, "schlick_half_moment", group::norms, 1, n, kLog, kMomentStride, e),
-      make_case(SBRDF_PARITY_SCHLICK_HALF_NORM, "schlick_half_norm", group::norms, 1, n, kLog, kMomentStride, e),
-      make_case(SBRDF_PARITY_PHONG_NORM, "phong_norm", group::norms, 1, n),
-      make_case(SBRDF_PARITY_BLINN_PHONG_NORM, "blinn_phong_norm", group::norms, 1, n, kExp2),
-      make_case(SBRDF_PARITY_BLINN_PHONG_NORM_BLINN8, "blinn_phong_norm_blinn8", group::norms, 1, n),
       make_case(SBRDF_PARITY_GAUSSIAN_ENERGY, "gaussian_energy", group::norms, 1, n, kExpSin, kGaussianStride, g),
       make_case(SBRDF_PARITY_GAUSSIAN_HALF_ENERGY, "gaussian_half_energy", group::norms, 1, n, kExpSin, kGaussianStride, g),
-      make_case(SBRDF_PARITY_GAUSSIAN_NORM, "gaussian_norm", group::norms, 1, n, kExpSin, kGaussianStride, g),
-      make_case(SBRDF_PARITY_GAUSSIAN_HALF_NORM, "gaussian_half_norm", group::norms, 1, n, kExpSin, kGaussianStride, g),
       make_case(SBRDF_PARITY_GAUSSIAN_DAWSON_SERIES, "detail::gaussian_dawson_series", group::norms, 2,
                 share(dawson_inputs())),
       make_case(SBRDF_PARITY_GAUSSIAN_PANEL_INTEGRAL, "detail::gaussian_panel_integral", group::norms, 4,
@@ -763,50 +783,52 @@ TEST_CASE("GLSL parity: normalizations, moments and energies", "[parity][vulkan]
       make_case(SBRDF_PARITY_NORM, "norm(model, n)", group::norms, 2, share(with_ids(nv, false)), kAll, kDispatchStride, e),
       make_case(SBRDF_PARITY_NORM_ANALYTIC, "norm_analytic(model, method, n)", group::norms, 3,
                 share(with_ids(nv, true)), kAll, kDispatchStride, e),
-  });
+  };
+  for (const model_info& mi : model_table) {
+    const lobe_parity lp = parity_of(mi.id);
+    const std::size_t stride = lp.cost == norm_cost::moment ? kMomentStride : lp.cost == norm_cost::panels ? kGaussianStride : 1;
+    const std::size_t edges = lp.cost == norm_cost::moment ? e : lp.cost == norm_cost::panels ? g : 0;
+    const int m = int(mi.id);
+    cases.push_back(make_case(SBRDF_PARITY_NORM_OF(m), std::string(mi.name) + "_norm", group::norms, 1, n,
+                              lp.norm[int(mi.param)], stride, edges));
+    if (supports(mi.id, norm_method::paper))
+      cases.push_back(make_case(SBRDF_PARITY_NORM_PAPER_OF(m), std::string(mi.name) + "_norm_paper", group::norms, 1, n));
+    if (supports(mi.id, norm_method::blinn8))
+      cases.push_back(make_case(SBRDF_PARITY_NORM_BLINN8_OF(m), std::string(mi.name) + "_norm_blinn8", group::norms, 1, n));
+  }
+  run_cases(cases);
 }
 
 TEST_CASE("GLSL parity: BRDFs from the three cosines", "[parity][vulkan]") {
   const input_set in = share(brdf_inputs(false));
-  run_cases({
-      make_case(SBRDF_PARITY_MODIFIED_SCHLICK_BRDF, "modified_schlick_brdf", group::brdf, 5, in),
-      make_case(SBRDF_PARITY_MODIFIED_SCHLICK_HALF_BRDF, "modified_schlick_half_brdf", group::brdf, 5, in),
-      make_case(SBRDF_PARITY_SCHLICK_BRDF, "schlick_brdf", group::brdf, 5, in),
-      make_case(SBRDF_PARITY_SCHLICK_HALF_BRDF, "schlick_half_brdf", group::brdf, 5, in),
-      make_case(SBRDF_PARITY_PHONG_BRDF, "phong_brdf", group::brdf, 5, in, kPow),
-      make_case(SBRDF_PARITY_BLINN_PHONG_BRDF, "blinn_phong_brdf", group::brdf, 5, in, kPow),
-      make_case(SBRDF_PARITY_GAUSSIAN_BRDF, "gaussian_brdf", group::brdf, 5, in, kExp),
-      make_case(SBRDF_PARITY_GAUSSIAN_HALF_BRDF, "gaussian_half_brdf", group::brdf, 5, in, kExp),
-      make_case(SBRDF_PARITY_BRDF, "brdf(model, ...)", group::brdf, 6, share(brdf_inputs(true)), kAll),
-  });
+  std::vector<function_case> cases;
+  for (const model_info& mi : model_table)
+    cases.push_back(make_case(SBRDF_PARITY_BRDF_OF(int(mi.id)), std::string(mi.name) + "_brdf", group::brdf, 5, in,
+                              parity_of(mi.id).lobe));
+  cases.push_back(make_case(SBRDF_PARITY_BRDF, "brdf(model, ...)", group::brdf, 6, share(brdf_inputs(true)), kAll));
+  run_cases(cases);
 }
 
 TEST_CASE("GLSL parity: vector wrappers", "[parity][vulkan]") {
   const input_set in = share(vec_inputs(false, false));
-  run_cases({
+  std::vector<function_case> cases = {
       make_case(SBRDF_PARITY_BRDF_VEC, "brdf(model, N, L, V, ...)", group::vec, 12, share(vec_inputs(true, false)), kAll),
-      make_case(SBRDF_PARITY_MODIFIED_SCHLICK_BRDF_VEC, "brdf<modified_schlick>(N, L, V, ...)", group::vec, 11, in),
-      make_case(SBRDF_PARITY_MODIFIED_SCHLICK_HALF_BRDF_VEC, "brdf<modified_schlick_half>(N, L, V, ...)", group::vec, 11, in),
-      make_case(SBRDF_PARITY_SCHLICK_BRDF_VEC, "brdf<schlick>(N, L, V, ...)", group::vec, 11, in),
-      make_case(SBRDF_PARITY_SCHLICK_HALF_BRDF_VEC, "brdf<schlick_half>(N, L, V, ...)", group::vec, 11, in),
-      make_case(SBRDF_PARITY_PHONG_BRDF_VEC, "brdf<phong>(N, L, V, ...)", group::vec, 11, in, kPow),
-      make_case(SBRDF_PARITY_BLINN_PHONG_BRDF_VEC, "brdf<blinn_phong>(N, L, V, ...)", group::vec, 11, in, kPow),
-      make_case(SBRDF_PARITY_GAUSSIAN_BRDF_VEC, "brdf<gaussian>(N, L, V, ...)", group::vec, 11, in, kExp),
-      make_case(SBRDF_PARITY_GAUSSIAN_HALF_BRDF_VEC, "brdf<gaussian_half>(N, L, V, ...)", group::vec, 11, in, kExp),
       make_case(SBRDF_PARITY_MIRROR, "mirror(N, L)", group::vec, 6, share(vec_inputs(false, true)), kExact, 1, 0, 3),
-  });
+  };
+  for (const model_info& mi : model_table)
+    cases.push_back(make_case(SBRDF_PARITY_BRDF_VEC_OF(int(mi.id)), "brdf<" + std::string(mi.name) + ">(N, L, V, ...)",
+                              group::vec, 11, in, parity_of(mi.id).lobe));
+  run_cases(cases);
 }
 
 TEST_CASE("GLSL parity: fast normalizations", "[parity][vulkan]") {
   const input_set n = share(specularity_list(kInputs, kNeighbours, kSeed + 14));
-  run_cases({
-      make_case(SBRDF_PARITY_MODIFIED_SCHLICK_NORM_FAST, "modified_schlick_norm_fast", group::fast_norm, 1, n, kLog),
-      make_case(SBRDF_PARITY_MODIFIED_SCHLICK_HALF_NORM_FAST, "modified_schlick_half_norm_fast", group::fast_norm, 1, n, kLog),
-      make_case(SBRDF_PARITY_SCHLICK_NORM_FAST, "schlick_norm_fast", group::fast_norm, 1, n, kLog),
-      make_case(SBRDF_PARITY_SCHLICK_HALF_NORM_FAST, "schlick_half_norm_fast", group::fast_norm, 1, n, kLog),
-      make_case(SBRDF_PARITY_GAUSSIAN_NORM_FAST, "gaussian_norm_fast", group::fast_norm, 1, n),
-      make_case(SBRDF_PARITY_GAUSSIAN_HALF_NORM_FAST, "gaussian_half_norm_fast", group::fast_norm, 1, n),
-  });
+  std::vector<function_case> cases;
+  for (const model_info& mi : model_table)
+    if (supports(mi.id, norm_method::fast))
+      cases.push_back(make_case(SBRDF_PARITY_NORM_FAST_OF(int(mi.id)), std::string(mi.name) + "_norm_fast",
+                                group::fast_norm, 1, n, parity_of(mi.id).norm_fast));
+  run_cases(cases);
 }
 
 
@@ -932,49 +954,37 @@ TEST_CASE("GLSL parity: importance sampling", "[parity][vulkan]") {
   }
   const input_set uin = share(sampling_u_n(kSeed + 45));
   const std::size_t S = kSamplingStride, E = 64;
-  run_cases({
+  std::vector<function_case> cases = {
       make_case(SBRDF_PARITY_EXPREL, "detail::exprel", group::sampling, 1, share(ex), kExp, S, E),
       make_case(SBRDF_PARITY_LOG_RATIO, "detail::log_ratio", group::sampling, 2, share(lr), kLog, S, E),
       make_case(SBRDF_PARITY_ORTHONORMAL_BASIS, "orthonormal_basis", group::sampling, 3, share(ob), kExact, S, E, 6),
       make_case(SBRDF_PARITY_LINEAR_WARP, "detail::linear_warp", group::sampling, 2, share(lw), kExact, S, E, 2),
-      make_case(SBRDF_PARITY_MODIFIED_SCHLICK_SAMPLE_LOBE, "modified_schlick_sample_lobe", group::sampling, 2, xin,
-                kExact, S, E, 4),
-      make_case(SBRDF_PARITY_SCHLICK_SAMPLE_LOBE, "schlick_sample_lobe", group::sampling, 2, xin, kLogExp, S, E, 4),
-      make_case(SBRDF_PARITY_COSINE_POWER_SAMPLE_LOBE, "cosine_power_sample_lobe", group::sampling, 2, xin, kLogExp, S,
-                E, 4),
-      make_case(SBRDF_PARITY_GAUSSIAN_SAMPLE_LOBE, "gaussian_sample_lobe", group::sampling, 2, xin, kSampling, S, E, 4),
-      make_case(SBRDF_PARITY_MODIFIED_SCHLICK_LOBE_PDF, "modified_schlick_lobe_pdf", group::sampling, 2, uin, kExact, S,
-                E),
-      make_case(SBRDF_PARITY_SCHLICK_LOBE_PDF, "schlick_lobe_pdf", group::sampling, 2, uin, kLog, S, E),
-      make_case(SBRDF_PARITY_COSINE_POWER_LOBE_PDF, "cosine_power_lobe_pdf", group::sampling, 2, uin, kPow, S, E),
-      make_case(SBRDF_PARITY_GAUSSIAN_LOBE_PDF, "gaussian_lobe_pdf", group::sampling, 2, uin, kExp, S, E),
       make_case(SBRDF_PARITY_SAMPLE, "sample(model, N, V, n, coef, xi1, xi2)", group::sampling, 11, svec, kSampling,
                 S, E, 6),
       make_case(SBRDF_PARITY_PDF, "pdf(model, NoL, NoV, LoV, n)", group::sampling, 5, tris, kSampling, S, E),
       make_case(SBRDF_PARITY_SAMPLE_LOBE, "sample_lobe<M>(xi, n)", group::sampling, 3, share(mxi), kSampling, S, E, 4),
       make_case(SBRDF_PARITY_LOBE_PDF, "lobe_pdf<M>(u, n)", group::sampling, 3, share(mu), kSampling, S, E),
-      make_case(SBRDF_PARITY_MODIFIED_SCHLICK_SAMPLE, "modified_schlick_sample", group::sampling, 11, svec, kSampling, S, E, 6),
-      make_case(SBRDF_PARITY_MODIFIED_SCHLICK_HALF_SAMPLE, "modified_schlick_half_sample", group::sampling, 11, svec, kSampling, S, E, 6),
-      make_case(SBRDF_PARITY_SCHLICK_SAMPLE, "schlick_sample", group::sampling, 11, svec, kSampling, S, E, 6),
-      make_case(SBRDF_PARITY_SCHLICK_HALF_SAMPLE, "schlick_half_sample", group::sampling, 11, svec, kSampling, S, E, 6),
-      make_case(SBRDF_PARITY_PHONG_SAMPLE, "phong_sample", group::sampling, 11, svec, kSampling, S, E, 6),
-      make_case(SBRDF_PARITY_BLINN_PHONG_SAMPLE, "blinn_phong_sample", group::sampling, 11, svec, kSampling, S, E, 6),
-      make_case(SBRDF_PARITY_GAUSSIAN_SAMPLE, "gaussian_sample", group::sampling, 11, svec, kSampling, S, E, 6),
-      make_case(SBRDF_PARITY_GAUSSIAN_HALF_SAMPLE, "gaussian_half_sample", group::sampling, 11, svec, kSampling, S, E, 6),
-      make_case(SBRDF_PARITY_MODIFIED_SCHLICK_PDF, "modified_schlick_pdf", group::sampling, 5, tris, kSampling, S, E),
-      make_case(SBRDF_PARITY_MODIFIED_SCHLICK_HALF_PDF, "modified_schlick_half_pdf", group::sampling, 5, tris, kSampling, S, E),
-      make_case(SBRDF_PARITY_SCHLICK_PDF, "schlick_pdf", group::sampling, 5, tris, kSampling, S, E),
-      make_case(SBRDF_PARITY_SCHLICK_HALF_PDF, "schlick_half_pdf", group::sampling, 5, tris, kSampling, S, E),
-      make_case(SBRDF_PARITY_PHONG_PDF, "phong_pdf", group::sampling, 5, tris, kSampling, S, E),
-      make_case(SBRDF_PARITY_BLINN_PHONG_PDF, "blinn_phong_pdf", group::sampling, 5, tris, kSampling, S, E),
-      make_case(SBRDF_PARITY_GAUSSIAN_PDF, "gaussian_pdf", group::sampling, 5, tris, kSampling, S, E),
-      make_case(SBRDF_PARITY_GAUSSIAN_HALF_PDF, "gaussian_half_pdf", group::sampling, 5, tris, kSampling, S, E),
       make_case(SBRDF_PARITY_PDF_VEC, "pdf(model, N, V, L, n)", group::sampling, 11,
                 share(sampling_vec_inputs(true, kSeed + 49)), kSampling, S, E),
-  });
+  };
+  for (int l = 0; l < lobe_count; ++l) {
+    const lobe_parity lp = parity_of(lobe_kind(l));
+    const std::string name = lobe_name(lobe_kind(l));
+    cases.push_back(make_case(SBRDF_PARITY_SAMPLE_LOBE_OF(l), name + "_sample_lobe", group::sampling, 2, xin,
+                              lp.sample_lobe, S, E, 4));
+    cases.push_back(make_case(SBRDF_PARITY_LOBE_PDF_OF(l), name + "_lobe_pdf", group::sampling, 2, uin, lp.lobe_pdf, S, E));
+  }
+  for (const model_info& mi : model_table) {
+    const int m = int(mi.id);
+    cases.push_back(make_case(SBRDF_PARITY_SAMPLE_OF(m), std::string(mi.name) + "_sample", group::sampling, 11, svec,
+                              kSampling, S, E, 6));
+    cases.push_back(make_case(SBRDF_PARITY_PDF_OF(m), std::string(mi.name) + "_pdf", group::sampling, 5, tris,
+                              kSampling, S, E));
+  }
+  run_cases(cases);
 }
 
-TEST_CASE("GLSL parity: constants, ids and the supports table agree bit for bit", "[parity][vulkan]") {
+TEST_CASE("GLSL parity: constants and the GLSL expansion of the model list agree bit for bit", "[parity][vulkan]") {
   SBRDF_VK_RUNNER_OR_SKIP(runner);
   constexpr detail::gk15_table<float> table{};
   // In the order of tests/vulkan/shaders/parity_constants.comp.
@@ -996,15 +1006,14 @@ TEST_CASE("GLSL parity: constants, ids and the supports table agree bit for bit"
   };
   for (int i = 0; i < 8; ++i) expected.push_back({"gk15_table::xgk", table.xgk[i]});
   for (int i = 0; i < 8; ++i) expected.push_back({"gk15_table::wgk", table.wgk[i]});
-  for (int m = 0; m < model_count; ++m) expected.push_back({model_table[std::size_t(m)].name, float(int(model_table[std::size_t(m)].id))});
-  expected.push_back({"model_count", float(model_count)});
-  for (lobe_kind l : {lobe_kind::modified_schlick, lobe_kind::schlick, lobe_kind::cosine_power, lobe_kind::gaussian})
-    expected.push_back({lobe_name(l), float(int(l))});
-  for (parametrization p : {parametrization::reflect, parametrization::half})
-    expected.push_back({parametrization_name(p), float(int(p))});
-  for (int m = 0; m < norm_method_count; ++m)
-    expected.push_back({norm_method_name(norm_method(m)), float(m)});
-  expected.push_back({"norm_method_count", float(norm_method_count)});
+  // The sizes of the lists, then per model id (one past the end: the last model, as visit_model)
+  // the lobe and parametrization, the supports table and the method bits: the GLSL expansion of
+  // model_list.inc (cmake/SchlickbrdfGlslTemplates.cmake) against the C++ one (models.hpp).
+  for (int count : {model_count, lobe_count, parametrization_count, norm_method_count})
+    expected.push_back({"list size", float(count)});
+  auto row = [](int m) { return info(model(m < model_count ? m : model_count - 1)); };
+  for (int m = 0; m <= model_count; ++m) expected.push_back({"model lobe", float(int(row(m).lobe))});
+  for (int m = 0; m <= model_count; ++m) expected.push_back({"model parametrization", float(int(row(m).param))});
   for (int m = 0; m < model_count; ++m)
     for (int k = 0; k < norm_method_count; ++k)
       expected.push_back({"supports(model, method)", supports(model(m), norm_method(k)) ? 1.0f : 0.0f});
@@ -1019,7 +1028,7 @@ TEST_CASE("GLSL parity: constants, ids and the supports table agree bit for bit"
     CHECK(ulp_distance(gpu[i], expected[i].second) == 0);
     mismatches += ulp_distance(gpu[i], expected[i].second) != 0;
   }
-  std::printf("parity: constants, ids and supports table: %zu entries, %zu mismatches\n", expected.size(), mismatches);
+  std::printf("parity: constants and model-list expansion: %zu entries, %zu mismatches\n", expected.size(), mismatches);
   SBRDF_CHECK_NO_VALIDATION_MESSAGES(runner);
 }
 

@@ -10,14 +10,9 @@
 float parity_eval(uint fn, uint i) {
   float NoL = arg(i, 0u), NoV = arg(i, 1u), LoV = arg(i, 2u), n = arg(i, 3u), coef = arg(i, 4u);
   switch (fn) {
-    case SBRDF_PARITY_MODIFIED_SCHLICK_BRDF: return sbrdf_modified_schlick_brdf(NoL, NoV, LoV, n, coef);
-    case SBRDF_PARITY_MODIFIED_SCHLICK_HALF_BRDF: return sbrdf_modified_schlick_half_brdf(NoL, NoV, LoV, n, coef);
-    case SBRDF_PARITY_SCHLICK_BRDF: return sbrdf_schlick_brdf(NoL, NoV, LoV, n, coef);
-    case SBRDF_PARITY_SCHLICK_HALF_BRDF: return sbrdf_schlick_half_brdf(NoL, NoV, LoV, n, coef);
-    case SBRDF_PARITY_PHONG_BRDF: return sbrdf_phong_brdf(NoL, NoV, LoV, n, coef);
-    case SBRDF_PARITY_BLINN_PHONG_BRDF: return sbrdf_blinn_phong_brdf(NoL, NoV, LoV, n, coef);
-    case SBRDF_PARITY_GAUSSIAN_BRDF: return sbrdf_gaussian_brdf(NoL, NoV, LoV, n, coef);
-    case SBRDF_PARITY_GAUSSIAN_HALF_BRDF: return sbrdf_gaussian_half_brdf(NoL, NoV, LoV, n, coef);
+#define PARITY_BRDF(name, id, lobe, param, has_exact, has_series, has_paper, has_blinn8, has_numeric, has_fast, default_method, citation) \
+    case SBRDF_PARITY_BRDF_OF(id): return sbrdf_##name##_brdf(NoL, NoV, LoV, n, coef);
+    SBRDF_MODEL_LIST(PARITY_BRDF)
     case SBRDF_PARITY_BRDF: return sbrdf_brdf(iarg(i, 5u), NoL, NoV, LoV, n, coef);
     default: break;
   }

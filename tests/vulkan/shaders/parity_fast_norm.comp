@@ -9,12 +9,9 @@
 float parity_eval(uint fn, uint i) {
   float n = arg(i, 0u);
   switch (fn) {
-    case SBRDF_PARITY_MODIFIED_SCHLICK_NORM_FAST: return sbrdf_modified_schlick_norm_fast(n);
-    case SBRDF_PARITY_MODIFIED_SCHLICK_HALF_NORM_FAST: return sbrdf_modified_schlick_half_norm_fast(n);
-    case SBRDF_PARITY_SCHLICK_NORM_FAST: return sbrdf_schlick_norm_fast(n);
-    case SBRDF_PARITY_SCHLICK_HALF_NORM_FAST: return sbrdf_schlick_half_norm_fast(n);
-    case SBRDF_PARITY_GAUSSIAN_NORM_FAST: return sbrdf_gaussian_norm_fast(n);
-    case SBRDF_PARITY_GAUSSIAN_HALF_NORM_FAST: return sbrdf_gaussian_half_norm_fast(n);
+#define PARITY_NORM_FAST(name, id, lobe, param, has_exact, has_series, has_paper, has_blinn8, has_numeric, has_fast, default_method, citation) \
+    SBRDF_PARITY_IF(has_fast, case SBRDF_PARITY_NORM_FAST_OF(id): return sbrdf_##name##_norm_fast(n);)
+    SBRDF_MODEL_LIST(PARITY_NORM_FAST)
     default: break;
   }
   return parity_unknown();

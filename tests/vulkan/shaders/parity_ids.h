@@ -24,65 +24,29 @@
 #define SBRDF_PARITY_RATIONAL_MOMENT_4 11
 
 // Lobes and the lobe dispatch (models.glsl): parity_lobes.comp
-#define SBRDF_PARITY_MODIFIED_SCHLICK_LOBE 20
-#define SBRDF_PARITY_SCHLICK_LOBE 21
-#define SBRDF_PARITY_COSINE_POWER_LOBE 22
-#define SBRDF_PARITY_GAUSSIAN_LOBE 23
 #define SBRDF_PARITY_LOBE 24
 #define SBRDF_PARITY_LOBE_COSINE 25
 
 // Normalizations, moments, energies: parity_norms.comp
 #define SBRDF_PARITY_MODIFIED_SCHLICK_MOMENT 40
-#define SBRDF_PARITY_MODIFIED_SCHLICK_NORM 41
-#define SBRDF_PARITY_MODIFIED_SCHLICK_NORM_PAPER 42
 #define SBRDF_PARITY_MODIFIED_SCHLICK_HALF_MOMENT 43
-#define SBRDF_PARITY_MODIFIED_SCHLICK_HALF_NORM 44
 #define SBRDF_PARITY_SCHLICK_MOMENT 45
-#define SBRDF_PARITY_SCHLICK_NORM 46
 #define SBRDF_PARITY_SCHLICK_HALF_MOMENT 47
-#define SBRDF_PARITY_SCHLICK_HALF_NORM 48
-#define SBRDF_PARITY_PHONG_NORM 49
-#define SBRDF_PARITY_BLINN_PHONG_NORM 50
-#define SBRDF_PARITY_BLINN_PHONG_NORM_BLINN8 51
 #define SBRDF_PARITY_GAUSSIAN_ENERGY 52
 #define SBRDF_PARITY_GAUSSIAN_HALF_ENERGY 53
-#define SBRDF_PARITY_GAUSSIAN_NORM 54
-#define SBRDF_PARITY_GAUSSIAN_HALF_NORM 55
 #define SBRDF_PARITY_GAUSSIAN_DAWSON_SERIES 56
 #define SBRDF_PARITY_GAUSSIAN_PANEL_INTEGRAL 57
 #define SBRDF_PARITY_NORM 58
 #define SBRDF_PARITY_NORM_ANALYTIC 59
 
 // BRDFs from the three cosines: parity_brdf.comp
-#define SBRDF_PARITY_MODIFIED_SCHLICK_BRDF 70
-#define SBRDF_PARITY_MODIFIED_SCHLICK_HALF_BRDF 71
-#define SBRDF_PARITY_SCHLICK_BRDF 72
-#define SBRDF_PARITY_SCHLICK_HALF_BRDF 73
-#define SBRDF_PARITY_PHONG_BRDF 74
-#define SBRDF_PARITY_BLINN_PHONG_BRDF 75
-#define SBRDF_PARITY_GAUSSIAN_BRDF 76
-#define SBRDF_PARITY_GAUSSIAN_HALF_BRDF 77
 #define SBRDF_PARITY_BRDF 78
 
 // Vector wrappers (vector.hpp / models.glsl): parity_vec.comp
 #define SBRDF_PARITY_BRDF_VEC 90
-#define SBRDF_PARITY_MODIFIED_SCHLICK_BRDF_VEC 91
-#define SBRDF_PARITY_MODIFIED_SCHLICK_HALF_BRDF_VEC 92
-#define SBRDF_PARITY_SCHLICK_BRDF_VEC 93
-#define SBRDF_PARITY_SCHLICK_HALF_BRDF_VEC 94
-#define SBRDF_PARITY_PHONG_BRDF_VEC 95
-#define SBRDF_PARITY_BLINN_PHONG_BRDF_VEC 96
-#define SBRDF_PARITY_GAUSSIAN_BRDF_VEC 97
-#define SBRDF_PARITY_GAUSSIAN_HALF_BRDF_VEC 98
 #define SBRDF_PARITY_MIRROR 99
 
 // Fast normalizations (fast_norm.hpp / fast_norm.glsl): parity_fast_norm.comp
-#define SBRDF_PARITY_MODIFIED_SCHLICK_NORM_FAST 110
-#define SBRDF_PARITY_MODIFIED_SCHLICK_HALF_NORM_FAST 111
-#define SBRDF_PARITY_SCHLICK_NORM_FAST 112
-#define SBRDF_PARITY_SCHLICK_HALF_NORM_FAST 113
-#define SBRDF_PARITY_GAUSSIAN_NORM_FAST 114
-#define SBRDF_PARITY_GAUSSIAN_HALF_NORM_FAST 115
 
 // Importance sampling (sampling.hpp / sampling.glsl): parity_sampling.comp. Multi-output ids
 // write their struct members in declaration order (sample_result: L.x, L.y, L.z, pdf, weight,
@@ -91,36 +55,27 @@
 #define SBRDF_PARITY_LOG_RATIO 131
 #define SBRDF_PARITY_ORTHONORMAL_BASIS 132
 #define SBRDF_PARITY_LINEAR_WARP 133
-#define SBRDF_PARITY_MODIFIED_SCHLICK_SAMPLE_LOBE 134
-#define SBRDF_PARITY_SCHLICK_SAMPLE_LOBE 135
-#define SBRDF_PARITY_COSINE_POWER_SAMPLE_LOBE 136
-#define SBRDF_PARITY_GAUSSIAN_SAMPLE_LOBE 137
-#define SBRDF_PARITY_MODIFIED_SCHLICK_LOBE_PDF 138
-#define SBRDF_PARITY_SCHLICK_LOBE_PDF 139
-#define SBRDF_PARITY_COSINE_POWER_LOBE_PDF 140
-#define SBRDF_PARITY_GAUSSIAN_LOBE_PDF 141
 #define SBRDF_PARITY_SAMPLE 142
 #define SBRDF_PARITY_PDF 143
 #define SBRDF_PARITY_PDF_VEC 144
-// Per model: inputs as SBRDF_PARITY_SAMPLE / SBRDF_PARITY_PDF (the model id there is ignored).
-#define SBRDF_PARITY_MODIFIED_SCHLICK_SAMPLE 145
-#define SBRDF_PARITY_MODIFIED_SCHLICK_HALF_SAMPLE 146
-#define SBRDF_PARITY_SCHLICK_SAMPLE 147
-#define SBRDF_PARITY_SCHLICK_HALF_SAMPLE 148
-#define SBRDF_PARITY_PHONG_SAMPLE 149
-#define SBRDF_PARITY_BLINN_PHONG_SAMPLE 150
-#define SBRDF_PARITY_GAUSSIAN_SAMPLE 151
-#define SBRDF_PARITY_GAUSSIAN_HALF_SAMPLE 152
-#define SBRDF_PARITY_MODIFIED_SCHLICK_PDF 153
-#define SBRDF_PARITY_MODIFIED_SCHLICK_HALF_PDF 154
-#define SBRDF_PARITY_SCHLICK_PDF 155
-#define SBRDF_PARITY_SCHLICK_HALF_PDF 156
-#define SBRDF_PARITY_PHONG_PDF 157
-#define SBRDF_PARITY_BLINN_PHONG_PDF 158
-#define SBRDF_PARITY_GAUSSIAN_PDF 159
-#define SBRDF_PARITY_GAUSSIAN_HALF_PDF 160
 #define SBRDF_PARITY_SAMPLE_LOBE 161
 #define SBRDF_PARITY_LOBE_PDF 162
+
+// Per-model and per-lobe functions, one id each: the group's base plus the row number of the model
+// or lobe in include/schlickbrdf/model_list.inc (the C++ side and the parity shaders expand the
+// list's X-macros into their switch cases; room for 40 rows a list). Inputs as the group's
+// dispatcher's (the model id there is ignored).
+#define SBRDF_PARITY_LOBE_OF(l) (300 + (l))         // <lobe>_lobe: parity_lobes.comp
+#define SBRDF_PARITY_SAMPLE_LOBE_OF(l) (340 + (l))  // <lobe>_sample_lobe: parity_sampling.comp
+#define SBRDF_PARITY_LOBE_PDF_OF(l) (380 + (l))     // <lobe>_lobe_pdf: parity_sampling.comp
+#define SBRDF_PARITY_NORM_OF(m) (420 + (m))         // <model>_norm: parity_norms.comp
+#define SBRDF_PARITY_NORM_PAPER_OF(m) (460 + (m))   // <model>_norm_paper: parity_norms.comp
+#define SBRDF_PARITY_NORM_BLINN8_OF(m) (500 + (m))  // <model>_norm_blinn8: parity_norms.comp
+#define SBRDF_PARITY_NORM_FAST_OF(m) (540 + (m))    // <model>_norm_fast: parity_fast_norm.comp
+#define SBRDF_PARITY_BRDF_OF(m) (580 + (m))         // <model>_brdf: parity_brdf.comp
+#define SBRDF_PARITY_BRDF_VEC_OF(m) (620 + (m))     // <model>_brdf_vec: parity_vec.comp
+#define SBRDF_PARITY_SAMPLE_OF(m) (660 + (m))       // <model>_sample: parity_sampling.comp
+#define SBRDF_PARITY_PDF_OF(m) (700 + (m))          // <model>_pdf: parity_sampling.comp
 
 // The driver's built-in transcendental functions alone (parity_probe.comp): measured against
 // double to check the driver model that check 1 uses (parity_interval.hpp, lavapipe_rules).

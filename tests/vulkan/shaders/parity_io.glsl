@@ -13,6 +13,14 @@
 
 #include "parity_ids.h"
 
+// The one model list (staged with the GLSL twins) and a 0/1-column test for its X-macros: the
+// parity shaders are Vulkan GLSL 450, whose preprocessor pastes (##), unlike GLSL ES. A row has 12
+// columns and GLSL macros take no `...`, so every X(...) below names them all.
+#include "schlickbrdf/model_list.inc"
+#define SBRDF_PARITY_IF_0(yes)
+#define SBRDF_PARITY_IF_1(yes) yes
+#define SBRDF_PARITY_IF(flag, yes) SBRDF_PARITY_IF_##flag(yes)
+
 #extension GL_KHR_shader_subgroup_ballot : require
 
 // SBRDF_LOCAL_SIZE comes from tests/vulkan/CMakeLists.txt (glslang -D), as for the C++ side.

@@ -8,10 +8,9 @@
 
 float parity_eval(uint fn, uint i) {
   switch (fn) {
-    case SBRDF_PARITY_MODIFIED_SCHLICK_LOBE: return sbrdf_modified_schlick_lobe(arg(i, 0u), arg(i, 1u));
-    case SBRDF_PARITY_SCHLICK_LOBE: return sbrdf_schlick_lobe(arg(i, 0u), arg(i, 1u));
-    case SBRDF_PARITY_COSINE_POWER_LOBE: return sbrdf_cosine_power_lobe(arg(i, 0u), arg(i, 1u));
-    case SBRDF_PARITY_GAUSSIAN_LOBE: return sbrdf_gaussian_lobe(arg(i, 0u), arg(i, 1u));
+#define PARITY_LOBE(name, id) \
+    case SBRDF_PARITY_LOBE_OF(id): return sbrdf_##name##_lobe(arg(i, 0u), arg(i, 1u));
+    SBRDF_LOBE_LIST(PARITY_LOBE)
     case SBRDF_PARITY_LOBE: return sbrdf_lobe(iarg(i, 0u), arg(i, 1u), arg(i, 2u));
     case SBRDF_PARITY_LOBE_COSINE: return sbrdf_lobe_cosine(iarg(i, 0u), arg(i, 1u), arg(i, 2u), arg(i, 3u));
     default: break;

@@ -46,50 +46,20 @@ void main() {
       parity_store(i, 1u, d.omv);
       return;
     }
-    case SBRDF_PARITY_MODIFIED_SCHLICK_SAMPLE_LOBE: store_lobe(i, sbrdf_modified_schlick_sample_lobe(arg(i, 0u), arg(i, 1u))); return;
-    case SBRDF_PARITY_SCHLICK_SAMPLE_LOBE: store_lobe(i, sbrdf_schlick_sample_lobe(arg(i, 0u), arg(i, 1u))); return;
-    case SBRDF_PARITY_COSINE_POWER_SAMPLE_LOBE: store_lobe(i, sbrdf_cosine_power_sample_lobe(arg(i, 0u), arg(i, 1u))); return;
-    case SBRDF_PARITY_GAUSSIAN_SAMPLE_LOBE: store_lobe(i, sbrdf_gaussian_sample_lobe(arg(i, 0u), arg(i, 1u))); return;
-    case SBRDF_PARITY_MODIFIED_SCHLICK_LOBE_PDF: parity_store(i, 0u, sbrdf_modified_schlick_lobe_pdf(arg(i, 0u), arg(i, 1u))); return;
-    case SBRDF_PARITY_SCHLICK_LOBE_PDF: parity_store(i, 0u, sbrdf_schlick_lobe_pdf(arg(i, 0u), arg(i, 1u))); return;
-    case SBRDF_PARITY_COSINE_POWER_LOBE_PDF: parity_store(i, 0u, sbrdf_cosine_power_lobe_pdf(arg(i, 0u), arg(i, 1u))); return;
-    case SBRDF_PARITY_GAUSSIAN_LOBE_PDF: parity_store(i, 0u, sbrdf_gaussian_lobe_pdf(arg(i, 0u), arg(i, 1u))); return;
+#define PARITY_LOBE_SAMPLING(name, id) \
+    case SBRDF_PARITY_SAMPLE_LOBE_OF(id): store_lobe(i, sbrdf_##name##_sample_lobe(arg(i, 0u), arg(i, 1u))); return; \
+    case SBRDF_PARITY_LOBE_PDF_OF(id): parity_store(i, 0u, sbrdf_##name##_lobe_pdf(arg(i, 0u), arg(i, 1u))); return;
+    SBRDF_LOBE_LIST(PARITY_LOBE_SAMPLING)
+#define PARITY_MODEL_SAMPLING(name, id, lobe, param, has_exact, has_series, has_paper, has_blinn8, has_numeric, has_fast, default_method, citation) \
+    case SBRDF_PARITY_SAMPLE_OF(id): \
+      store_result(i, sbrdf_##name##_sample(varg(i, 1u), varg(i, 4u), arg(i, 7u), arg(i, 8u), arg(i, 9u), arg(i, 10u))); \
+      return; \
+    case SBRDF_PARITY_PDF_OF(id): parity_store(i, 0u, sbrdf_##name##_pdf(arg(i, 1u), arg(i, 2u), arg(i, 3u), arg(i, 4u))); return;
+    SBRDF_MODEL_LIST(PARITY_MODEL_SAMPLING)
     case SBRDF_PARITY_SAMPLE:
       // (model, N, V, n, coef, xi1, xi2)
       store_result(i, sbrdf_sample(iarg(i, 0u), varg(i, 1u), varg(i, 4u), arg(i, 7u), arg(i, 8u), arg(i, 9u), arg(i, 10u)));
       return;
-    case SBRDF_PARITY_MODIFIED_SCHLICK_SAMPLE:
-      store_result(i, sbrdf_modified_schlick_sample(varg(i, 1u), varg(i, 4u), arg(i, 7u), arg(i, 8u), arg(i, 9u), arg(i, 10u)));
-      return;
-    case SBRDF_PARITY_MODIFIED_SCHLICK_HALF_SAMPLE:
-      store_result(i, sbrdf_modified_schlick_half_sample(varg(i, 1u), varg(i, 4u), arg(i, 7u), arg(i, 8u), arg(i, 9u), arg(i, 10u)));
-      return;
-    case SBRDF_PARITY_SCHLICK_SAMPLE:
-      store_result(i, sbrdf_schlick_sample(varg(i, 1u), varg(i, 4u), arg(i, 7u), arg(i, 8u), arg(i, 9u), arg(i, 10u)));
-      return;
-    case SBRDF_PARITY_SCHLICK_HALF_SAMPLE:
-      store_result(i, sbrdf_schlick_half_sample(varg(i, 1u), varg(i, 4u), arg(i, 7u), arg(i, 8u), arg(i, 9u), arg(i, 10u)));
-      return;
-    case SBRDF_PARITY_PHONG_SAMPLE:
-      store_result(i, sbrdf_phong_sample(varg(i, 1u), varg(i, 4u), arg(i, 7u), arg(i, 8u), arg(i, 9u), arg(i, 10u)));
-      return;
-    case SBRDF_PARITY_BLINN_PHONG_SAMPLE:
-      store_result(i, sbrdf_blinn_phong_sample(varg(i, 1u), varg(i, 4u), arg(i, 7u), arg(i, 8u), arg(i, 9u), arg(i, 10u)));
-      return;
-    case SBRDF_PARITY_GAUSSIAN_SAMPLE:
-      store_result(i, sbrdf_gaussian_sample(varg(i, 1u), varg(i, 4u), arg(i, 7u), arg(i, 8u), arg(i, 9u), arg(i, 10u)));
-      return;
-    case SBRDF_PARITY_GAUSSIAN_HALF_SAMPLE:
-      store_result(i, sbrdf_gaussian_half_sample(varg(i, 1u), varg(i, 4u), arg(i, 7u), arg(i, 8u), arg(i, 9u), arg(i, 10u)));
-      return;
-    case SBRDF_PARITY_MODIFIED_SCHLICK_PDF: parity_store(i, 0u, sbrdf_modified_schlick_pdf(arg(i, 1u), arg(i, 2u), arg(i, 3u), arg(i, 4u))); return;
-    case SBRDF_PARITY_MODIFIED_SCHLICK_HALF_PDF: parity_store(i, 0u, sbrdf_modified_schlick_half_pdf(arg(i, 1u), arg(i, 2u), arg(i, 3u), arg(i, 4u))); return;
-    case SBRDF_PARITY_SCHLICK_PDF: parity_store(i, 0u, sbrdf_schlick_pdf(arg(i, 1u), arg(i, 2u), arg(i, 3u), arg(i, 4u))); return;
-    case SBRDF_PARITY_SCHLICK_HALF_PDF: parity_store(i, 0u, sbrdf_schlick_half_pdf(arg(i, 1u), arg(i, 2u), arg(i, 3u), arg(i, 4u))); return;
-    case SBRDF_PARITY_PHONG_PDF: parity_store(i, 0u, sbrdf_phong_pdf(arg(i, 1u), arg(i, 2u), arg(i, 3u), arg(i, 4u))); return;
-    case SBRDF_PARITY_BLINN_PHONG_PDF: parity_store(i, 0u, sbrdf_blinn_phong_pdf(arg(i, 1u), arg(i, 2u), arg(i, 3u), arg(i, 4u))); return;
-    case SBRDF_PARITY_GAUSSIAN_PDF: parity_store(i, 0u, sbrdf_gaussian_pdf(arg(i, 1u), arg(i, 2u), arg(i, 3u), arg(i, 4u))); return;
-    case SBRDF_PARITY_GAUSSIAN_HALF_PDF: parity_store(i, 0u, sbrdf_gaussian_half_pdf(arg(i, 1u), arg(i, 2u), arg(i, 3u), arg(i, 4u))); return;
     case SBRDF_PARITY_SAMPLE_LOBE: store_lobe(i, sbrdf_sample_lobe(iarg(i, 0u), arg(i, 1u), arg(i, 2u))); return;
     case SBRDF_PARITY_LOBE_PDF: parity_store(i, 0u, sbrdf_lobe_pdf(iarg(i, 0u), arg(i, 1u), arg(i, 2u))); return;
 

@@ -12,14 +12,9 @@ float parity_eval(uint fn, uint i) {
   float n = arg(i, 9u), coef = arg(i, 10u);
   switch (fn) {
     case SBRDF_PARITY_BRDF_VEC: return sbrdf_brdf_vec(iarg(i, 11u), N, L, V, n, coef);
-    case SBRDF_PARITY_MODIFIED_SCHLICK_BRDF_VEC: return sbrdf_modified_schlick_brdf_vec(N, L, V, n, coef);
-    case SBRDF_PARITY_MODIFIED_SCHLICK_HALF_BRDF_VEC: return sbrdf_modified_schlick_half_brdf_vec(N, L, V, n, coef);
-    case SBRDF_PARITY_SCHLICK_BRDF_VEC: return sbrdf_schlick_brdf_vec(N, L, V, n, coef);
-    case SBRDF_PARITY_SCHLICK_HALF_BRDF_VEC: return sbrdf_schlick_half_brdf_vec(N, L, V, n, coef);
-    case SBRDF_PARITY_PHONG_BRDF_VEC: return sbrdf_phong_brdf_vec(N, L, V, n, coef);
-    case SBRDF_PARITY_BLINN_PHONG_BRDF_VEC: return sbrdf_blinn_phong_brdf_vec(N, L, V, n, coef);
-    case SBRDF_PARITY_GAUSSIAN_BRDF_VEC: return sbrdf_gaussian_brdf_vec(N, L, V, n, coef);
-    case SBRDF_PARITY_GAUSSIAN_HALF_BRDF_VEC: return sbrdf_gaussian_half_brdf_vec(N, L, V, n, coef);
+#define PARITY_BRDF_VEC(name, id, lobe, param, has_exact, has_series, has_paper, has_blinn8, has_numeric, has_fast, default_method, citation) \
+    case SBRDF_PARITY_BRDF_VEC_OF(id): return sbrdf_##name##_brdf_vec(N, L, V, n, coef);
+    SBRDF_MODEL_LIST(PARITY_BRDF_VEC)
     default: break;
   }
   return parity_unknown();
