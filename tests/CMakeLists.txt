@@ -54,3 +54,8 @@ add_test(NAME cli_bad_input_exit_status
 add_test(NAME cli_report COMMAND $<TARGET_FILE:schlickbrdf_app> report --out "${PROJECT_BINARY_DIR}/test_report")
 set_tests_properties(cli_report PROPERTIES
   PASS_REGULAR_EXPRESSION "paper table: 11/11 values reproduced[^\n]*\npaper fit: max energy error on .2,1000. 4[.]234e-02 at n = 2;")
+
+# No file but model_list.inc (and per-model reference data) lists the models by hand.
+add_test(NAME one_model_list
+         COMMAND "${CMAKE_COMMAND}" "-DSOURCE_DIR=${PROJECT_SOURCE_DIR}"
+                 -P "${CMAKE_CURRENT_SOURCE_DIR}/check_one_model_list.cmake")

@@ -137,7 +137,9 @@ TEST_CASE("energy: albedo in float tracks double", "[energy]") {
 
 TEST_CASE("energy: reflect models with n >= 1 conserve energy, their maximum is at normal incidence",
           "[energy]") {
-  for (sb::model m : {sb::model::modified_schlick, sb::model::schlick, sb::model::phong, sb::model::gaussian}) {
+  for (const sb::model_info& mi : sb::model_table) {
+    if (mi.param != sb::parametrization::reflect) continue;
+    const sb::model m = mi.id;
     for (double n : {1.0, 10.0, 1000.0}) {
       CAPTURE(sb::info(m).name, n);
       auto r = sb::max_albedo(m, n, sb::norm(m, n), albedo_rel_tol);

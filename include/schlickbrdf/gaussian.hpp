@@ -23,6 +23,8 @@
 // Below the thresholds a fixed composite 15-point Kronrod rule integrates the smooth integrand
 // (no adaptivity, so the GLSL twin can do the same). Both branches are checked against mpmath
 // to 1e-14 relative in double (tests/test_known_values.cpp).
+// Fast normalizations: a branch-free fit for shaders, relative error <= 4.5e-5 / 3.2e-5 on
+// [1, 1e4] (end of file).
 
 #include <cmath>
 #include <limits>
@@ -174,6 +176,46 @@ SBRDF_FUNC T gaussian_lobe_pdf(T u, T n) {
   T density = T(2) * r * gaussian_lobe(uc, nc) / G;
   return uc > T(0) ? density : T(0);
 }
+
+// Fast normalizations (fast_norm.hpp has the forms and how they were fitted).
+
+// Fast `gaussian_norm`: m P(x), m = n + 3.
+// P(0) = 1/pi: coef ~ (n + 2/3 + 8/(45 n)) / pi.
+// Relative error <= 4.5e-5 on [1, 1e4] (measured 4.25e-5, at n ~ 53).
+// Accuracy: gaussian_norm_fast_accuracy, below (form, fit and table: fast_norm.hpp, docs/fast_norm.md).
+template <class T>
+SBRDF_FUNC T gaussian_norm_fast(T n) {
+  check_floating<T>();
+  T m = clamp_specularity(n) + T(3);
+  T x = T(1) / m;
+  T p = T(3.9498652889953236);
+  p = p * x - T(0.64763460281794583);
+  p = p * x + T(0.12460310448394060);
+  p = p * x - T(0.74441767028140338);
+  p = p * x + T(0.31830988618379069);
+  return m * p;
+}
+inline constexpr fast_norm_accuracy gaussian_norm_fast_accuracy{4.5e-5, 2.7e-2, 6.5e-7, 7};
+
+// Fast `gaussian_half_norm`: m P(x), m = n + 6.
+// P(0) = 1/(4 pi): coef ~ (n + 8/3) / (4 pi).
+// Relative error <= 3.2e-5 on [1, 1e4] (measured 2.96e-5, at n ~ 190).
+// Accuracy: gaussian_half_norm_fast_accuracy, below (form, fit and table: fast_norm.hpp, docs/fast_norm.md).
+template <class T>
+SBRDF_FUNC T gaussian_half_norm_fast(T n) {
+  check_floating<T>();
+  T m = clamp_specularity(n) + T(6);
+  T x = T(1) / m;
+  T p = T(1604.7982533326328);
+  p = p * x - T(804.55266029975235);
+  p = p * x + T(129.90655331681123);
+  p = p * x - T(5.1081119870798126);
+  p = p * x + T(0.37282294098145868);
+  p = p * x - T(0.26630254071623088);
+  p = p * x + T(0.079577471545947673);
+  return m * p;
+}
+inline constexpr fast_norm_accuracy gaussian_half_norm_fast_accuracy{3.2e-5, 3.3e-4, 1.5e-6, 8};
 
 }  // namespace schlickbrdf
 

@@ -17,7 +17,8 @@
 // the largest finite n (lobe_specularity): 1.024 at u = 1, 0 below. n -> infinity: a delta at u = 1
 // with coef ~ (n - 3.75 + 2.5 ln(0.8 n)) / (2.56 pi).
 // Normalizations: exact (closed form with a series around the removable singularity n = c),
-// paper (the paper's fitted formula, kept to reproduce it; it does not conserve energy).
+// paper (the paper's fitted formula, kept to reproduce it; it does not conserve energy), fast
+// (a branch-free fit for shaders, relative error <= 3.3e-5 / 2.2e-5 on [1, 1e4], end of file).
 
 #include "common.hpp"
 #include "detail/sampling_math.hpp"
@@ -159,6 +160,52 @@ SBRDF_FUNC T modified_schlick_lobe_pdf(T u, T n) {
   }
   return uc > T(0) ? density : T(0);
 }
+
+// Fast normalizations (fast_norm.hpp has the forms and how they were fitted).
+
+// Fast `modified_schlick_norm`: m / (P(x) + log(m) Q(x)), m = n + 1.5.
+// P(0) = 2.56 pi = 4 pi / c^2 and Q(0) = 0: 1/coef ~ 2 pi * 1.28 / n with no ln(n)/n term.
+// Relative error <= 3.3e-5 on [1, 1e4] (measured 3.08e-5; extrema at n = 1 and 5.8).
+// Accuracy: modified_schlick_norm_fast_accuracy, below (form, fit and table: fast_norm.hpp, docs/fast_norm.md).
+template <class T>
+SBRDF_FUNC T modified_schlick_norm_fast(T n) {
+  check_floating<T>();
+  T m = clamp_specularity(n) + T(1.5);
+  T x = T(1) / m;
+  T log_m = std::log(m);
+  T p = -T(122.64457811885626);
+  p = p * x + T(87.617432973844032);
+  p = p * x + T(44.718725959581690);
+  p = p * x + T(8.0424771931898711);
+  T q = -T(83.536495183713669);
+  q = q * x - T(95.287746348876226);
+  q = q * x - T(19.804150264787680);
+  q = q * x;  // Q(0) = 0
+  return m / (p + log_m * q);
+}
+inline constexpr fast_norm_accuracy modified_schlick_norm_fast_accuracy{3.3e-5, 0.23, 1.1e-5, 19};
+
+// Fast `modified_schlick_half_norm`: m / (P(x) + log(m) Q(x)), m = n + 8.
+// P(0) = 10.24 pi = 16 pi / c^2 and Q(0) = 0: 1/coef ~ 8 pi (2 / c) / (c n).
+// Relative error <= 2.2e-5 on [1, 1e4] (measured 2.02e-5 in float, 1.84e-5 in double).
+// Accuracy: modified_schlick_half_norm_fast_accuracy, below (form, fit and table: fast_norm.hpp, docs/fast_norm.md).
+template <class T>
+SBRDF_FUNC T modified_schlick_half_norm_fast(T n) {
+  check_floating<T>();
+  T m = clamp_specularity(n) + T(8);
+  T x = T(1) / m;
+  T log_m = std::log(m);
+  T p = -T(664.87324149723281);
+  p = p * x + T(9431.1665323223951);
+  p = p * x + T(848.24607619130416);
+  p = p * x + T(32.169908772759484);
+  T q = -T(14429.588622441530);
+  q = q * x - T(4160.3081877112227);
+  q = q * x - T(238.82750424594943);
+  q = q * x;  // Q(0) = 0
+  return m / (p + log_m * q);
+}
+inline constexpr fast_norm_accuracy modified_schlick_half_norm_fast_accuracy{2.2e-5, 7.3e-4, 1.1e-5, 20};
 
 }  // namespace schlickbrdf
 

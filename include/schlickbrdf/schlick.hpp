@@ -14,6 +14,8 @@
 // (1 at u = 1, 0 below). Its tail is heavy, ~ 1/(n (1 - u)), so
 // Phong's normalization over-brightens it by 1.6x at n = 10 and 7.7x at n = 1e4: it needs its own.
 // n -> infinity: coef ~ n / (2 pi (ln n - 3/2)) grows more slowly than Phong's (n + 2) / (2 pi).
+// Normalizations: exact (closed form with a series around the removable singularity n = 1), fast
+// (a branch-free fit for shaders, relative error <= 4.1e-5 on [1, 1e4], end of file).
 
 #include "common.hpp"
 #include "detail/sampling_math.hpp"
@@ -126,6 +128,51 @@ SBRDF_FUNC T schlick_lobe_pdf(T u, T n) {
   }
   return uc > T(0) ? density : T(0);
 }
+
+// Fast normalizations (fast_norm.hpp has the forms and how they were fitted).
+
+// Fast `schlick_norm`: m / (P(x) + log(m) Q(x)), m = n + 2.5.
+// P(0) = -3 pi and Q(0) = 2 pi: 1/coef ~ 2 pi (ln n - 3/2) / n.
+// Relative error <= 4.1e-5 on [1, 1e4] (measured 3.82e-5, at n ~ 39).
+// Accuracy: schlick_norm_fast_accuracy, below (form, fit and table: fast_norm.hpp, docs/fast_norm.md).
+template <class T>
+SBRDF_FUNC T schlick_norm_fast(T n) {
+  check_floating<T>();
+  T m = clamp_specularity(n) + T(2.5);
+  T x = T(1) / m;
+  T log_m = std::log(m);
+  T p = T(109.72133079511754);
+  p = p * x - T(11.226690519863270);
+  p = p * x - T(49.516859302116735);
+  p = p * x - T(9.4247779607693793);
+  T q = T(91.295621986104251);
+  q = q * x + T(33.671740260967056);
+  q = q * x + T(6.2831853071795862);
+  return m / (p + log_m * q);
+}
+inline constexpr fast_norm_accuracy schlick_norm_fast_accuracy{4.1e-5, 5.3e-2, 6.0e-6, 10};
+
+// Fast `schlick_half_norm`: m / (P(x) + log(m) Q(x)), m = n + 9.5.
+// Q(0) = 8 pi and P(0) = 8 pi (ln(1 - 1/sqrt2) - 55/24 + 2 sqrt2 / 3): 1/coef ~ 8 pi (ln(n (1 - s0))
+// + integral_{s0}^1 (P(s) - 1) / (1 - s) ds) / n with P(s) = 2 s^4 - s^2, s0 = 1/sqrt2.
+// Relative error <= 4.1e-5 on [1, 1e4] (measured 3.87e-5, at n ~ 4.4).
+// Accuracy: schlick_half_norm_fast_accuracy, below (form, fit and table: fast_norm.hpp, docs/fast_norm.md).
+template <class T>
+SBRDF_FUNC T schlick_half_norm_fast(T n) {
+  check_floating<T>();
+  T m = clamp_specularity(n) + T(9.5);
+  T x = T(1) / m;
+  T log_m = std::log(m);
+  T p = T(12019.537488997450);
+  p = p * x - T(4051.8488253513942);
+  p = p * x - T(1038.3463412531635);
+  p = p * x - T(64.762168295238780);
+  T q = T(3304.8156278107208);
+  q = q * x + T(404.00357080976511);
+  q = q * x + T(25.132741228718345);
+  return m / (p + log_m * q);
+}
+inline constexpr fast_norm_accuracy schlick_half_norm_fast_accuracy{4.1e-5, 8.4e-4, 1.4e-5, 16};
 
 }  // namespace schlickbrdf
 

@@ -1,5 +1,7 @@
 // Fast normalizations: branch-free fitted approximations of the exact normalizations, for shaders
 // in which n varies per pixel (the exact ones switch between a series and a closed form and loop).
+// Each sbrdf_<model>_norm_fast(n) lives beside the model's lobe; this file includes every lobe and
+// says what the forms are and how their constants were found.
 //
 //     rational lobes:  coef(n) ~ m / (P(x) + log(m) Q(x))     m = n + K, x = 1/m
 //     Gaussian lobes:  coef(n) ~ m P(x)
@@ -15,34 +17,23 @@
 // have no logarithm in their asymptotics (coef ~ (n + 2/3)/pi, (n + 8/3)/(4 pi)), so m P(x) does.
 // Polynomials are in x = 1/(n + K), which lies in (0, 1/K] for every n > 0: Horner never
 // overflows in float (a rational in n itself would reach n^5 = 1e50 at n = 1e10).
-// Accuracy per operation (docs/fast_norm.md has the survey): the best rational in n (MATH.md's
-// (5,4), 10 mul, 10 add, 2 div) reaches 3.4e-5 for modified_schlick but only 5e-4 for schlick,
-// whose coef ~ n / (2 pi (ln n - 3/2)) needs the log; the forms below reach 2e-5..4e-5 with
-// 6-7 mul, 7 add, 2 div and 1 log (rational lobes) or 5-7 mul+add and 1 div (Gaussians).
+// Accuracy per operation (docs/fast_norm.md has the survey): the best rational in n of type (5,4)
+// (10 mul, 10 add, 2 div) reaches 3.4e-5 for modified_schlick but only 5e-4 for schlick, whose
+// coef ~ n / (2 pi (ln n - 3/2)) needs the log; the fitted forms reach 2e-5..4e-5 with 6-7 mul,
+// 7 add, 2 div and 1 log (rational lobes) or 5-7 mul+add and 1 div (Gaussians).
 // Cost of the log: a native GPU instruction on the transcendental unit (log2 at 1/4 to 1/8 of the
 // FMA rate, times ln 2), i.e. about the cost of the division 1/m. Vulkan allows
 // it 3 ULP for m outside [0.5, 2], which holds here for n >= 1 (m >= 2.5).
 //
 // Parameters: n = specularity; clamped with sbrdf_clamp_specularity into [1e-6, 1e10] like the
 // exact normalizations (NaN -> 1e-6), so every input gives a finite, positive value.
-// Accuracy: max relative error vs the exact normalization (the C++ float twin; a GPU adds its
+// Accuracy: max relative error vs the exact normalization below 5e-5 on [1, 1e4] (each function
+// states its bound; docs/fast_norm.md has the table) for the C++ float twin; a GPU adds its
 // division and log error, Vulkan allows 2.5 and 3 ULP, amplified by at most the condition number
-// below; lavapipe: <= 19 ULP = 1.24e-6 from the C++ float, the Gaussians bit-identical):
-//
-//   model                  K    deg P,Q  mul add div log  [1, 1e4]            [1e-3, 1)  (1e4, 1e8]
-//   modified_schlick       1.5  3, 3      7   7   2   1   3.3e-5 (3.08e-5)    0.23       1.1e-5
-//   modified_schlick_half  8    3, 3      7   7   2   1   2.2e-5 (2.02e-5)    7.3e-4     1.1e-5
-//   schlick                2.5  3, 2      6   7   2   1   4.1e-5 (3.82e-5)    5.3e-2     6.0e-6
-//   schlick_half           9.5  3, 2      6   7   2   1   4.1e-5 (3.87e-5)    8.4e-4     1.4e-5
-//   gaussian               3    4         5   5   1   0   4.5e-5 (4.25e-5)    2.7e-2     6.5e-7
-//   gaussian_half          6    6         7   7   1   0   3.2e-5 (2.96e-5)    3.3e-4     1.5e-6
-//
-// Errors: the bounds tests/test_fast_norm.cpp checks (the larger of the double and the float
-// maximum + 5%, rounded up), measured maximum in parentheses; ops exclude the clamp's two selects.
-// Larger for n < 1 (reflect lobes: their exact 1/coef has an n ln n (modified Schlick) or n^2 ln n
-// (Schlick) term near n = 0 that log(n + K) cannot follow), smaller for n > 1e4 (P(0), Q(0) are
-// the exact n -> infinity limits, so the error tends to 0 there).
-// Condition number sum|terms| / |P + log(m) Q|: <= 20.
+// sum|terms| / |P + log(m) Q| <= 20; lavapipe: <= 19 ULP = 1.24e-6 from the C++ float, the
+// Gaussians bit-identical. Larger for n < 1 (reflect lobes: their exact 1/coef has an n ln n
+// (modified Schlick) or n^2 ln n (Schlick) term near n = 0 that log(n + K) cannot follow), smaller
+// for n > 1e4 (P(0), Q(0) are the exact n -> infinity limits, so the error tends to 0 there).
 // Constants: K puts the pole of x = 1/(n + K) at n = -K, outside the domain, and was chosen on a
 // grid of 0.5 as the most accurate shift for the degree; P(0) and Q(0) are the exact limits named
 // at each function; the other coefficients are the minimax fit of the relative error over a
@@ -54,113 +45,6 @@
 #ifndef SBRDF_FAST_NORM_GLSL
 #define SBRDF_FAST_NORM_GLSL
 
-#include "common.glsl"
-
-// Fast sbrdf_modified_schlick_norm: m / (P(x) + log(m) Q(x)), m = n + 1.5.
-// P(0) = 2.56 pi = 4 pi / c^2 and Q(0) = 0: 1/coef ~ 2 pi * 1.28 / n with no ln(n)/n term.
-// Relative error <= 3.3e-5 on [1, 1e4] (measured 3.08e-5; extrema at n = 1 and 5.8).
-float sbrdf_modified_schlick_norm_fast(float n) {
-  SBRDF_PRECISE float m = sbrdf_clamp_specularity(n) + 1.5;
-  SBRDF_PRECISE float x = 1.0 / m;
-  SBRDF_PRECISE float log_m = log(m);
-  SBRDF_PRECISE float p = -122.64457811885626;
-  p = p * x + 87.617432973844032;
-  p = p * x + 44.718725959581690;
-  p = p * x + 8.0424771931898711;
-  SBRDF_PRECISE float q = -83.536495183713669;
-  q = q * x - 95.287746348876226;
-  q = q * x - 19.804150264787680;
-  q = q * x;  // Q(0) = 0
-  SBRDF_PRECISE float coef = m / (p + log_m * q);
-  return coef;
-}
-
-// Fast sbrdf_modified_schlick_half_norm: m / (P(x) + log(m) Q(x)), m = n + 8.
-// P(0) = 10.24 pi = 16 pi / c^2 and Q(0) = 0: 1/coef ~ 8 pi (2 / c) / (c n).
-// Relative error <= 2.2e-5 on [1, 1e4] (measured 2.02e-5 in float, 1.84e-5 in double).
-float sbrdf_modified_schlick_half_norm_fast(float n) {
-  SBRDF_PRECISE float m = sbrdf_clamp_specularity(n) + 8.0;
-  SBRDF_PRECISE float x = 1.0 / m;
-  SBRDF_PRECISE float log_m = log(m);
-  SBRDF_PRECISE float p = -664.87324149723281;
-  p = p * x + 9431.1665323223951;
-  p = p * x + 848.24607619130416;
-  p = p * x + 32.169908772759484;
-  SBRDF_PRECISE float q = -14429.588622441530;
-  q = q * x - 4160.3081877112227;
-  q = q * x - 238.82750424594943;
-  q = q * x;  // Q(0) = 0
-  SBRDF_PRECISE float coef = m / (p + log_m * q);
-  return coef;
-}
-
-// Fast sbrdf_schlick_norm: m / (P(x) + log(m) Q(x)), m = n + 2.5.
-// P(0) = -3 pi and Q(0) = 2 pi: 1/coef ~ 2 pi (ln n - 3/2) / n.
-// Relative error <= 4.1e-5 on [1, 1e4] (measured 3.82e-5, at n ~ 39).
-float sbrdf_schlick_norm_fast(float n) {
-  SBRDF_PRECISE float m = sbrdf_clamp_specularity(n) + 2.5;
-  SBRDF_PRECISE float x = 1.0 / m;
-  SBRDF_PRECISE float log_m = log(m);
-  SBRDF_PRECISE float p = 109.72133079511754;
-  p = p * x - 11.226690519863270;
-  p = p * x - 49.516859302116735;
-  p = p * x - 9.4247779607693793;
-  SBRDF_PRECISE float q = 91.295621986104251;
-  q = q * x + 33.671740260967056;
-  q = q * x + 6.2831853071795862;
-  SBRDF_PRECISE float coef = m / (p + log_m * q);
-  return coef;
-}
-
-// Fast sbrdf_schlick_half_norm: m / (P(x) + log(m) Q(x)), m = n + 9.5.
-// Q(0) = 8 pi and P(0) = 8 pi (ln(1 - 1/sqrt2) - 55/24 + 2 sqrt2 / 3): 1/coef ~ 8 pi (ln(n (1 - s0))
-// + integral_{s0}^1 (P(s) - 1) / (1 - s) ds) / n with P(s) = 2 s^4 - s^2, s0 = 1/sqrt2.
-// Relative error <= 4.1e-5 on [1, 1e4] (measured 3.87e-5, at n ~ 4.4).
-float sbrdf_schlick_half_norm_fast(float n) {
-  SBRDF_PRECISE float m = sbrdf_clamp_specularity(n) + 9.5;
-  SBRDF_PRECISE float x = 1.0 / m;
-  SBRDF_PRECISE float log_m = log(m);
-  SBRDF_PRECISE float p = 12019.537488997450;
-  p = p * x - 4051.8488253513942;
-  p = p * x - 1038.3463412531635;
-  p = p * x - 64.762168295238780;
-  SBRDF_PRECISE float q = 3304.8156278107208;
-  q = q * x + 404.00357080976511;
-  q = q * x + 25.132741228718345;
-  SBRDF_PRECISE float coef = m / (p + log_m * q);
-  return coef;
-}
-
-// Fast sbrdf_gaussian_norm: m P(x), m = n + 3.
-// P(0) = 1/pi: coef ~ (n + 2/3 + 8/(45 n)) / pi.
-// Relative error <= 4.5e-5 on [1, 1e4] (measured 4.25e-5, at n ~ 53).
-float sbrdf_gaussian_norm_fast(float n) {
-  SBRDF_PRECISE float m = sbrdf_clamp_specularity(n) + 3.0;
-  SBRDF_PRECISE float x = 1.0 / m;
-  SBRDF_PRECISE float p = 3.9498652889953236;
-  p = p * x - 0.64763460281794583;
-  p = p * x + 0.12460310448394060;
-  p = p * x - 0.74441767028140338;
-  p = p * x + 0.31830988618379069;
-  SBRDF_PRECISE float coef = m * p;
-  return coef;
-}
-
-// Fast sbrdf_gaussian_half_norm: m P(x), m = n + 6.
-// P(0) = 1/(4 pi): coef ~ (n + 8/3) / (4 pi).
-// Relative error <= 3.2e-5 on [1, 1e4] (measured 2.96e-5, at n ~ 190).
-float sbrdf_gaussian_half_norm_fast(float n) {
-  SBRDF_PRECISE float m = sbrdf_clamp_specularity(n) + 6.0;
-  SBRDF_PRECISE float x = 1.0 / m;
-  SBRDF_PRECISE float p = 1604.7982533326328;
-  p = p * x - 804.55266029975235;
-  p = p * x + 129.90655331681123;
-  p = p * x - 5.1081119870798126;
-  p = p * x + 0.37282294098145868;
-  p = p * x - 0.26630254071623088;
-  p = p * x + 0.079577471545947673;
-  SBRDF_PRECISE float coef = m * p;
-  return coef;
-}
+#include "lobes.glsl"
 
 #endif  // SBRDF_FAST_NORM_GLSL

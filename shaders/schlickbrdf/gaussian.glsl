@@ -21,6 +21,8 @@
 // Below the thresholds a fixed composite 15-point Kronrod rule integrates the smooth integrand
 // (no adaptivity, so this GLSL twin can do the same). Both branches are checked against mpmath
 // to 1e-14 relative in double (tests/test_known_values.cpp).
+// Fast normalizations: a branch-free fit for shaders, relative error <= 4.5e-5 / 3.2e-5 on
+// [1, 1e4] (end of file).
 // GPU note: GLSL exp and sin carry the driver's error (lavapipe: exp up to 62 ULP, sin <= 1 ULP
 // on [-pi, pi], GPU.md); the lobe's acos is acos_poly in both twins for that reason.
 
@@ -215,6 +217,40 @@ float sbrdf_gaussian_lobe_pdf(float u, float n) {
   SBRDF_PRECISE float G = q * sbrdf_exprel(-nc * q);
   SBRDF_PRECISE float density = 2.0 * r * sbrdf_gaussian_lobe(uc, nc) / G;
   return uc > 0.0 ? density : 0.0;
+}
+
+// Fast normalizations (fast_norm.glsl has the forms and how they were fitted).
+
+// Fast sbrdf_gaussian_norm: m P(x), m = n + 3.
+// P(0) = 1/pi: coef ~ (n + 2/3 + 8/(45 n)) / pi.
+// Relative error <= 4.5e-5 on [1, 1e4] (measured 4.25e-5, at n ~ 53).
+float sbrdf_gaussian_norm_fast(float n) {
+  SBRDF_PRECISE float m = sbrdf_clamp_specularity(n) + 3.0;
+  SBRDF_PRECISE float x = 1.0 / m;
+  SBRDF_PRECISE float p = 3.9498652889953236;
+  p = p * x - 0.64763460281794583;
+  p = p * x + 0.12460310448394060;
+  p = p * x - 0.74441767028140338;
+  p = p * x + 0.31830988618379069;
+  SBRDF_PRECISE float coef = m * p;
+  return coef;
+}
+
+// Fast sbrdf_gaussian_half_norm: m P(x), m = n + 6.
+// P(0) = 1/(4 pi): coef ~ (n + 8/3) / (4 pi).
+// Relative error <= 3.2e-5 on [1, 1e4] (measured 2.96e-5, at n ~ 190).
+float sbrdf_gaussian_half_norm_fast(float n) {
+  SBRDF_PRECISE float m = sbrdf_clamp_specularity(n) + 6.0;
+  SBRDF_PRECISE float x = 1.0 / m;
+  SBRDF_PRECISE float p = 1604.7982533326328;
+  p = p * x - 804.55266029975235;
+  p = p * x + 129.90655331681123;
+  p = p * x - 5.1081119870798126;
+  p = p * x + 0.37282294098145868;
+  p = p * x - 0.26630254071623088;
+  p = p * x + 0.079577471545947673;
+  SBRDF_PRECISE float coef = m * p;
+  return coef;
 }
 
 #endif  // SBRDF_GAUSSIAN_GLSL

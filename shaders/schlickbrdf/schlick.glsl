@@ -12,6 +12,8 @@
 // n <= 0 or NaN behaves like n = 0 (lobe 1 for u > 0). Its tail is heavy, ~ 1/(n (1 - u)), so
 // Phong's normalization over-brightens it by 1.6x at n = 10 and 7.7x at n = 1e4: it needs its own.
 // n -> infinity: coef ~ n / (2 pi (ln n - 3/2)) grows more slowly than Phong's (n + 2) / (2 pi).
+// Normalizations: exact (closed form with a series around the removable singularity n = 1), fast
+// (a branch-free fit for shaders, relative error <= 4.1e-5 on [1, 1e4], end of file).
 
 #ifndef SBRDF_SCHLICK_GLSL
 #define SBRDF_SCHLICK_GLSL
@@ -99,6 +101,45 @@ float sbrdf_schlick_lobe_pdf(float u, float n) {
     density = sbrdf_linear_warp_density(uc, sbrdf_schlick_warp_lambda(nc, 0.0));
   }
   return uc > 0.0 ? density : 0.0;
+}
+
+// Fast normalizations (fast_norm.glsl has the forms and how they were fitted).
+
+// Fast sbrdf_schlick_norm: m / (P(x) + log(m) Q(x)), m = n + 2.5.
+// P(0) = -3 pi and Q(0) = 2 pi: 1/coef ~ 2 pi (ln n - 3/2) / n.
+// Relative error <= 4.1e-5 on [1, 1e4] (measured 3.82e-5, at n ~ 39).
+float sbrdf_schlick_norm_fast(float n) {
+  SBRDF_PRECISE float m = sbrdf_clamp_specularity(n) + 2.5;
+  SBRDF_PRECISE float x = 1.0 / m;
+  SBRDF_PRECISE float log_m = log(m);
+  SBRDF_PRECISE float p = 109.72133079511754;
+  p = p * x - 11.226690519863270;
+  p = p * x - 49.516859302116735;
+  p = p * x - 9.4247779607693793;
+  SBRDF_PRECISE float q = 91.295621986104251;
+  q = q * x + 33.671740260967056;
+  q = q * x + 6.2831853071795862;
+  SBRDF_PRECISE float coef = m / (p + log_m * q);
+  return coef;
+}
+
+// Fast sbrdf_schlick_half_norm: m / (P(x) + log(m) Q(x)), m = n + 9.5.
+// Q(0) = 8 pi and P(0) = 8 pi (ln(1 - 1/sqrt2) - 55/24 + 2 sqrt2 / 3): 1/coef ~ 8 pi (ln(n (1 - s0))
+// + integral_{s0}^1 (P(s) - 1) / (1 - s) ds) / n with P(s) = 2 s^4 - s^2, s0 = 1/sqrt2.
+// Relative error <= 4.1e-5 on [1, 1e4] (measured 3.87e-5, at n ~ 4.4).
+float sbrdf_schlick_half_norm_fast(float n) {
+  SBRDF_PRECISE float m = sbrdf_clamp_specularity(n) + 9.5;
+  SBRDF_PRECISE float x = 1.0 / m;
+  SBRDF_PRECISE float log_m = log(m);
+  SBRDF_PRECISE float p = 12019.537488997450;
+  p = p * x - 4051.8488253513942;
+  p = p * x - 1038.3463412531635;
+  p = p * x - 64.762168295238780;
+  SBRDF_PRECISE float q = 3304.8156278107208;
+  q = q * x + 404.00357080976511;
+  q = q * x + 25.132741228718345;
+  SBRDF_PRECISE float coef = m / (p + log_m * q);
+  return coef;
 }
 
 #endif  // SBRDF_SCHLICK_GLSL
