@@ -1,4 +1,4 @@
-# Strict warnings on every compiled target of this project (STYLE.md: -Wall -Wextra -Werror on our
+# Strict warnings on every compiled target of this project (-Wall -Wextra -Werror on our
 # own tests, bench, examples, fuzzers and tools; never on the INTERFACE target users consume).
 #
 #   schlickbrdf_warnings            INTERFACE target: link it PRIVATE into each of our targets.

@@ -139,7 +139,7 @@ template <class T>
 constexpr T bound_slack = T(1) + T(16) * std::numeric_limits<T>::epsilon();
 
 // Stated relative-error bound of each fast normalization against the exact one on n in [1, 1e4]
-// (fast_norm.hpp, <model>_norm_fast_accuracy; 0 for the models without a fast normalization),
+// (<model>_norm_fast_accuracy beside each lobe; 0 for the models without a fast normalization),
 // plus 1% for points between the 12001 grid points the bounds were measured on.
 inline double fast_norm_bound(sb::model m) {
   return sb::visit_model(m, [](auto tag) { return sb::model_traits<decltype(tag)::value>::fast_accuracy.in_range * 1.01; });

@@ -2,8 +2,7 @@
 # everything else expands that list (C++ X-macros, the GLSL templates, for_each_model loops). A
 # file of the project's code that names nearly every model (more than three quarters of them) is
 # a hand-written copy of the list: the next model added to model_list.inc would silently miss it.
-# Per-model data is the exception: each model's reference values and the tool that computes them
-# (ALLOWED below). Run: cmake -DSOURCE_DIR=<repository> -P check_one_model_list.cmake
+# Per-model data is the exception: the generated reference values of each model (ALLOWED below). Run: cmake -DSOURCE_DIR=<repository> -P check_one_model_list.cmake
 
 cmake_minimum_required(VERSION 3.20)
 if(NOT SOURCE_DIR)
@@ -12,12 +11,11 @@ endif()
 include("${SOURCE_DIR}/cmake/SchlickbrdfGlslTemplates.cmake")
 schlickbrdf_read_model_list("${SOURCE_DIR}/include/schlickbrdf/model_list.inc")
 
-# The list itself, and per-model data (one block of reference values per model, computed by the
-# tool) that a new model extends by its own entry (docs/adding-a-model.md).
+# The list itself, and per-model data: the reference values tools/make_references.py generates for
+# every row of the list (docs/adding-a-model.md).
 set(ALLOWED
   include/schlickbrdf/model_list.inc
-  tests/reference_values.hpp
-  tools/make_references.py)
+  tests/reference_values.hpp)
 set(FOLDERS include shaders cli vk examples bench fuzz tests cmake scripts tools)
 set(PATTERNS *.hpp *.cpp *.h *.inc *.glsl *.in *.comp *.vert *.frag *.cmake CMakeLists.txt *.sh *.py)
 

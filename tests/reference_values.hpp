@@ -22,8 +22,8 @@
 //   estimate 1.1e-43 (sum over pieces of |I_d - I_(d-1)|).  Checked (|difference| / coef < 1.0e-30 asserted)
 //   against closed forms evaluated at 120 digits, max relative differences:
 //     closed form (this script): 2.0e-41
-//     MATH.md Int(n): 2.0e-41
-//     MATH.md Int_s(n): 1.8e-41
+//     the paper's Int(n): 2.0e-41
+//     Schlick's Int_s(n): 1.8e-41
 //     Giesen 2009: 1.5e-41
 //     the same quadrature in alpha = acos(u): 0.0  (identical to 40 digits)
 // albedo_refs: genuine 2-D integral over V = (theta_v, phi_v) at mp.dps = 20 (Gauss-Legendre on graded

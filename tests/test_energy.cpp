@@ -174,7 +174,7 @@ TEST_CASE("energy: the paper's fit and blinn8 do not conserve energy, exact form
     CAPTURE(n);
     CHECK(std::fabs(sb::energy_error(sb::model::modified_schlick, sb::norm_method::paper, n)) <= e2 + 1e-12);
   }
-  // blinn8 is above the exact factor for every n > 0 (MATH.md: +7.5% near n = 8.8).
+  // blinn8 is above the exact factor for every n > 0 (docs/normalization.md, section 3: +7.5% near n = 8.8).
   for (double n = 1e-3; n <= 1e6; n *= 1.5) {
     CAPTURE(n);
     CHECK(sb::blinn_phong_norm_blinn8(n) > sb::blinn_phong_norm(n));

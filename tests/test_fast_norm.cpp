@@ -1,4 +1,4 @@
-// Known values of the fast normalizations (fast_norm.hpp): their relative error against the
+// Known values of the fast normalizations (<model>_norm_fast beside each lobe): their relative error against the
 // exact <model>_norm on [1, 1e4] and outside it, finiteness and positivity for every n, and the
 // float instantiation (the GLSL twin's arithmetic) against the double one.
 #include <catch2/catch.hpp>
@@ -38,7 +38,7 @@ struct fast_case {
   float (*fast_float)(float);
   double (*exact)(double);
   // Stated bounds of the relative error and the condition number of the final sum
-  // (<model>_norm_fast_accuracy in fast_norm.hpp; docs/fast_norm.md).
+  // (<model>_norm_fast_accuracy beside each lobe; docs/fast_norm.md).
   sb::fast_norm_accuracy stated;
 };
 

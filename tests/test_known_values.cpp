@@ -93,7 +93,6 @@ TEST_CASE("known values: the paper's coefficient table", "[known_values]") {
 TEMPLATE_TEST_CASE("known values: normalizations match the mpmath references", "[known_values]", double, float) {
   using T = TestType;
   const double tol = std::is_same<T, double>::value ? double_norm_rel_tol : float_norm_rel_tol;
-  int checked = 0;
   for (const auto& ref : schlickbrdf_ref::coef_refs) {
     sb::model m = model_of(ref.model);
     // Float inputs: evaluate at the float nearest n and compare with the double at that float.
@@ -105,9 +104,22 @@ TEMPLATE_TEST_CASE("known values: normalizations match the mpmath references", "
     double got = static_cast<double>(sb::norm<T>(m, n));
     CAPTURE(ref.model, ref.n, got, expected);
     CHECK(std::fabs(got / expected - 1) <= tol);
-    ++checked;
   }
-  CHECK(checked >= 8 * 30);
+}
+
+TEST_CASE("known values: every model of the table has its mpmath references", "[known_values]") {
+  // A row added to model_list.inc without `python3 tools/make_references.py > tests/reference_values.hpp`
+  // would otherwise pass every reference test untested.
+  constexpr int coef_refs_per_model = 30;     // tools/make_references.py COEF_N
+  constexpr int albedo_refs_per_model = 15;   // ALBEDO_N x ALBEDO_THETA
+  for (const sb::model_info& mi : sb::model_table) {
+    int coefs = 0, albedos = 0;
+    for (const auto& ref : schlickbrdf_ref::coef_refs) coefs += std::string(ref.model) == mi.name;
+    for (const auto& ref : schlickbrdf_ref::albedo_refs) albedos += std::string(ref.model) == mi.name;
+    CAPTURE(mi.name, coefs, albedos);
+    CHECK(coefs == coef_refs_per_model);
+    CHECK(albedos == albedo_refs_per_model);
+  }
 }
 
 TEST_CASE("known values: the removable singularities are continuous", "[known_values]") {
@@ -129,7 +141,7 @@ TEST_CASE("known values: the removable singularities are continuous", "[known_va
 }
 
 TEST_CASE("known values: large-n asymptotes", "[known_values]") {
-  // MATH.md: coef ~ (n - 3.75 + 2.5 ln(0.8 n)) / (2.56 pi) for the modified Schlick lobe; the
+  // docs/normalization.md, section 6: coef ~ (n - 3.75 + 2.5 ln(0.8 n)) / (2.56 pi) for the modified Schlick lobe; the
   // next term is O(ln(n)/n), so at n = 1e8 the relative gap is below 1e-6.
   const double n = 1e8;
   double asym = (n - 3.75 + 2.5 * std::log(0.8 * n)) / (2.56 * sb::pi_v<double>);

@@ -122,7 +122,7 @@ long double monomial_integral(int k, long double a, long double b) {
   return (std::pow(b, k + 1) - std::pow(a, k + 1)) / (k + 1);
 }
 
-// The lobe of the paper (MATH.md section 1) times u, f(u) u = 2u^2 / (c (n(1-u) + cu)^2) with
+// The lobe of the paper (docs/paper.md) times u, f(u) u = 2u^2 / (c (n(1-u) + cu)^2) with
 // c = 1.25, written in t = 1 - u so the peak sits where points are dense (see the t-lobe test).
 constexpr double kLobeC = 1.25;
 
@@ -132,7 +132,7 @@ double paper_lobe_in_t(double t, double n) {
   return 2 * u * u / (kLobeC * d * d);
 }
 
-// Closed form of integral_0^1 of the above (MATH.md section 2), valid away from n = c.
+// Closed form of integral_0^1 of the above (docs/normalization.md, section 2), valid away from n = c.
 long double paper_lobe_integral(long double n) {
   const long double c = 1.25L;
   const long double b = c - n;
@@ -300,7 +300,8 @@ TEMPLATE_TEST_CASE("smooth integrands converge and the error bounds the true err
     require_error_bounds(r, std::exp(30.0L) - 1);
   }
   SECTION("exp on the narrow interval [1, 1 + 2^-20] takes one panel") {
-    // MATH.md section 5: Boost 1.74 bisects this to max depth; a scaled estimate must not.
+    // Boost 1.74's gauss_kronrod bisects this to max depth (it compares an unscaled interval error
+    // with a scaled tolerance, docs/quadrature.md); a scaled estimate must not.
     const T b = T(1) + std::ldexp(T(1), -20);
     const auto r =
         sb::integrate([](T x) { return std::exp(x); }, T(1), b, T(0), rtol, kIntervals);

@@ -240,7 +240,7 @@ std::string write_histograms(const std::string& name, const std::vector<double>&
   return path.string();
 }
 
-constexpr std::size_t chi2_case_count = 8 * (sizeof specularities / sizeof specularities[0]) *
+constexpr std::size_t chi2_case_count = std::size_t(sb::model_count) * (sizeof specularities / sizeof specularities[0]) *
                                         (sizeof incidences_deg / sizeof incidences_deg[0]);
 
 // Weight f N.L / pdf recomputed from the library's brdf() and pdf() at L.
@@ -692,7 +692,7 @@ struct u_draw {
   double u, omu, p;
 };
 
-// MATH.md section 6's cheap proposal alone: q = n c / w^2 for n >= c, uniform below.
+// The cheap proposal alone (docs/sampling.md): q = n c / w^2 for n >= c, uniform below.
 u_draw cheap_modified_schlick(double xi, double n) {
   const double c = sb::modified_schlick_c<double>;
   if (n < c) return {xi, 1 - xi, 1};

@@ -292,7 +292,7 @@ def sanity_checks():
     print(f"# check: exact forms vs quadrature of the definitions, max rel. difference {worst:.1e}")
     if worst > 1e-25:
         sys.exit("reference check failed")
-    # The paper's Fig. 2 (MATH.md section 1), to 3 decimals.
+    # The paper's Fig. 2 (docs/paper.md), to 3 decimals.
     paper = {1: 0.419, 2: 0.600, 3: 0.765, 5: 1.073, 10: 1.793, 30: 4.476, 70: 9.634}
     for n, v in paper.items():
         if abs(float(exact_norm("modified_schlick", n)) - v) > 5.1e-4:
@@ -329,7 +329,7 @@ def rational_minimax(f, x, a):
 
 
 def survey(grid, exact):
-    """Alternatives, for docs/fast_norm.md: rational in n (as MATH.md), polynomial, log forms."""
+    """Alternatives, for docs/fast_norm.md: rational in n, polynomial, log forms."""
     print("# survey: max rel. error on [1, 1e4] (minimax on the grid, unrounded coefficients)")
     for model in MODELS:
         f = exact[model]

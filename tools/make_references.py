@@ -10,7 +10,7 @@ albedo integrals; the slowest single integral takes under a minute).  The script
 assertion error, printing the failed checks, if any sanity check fails.
 
 Everything is computed by direct numerical integration of the definitions with mpmath; the
-known closed forms (derived independently below, plus the ones quoted in docs/MATH.md) are only
+known closed forms (derived independently below, plus the ones of docs/normalization.md) are only
 used as sanity checks and never enter the printed values.
 
 Definitions (c = 1.25):
@@ -42,6 +42,8 @@ Jacobian 4 V.H) evaluated at mp.dps = 30.
 
 import math
 import multiprocessing
+import os
+import re
 import sys
 import time
 
@@ -50,18 +52,31 @@ from mpmath import mp, mpf
 
 WORKERS = 2
 
-MODELS = [
-    # name, lobe, parametrization
-    ("modified_schlick", "modified_schlick", "reflect"),
-    ("modified_schlick_half", "modified_schlick", "half"),
-    ("schlick", "schlick", "reflect"),
-    ("schlick_half", "schlick", "half"),
-    ("phong", "cosine_power", "reflect"),
-    ("blinn_phong", "cosine_power", "half"),
-    ("gaussian", "gaussian", "reflect"),
-    ("gaussian_half", "gaussian", "half"),
-]
+MODEL_LIST = os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "include", "schlickbrdf",
+                          "model_list.inc")
+
+
+def read_models(path=MODEL_LIST):
+    """(name, lobe, parametrization) of every row of SBRDF_MODEL_LIST, in row order: the one model
+    list of the library (a new model there gets its references here without an edit)."""
+    with open(path) as f:
+        text = f.read()
+    block = text[text.index("#define SBRDF_MODEL_LIST(X)"):]
+    rows = []
+    for line in block.split("\n")[1:]:
+        m = re.match(r"\s*X\(\s*(\w+)\s*,\s*\d+\s*,\s*(\w+)\s*,\s*(\w+)\s*,", line)
+        if not m:
+            break
+        rows.append(m.groups())
+    return rows
+
+
+MODELS = read_models()
 MODEL_INFO = {m[0]: (m[1], m[2]) for m in MODELS}
+
+
+def models_with(param):
+    return ", ".join(name for name, _, p in MODELS if p == param)
 
 # n values as decimal strings; the reference is computed at the double nearest to each decimal.
 COEF_N = ["0.001", "0.01", "0.1", "0.5", "1", "0.999999", "1.000001", "1.2", "1.25",
@@ -326,16 +341,16 @@ def energy_closed(kind, param, n):
 
 
 def extra_closed_coefs(kind, param, n):
-    """Closed forms quoted in docs/MATH.md (comparison only)."""
+    """Closed forms of docs/normalization.md (comparison only)."""
     out = {}
     c = C()
     if kind == "modified_schlick" and param == "reflect" and n != c:
         b = c - n
         I = (2 / c) * (b * (1 + n / c) - 2 * n * mpmath.log(c / n)) / b ** 3
-        out["MATH.md Int(n)"] = 1 / (2 * mp.pi * I)
+        out["the paper's Int(n)"] = 1 / (2 * mp.pi * I)
     if kind == "schlick" and param == "reflect" and n != 1:
         I = ((1 - n) * (1 - 3 * n) / 2 - n * n * mpmath.log(n)) / (1 - n) ** 3
-        out["MATH.md Int_s(n)"] = 1 / (2 * mp.pi * I)
+        out["Schlick's Int_s(n)"] = 1 / (2 * mp.pi * I)
     if kind == "cosine_power" and param == "half":
         out["Giesen 2009"] = (n + 2) * (n + 4) / (8 * mp.pi * (2 ** (-n / 2) + n))
     return out
@@ -716,8 +731,8 @@ def main():
     w("// Definitions (c = 1.25):")
     w("//   modified_schlick: 2u / (c (n(1-u) + c u)^2)   schlick: u / (n(1-u) + u)")
     w("//   cosine_power: u^n                            gaussian: exp(-n acos(u)^2)")
-    w("//   reflect models (modified_schlick, schlick, phong, gaussian): u = R.V, R = mirror of L about N")
-    w("//   half models (modified_schlick_half, schlick_half, blinn_phong, gaussian_half): u = N.H")
+    w("//   reflect models (%s): u = R.V, R = mirror of L about N" % models_with("reflect"))
+    w("//   half models (%s): u = N.H" % models_with("half"))
     w("//   E(n) = Int_{upper hemisphere} lobe(u) cos(theta_v) dV with L = N;  coef(n) = 1 / E(n)")
     w("//   albedo(theta_i) = coef(n) * Int_{upper hemisphere} lobe(u(L,V)) cos(theta_v) dV, lobe = 0 for u <= 0")
     w("//")

@@ -137,7 +137,7 @@ SBRDF_FUNC T floor_denominator(T x) {
 // Mathematical Functions", eq. 4.4.46: acos(x) = sqrt(1-x) * (a0 + a1 x + ... + a7 x^7) on
 // [0, 1], |error| <= 2.2e-8 absolute (A&S quote 2e-8;
 // 2.18e-8 measured at x = 0 with these 10-digit coefficients; 1.5e-8 relative near x = 1), and acos(-x) = pi - acos(x).
-// Why: lavapipe's GLSL acos is off by 1.6e-4 (GPU.md), so the float twins both use this;
+// Why: lavapipe's GLSL acos is off by 1.56e-4 (docs/gpu-precision.md), so the float twins both use this;
 // double and wider use std::acos, which is the accuracy reference. Input is clamped to [-1, 1].
 template <class T>
 SBRDF_FUNC T acos_poly(T x) {

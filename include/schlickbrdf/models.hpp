@@ -196,7 +196,7 @@ SBRDF_MODEL_LIST(SBRDF_X)
 //   sample_lobe(xi, n), lobe_pdf(u, n)   the lobe's draw of u and its density (sampling.hpp uses them)
 //   norm(n)                        <model>_norm, the accurate normalization (default_method)
 //   norm_fast(n)                   <model>_norm_fast, or 0 for the models without one
-//   has_fast_norm, fast_accuracy   whether it has one, and <model>_norm_fast_accuracy (fast_norm.hpp)
+//   has_fast_norm, fast_accuracy   whether it has one, and <model>_norm_fast_accuracy (beside the lobe)
 //   norm_by(method, n)             the analytic method's normalization, 0 where the model lacks it
 template <model M>
 struct model_traits;

@@ -50,7 +50,7 @@
 //     (x^-1/2, log x), but a feature narrower than the node spacing is invisible: x^(10^6) on
 //     [0, 1] gives value 0 with error 0 and converged == true, because every node of [0, 1] sees
 //     a value that underflows. Give breakpoints at the feature (e.g. 1 - 10^-k, k = 1..7) or
-//     substitute a variable that makes it smooth (MATH.md section 5).
+//     substitute a variable that makes it smooth (docs/quadrature.md).
 //   - The floor covers rounding of f's values, not of its arguments: a node is rounded by up
 //     to eps/2 relative, which an integrand of conditioning kappa = |x f'(x)/f(x)| turns into a
 //     kappa eps/2 relative error of f that no estimate sees. x^n near x = 1 has kappa = n, so in

@@ -18,7 +18,7 @@
 //
 // Densities p(u) (lobe(u, n) / p(u) is bounded for each; docs/sampling.md has the variances)
 //  modified_schlick, lobe 2u / (c w^2), w = n (1 - u) + c u, c = 1.25:
-//     n >= c: p = n c / w^2            (MATH.md section 6; CDF c u / w, u = xi n / (c (1 - xi) + xi n))
+//     n >= c: p = n c / w^2            (docs/sampling.md; CDF c u / w, u = xi n / (c (1 - xi) + xi n))
 //     n <  c: p = k / w, k = (c - n) / ln(c / n)   (CDF ln(w / n) / ln(c / n))
 //  schlick, lobe u / w, w = n (1 - u) + u:
 //     n >  1: p = k / w, k = (1 - n) / ln(1 / n)
@@ -75,7 +75,7 @@
 //
 // Float accuracy and the GLSL twin: every transcendental the twin calls (exp, log, sqrt, cos, sin)
 // appears here in the same place; exp(x) - 1 and ln(p / q) near their zeros are series in + - * /
-// only (the driver's exp/log are least accurate there, GPU.md). Build the C++ with
+// only (the driver's exp/log are least accurate there, docs/gpu-precision.md). Build the C++ with
 // -ffp-contract=off to compare with the GLSL `precise` code.
 
 #include <cmath>

@@ -7,10 +7,10 @@
 // #version line; with glslang, `#extension GL_GOOGLE_include_directive : require` and
 // -I<share/schlickbrdf/shaders>. OpenGL without include support: use schlickbrdf_all.glsl.
 //
-// How the twins stay comparable (GPU.md): every function is the C++ float instantiation written
+// How the twins stay comparable (docs/gpu-precision.md): every function is the C++ float instantiation written
 // with the same operation order and the same decimal constants (C++ `T(1.25)` <-> GLSL `1.25`,
 // both rounded decimal -> double -> float), and every arithmetic intermediate is SBRDF_PRECISE,
-// so the driver may neither fuse a*b+c nor re-associate (lavapipe otherwise does both). The C++
+// so the driver may neither fuse a*b+c nor re-associate (Vulkan allows both without it). The C++
 // side must be built with -ffp-contract=off to match. Selects are written `cond ? a : b` as in C++.
 // Constants folded by glslang (both operands constant) are only ever exact: products with powers
 // of two, and 2/1.25 = 1.6, -2/1.25, 4/1.25, whose double-then-float rounding equals float division.
@@ -96,7 +96,7 @@ float sbrdf_floor_denominator(float x) {
 // Mathematical Functions", eq. 4.4.46: acos(x) = sqrt(1-x) * (a0 + a1 x + ... + a7 x^7) on
 // [0, 1], |error| <= 2.2e-8 absolute (A&S quote 2e-8;
 // 2.18e-8 measured at x = 0 with these 10-digit coefficients; 1.5e-8 relative near x = 1), and acos(-x) = pi - acos(x).
-// Why: lavapipe's GLSL acos is off by 1.6e-4 (GPU.md), so the float twins both use this.
+// Why: lavapipe's GLSL acos is off by 1.56e-4 (docs/gpu-precision.md), so the float twins both use this.
 // Cost: 7 multiply-adds of the Horner chain plus one multiply (8 FMA-shaped operations, kept
 // unfused by precise), one sqrt and four selects, against a single built-in acos.
 // Input is clamped to [-1, 1].

@@ -17,8 +17,9 @@
 // Edges: u <= 0 (or NaN) gives 0 (also for n = 0, where pow(0, 0) would be 1; GLSL leaves
 // pow(0, y <= 0) undefined, and the select discards it); u > 1 is treated as 1; n < 0 or NaN
 // behaves like n = 0. n -> infinity: a delta at u = 1.
-// GPU note: GLSL pow is exp2(n log2(u)) with driver-defined error (lavapipe: up to 1.1e-4
-// relative for n <= 1000, GPU.md), so this lobe matches the C++ only to that tolerance.
+// GPU note: GLSL pow is exp2(n log2(u)) with driver-defined error (lavapipe: about
+// 0.69 n * 1.85e-7 relative near u = 1, 1.3e-4 at n = 1000, docs/gpu-precision.md), so this lobe
+// matches the C++ only to that tolerance.
 
 #ifndef SBRDF_COSINE_POWER_GLSL
 #define SBRDF_COSINE_POWER_GLSL

@@ -23,8 +23,9 @@
 // to 1e-14 relative in double (tests/test_known_values.cpp).
 // Fast normalizations: a branch-free fit for shaders, relative error <= 4.5e-5 / 3.2e-5 on
 // [1, 1e4] (end of file).
-// GPU note: GLSL exp and sin carry the driver's error (lavapipe: exp up to 62 ULP, sin <= 1 ULP
-// on [-pi, pi], GPU.md); the lobe's acos is acos_poly in both twins for that reason.
+// GPU note: GLSL exp and sin carry the driver's error (lavapipe: exp up to 64 ULP, sin 1.3 ULP
+// on [-pi, pi], docs/gpu-precision.md); the lobe's acos is acos_poly in both twins because the
+// driver's acos is worse still (1.56e-4 absolute near 1).
 
 #ifndef SBRDF_GAUSSIAN_GLSL
 #define SBRDF_GAUSSIAN_GLSL

@@ -91,7 +91,7 @@ struct sbrdf_proposal_draw {
   float k;    // q(u) = k / w or k / w^2
 };
 
-// q(u) = n C / w^2 (MATH.md section 6).
+// q(u) = n C / w^2 (docs/sampling.md, the cheap proposal).
 sbrdf_proposal_draw sbrdf_inverse_square_draw(float v, float omv, float n, float C) {
   SBRDF_PRECISE float d = C * omv + v * n;
   SBRDF_PRECISE float u = v * n / d;

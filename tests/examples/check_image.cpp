@@ -32,7 +32,8 @@ namespace {
 
 // GPU (lavapipe) against the C++ float twin after both are quantized to 8 bits: the operations are
 // the same and `precise`/-ffp-contract=off keep their order, so the differences left are pow()
-// (1.1e-4 relative on lavapipe, GPU.md), exp() for the Gaussians (up to 62 ULP) and the driver's
+// (1.3e-4 relative at n = 1000 on lavapipe, docs/gpu-precision.md), exp() for the Gaussians (up to
+// 64 ULP) and the driver's
 // float->UNORM rounding; each moves a value by far less than one 8-bit level, so a value that
 // lands next to a rounding boundary may flip by 1 and never by 2. Tolerance: 1 level per channel.
 constexpr int kTwinToleranceLevels = 1;

@@ -1,7 +1,7 @@
 #version 330 core
 // Compile test: the GLSL twins in an OpenGL 3.30 core vertex shader, from the amalgamation
 // (no #include, no precise: SBRDF_PRECISE expands to nothing). compile_amalgamated.cmake
-// replaces the next line by build/shaders/schlickbrdf_all.glsl and call_all.glsl.
+// replaces the next line by build/share/schlickbrdf/shaders/schlickbrdf_all.glsl and call_all.glsl.
 // SBRDF_PASTE_LIBRARY_HERE
 
 layout(location = 0) in vec3 a_position;

@@ -1,7 +1,7 @@
 #version 430 core
 // Compile test: the GLSL twins in an OpenGL compute shader, from the amalgamation. OpenGL has
 // compute shaders from GLSL 4.30 only (there is no 3.30 compute stage); at 4.30 SBRDF_PRECISE is
-// `precise`. compile_amalgamated.cmake replaces the next line by build/shaders/schlickbrdf_all.glsl
+// `precise`. compile_amalgamated.cmake replaces the next line by build/share/schlickbrdf/shaders/schlickbrdf_all.glsl
 // and call_all.glsl.
 // SBRDF_PASTE_LIBRARY_HERE
 

@@ -66,7 +66,8 @@ constexpr std::size_t kGaussianStride = 64;
 constexpr std::size_t kDispatchStride = 16;
 // Threads for the CPU side (float, double, intervals): the 2 cores of the CI machine.
 constexpr unsigned kThreads = 2;
-// Floats per storage buffer of one dispatch: 96 MiB, below lavapipe's 128 MiB limit (GPU.md);
+// Floats per storage buffer of one dispatch: 96 MiB, within lavapipe's maxStorageBufferRange (the runner checks
+// every buffer against the device's limit, docs/gpu-precision.md);
 // a group whose inputs are larger is split into several dispatches.
 constexpr std::size_t kMaxBufferFloats = std::size_t(24) << 20;
 constexpr std::uint32_t kSeed = 0x9a417e5u;
@@ -137,7 +138,7 @@ path_union<V> interval_of(const function_case& f, std::size_t i, int c) {
   return evaluate_all_paths<V>([&] { return eval_component<V>(f.g, f.id, c, a); }, kMaxPaths);
 }
 
-// Subnormal results: equal within FLT_MIN (a driver may flush them, GPU.md).
+// Subnormal results: equal within FLT_MIN (a driver may flush them, docs/gpu-precision.md).
 bool equal_within_flt_min(float a, float b) {
   if (std::isnan(a) || std::isnan(b)) return std::isnan(a) && std::isnan(b);
   return std::fabs(double(a) - double(b)) <= FLT_MIN;
@@ -1035,16 +1036,19 @@ TEST_CASE("GLSL parity: constants and the GLSL expansion of the model list agree
 // The driver model behind check 1 (parity_interval.hpp, lavapipe_model): the built-ins alone,
 // on their ranges in the core, against double. Fails when the device is not lavapipe 22.3.6 as
 // measured; then the check-1 results of the transcendental functions do not apply either.
-TEST_CASE("GLSL parity: the driver's exp, exp2, log, log2, pow, sin, cos fit the lavapipe model", "[parity][vulkan]") {
+TEST_CASE("GLSL parity: the driver's exp, exp2, log, log2, pow, sin, cos fit the lavapipe model, acos is measured", "[parity][vulkan]") {
   SBRDF_VK_RUNNER_OR_SKIP(runner);
   struct probe {
     int id;
     const char* name;
+    bool core_uses;  // acos: measured and counted only, the twins take acos_poly instead
   };
-  const probe probes[] = {{SBRDF_PARITY_PROBE_EXP, "exp"},   {SBRDF_PARITY_PROBE_EXP2, "exp2"},
-                          {SBRDF_PARITY_PROBE_LOG, "log"},   {SBRDF_PARITY_PROBE_LOG2, "log2"},
-                          {SBRDF_PARITY_PROBE_POW, "pow"},   {SBRDF_PARITY_PROBE_SIN, "sin"},
-                          {SBRDF_PARITY_PROBE_COS, "cos"}};
+  // lavapipe 22.3.6's acos is a short polynomial, 1.56e-4 absolute off near 1, outside the Vulkan
+  // rule (atan2 at 4096 ulp) on 0.45% of these inputs: the reason the float twins use acos_poly.
+  const probe probes[] = {{SBRDF_PARITY_PROBE_EXP, "exp", true},   {SBRDF_PARITY_PROBE_EXP2, "exp2", true},
+                          {SBRDF_PARITY_PROBE_LOG, "log", true},   {SBRDF_PARITY_PROBE_LOG2, "log2", true},
+                          {SBRDF_PARITY_PROBE_POW, "pow", true},   {SBRDF_PARITY_PROBE_SIN, "sin", true},
+                          {SBRDF_PARITY_PROBE_COS, "cos", true},   {SBRDF_PARITY_PROBE_ACOS, "acos", false}};
   constexpr std::size_t count = std::size_t(1) << 20;
   for (const probe& p : probes) {
     std::mt19937 gen(kSeed + std::uint32_t(p.id));
@@ -1064,6 +1068,7 @@ TEST_CASE("GLSL parity: the driver's exp, exp2, log, log2, pow, sin, cos fit the
           x = i % 2 ? 1 - std::pow(10.0, -8 * r) : std::pow(10.0, -12 * r);
           y = std::pow(10.0, -6 + 16 * r2);
           break;
+        case SBRDF_PARITY_PROBE_ACOS: x = i % 2 ? 1 - std::pow(10.0, -8 * r) : -1 + 2 * r; break;  // [-1, 1], dense at 1
         default: x = -3.14159265 + 6.2831853 * r; break;  // [-pi, pi]
       }
       in.push_back(float(x));
@@ -1072,6 +1077,7 @@ TEST_CASE("GLSL parity: the driver's exp, exp2, log, log2, pow, sin, cos fit the
     const std::vector<float> gpu = run_single(*runner, parity_probe_comp_spv, parity_probe_comp_spv_words, p.id, in, 2, count);
     std::size_t outside = 0, worst_at = 0;
     double max_ulp_exact = 0, max_abs_inside = 0;  // log, log2: absolute error on [0.5, 2]
+    double max_abs_acos = 0;  // why lobe_acos is acos_poly in the float twins (docs/gpu-precision.md)
     for (std::size_t i = 0; i < count; ++i) {
       const float xf = in[2 * i], yf = in[2 * i + 1];
       const lvp_float x = lvp_float::input(xf), y = lvp_float::input(yf);
@@ -1084,9 +1090,11 @@ TEST_CASE("GLSL parity: the driver's exp, exp2, log, log2, pow, sin, cos fit the
         case SBRDF_PARITY_PROBE_LOG2: exact = std::log2(double(xf)); m = parity::log2(x); break;
         case SBRDF_PARITY_PROBE_POW: exact = std::pow(double(xf), double(yf)); m = parity::pow(x, y); break;
         case SBRDF_PARITY_PROBE_SIN: exact = std::sin(double(xf)); m = parity::sin(x); break;
-        default: exact = std::cos(double(xf)); m = parity::cos(x); break;
+        case SBRDF_PARITY_PROBE_COS: exact = std::cos(double(xf)); m = parity::cos(x); break;
+        default: exact = std::acos(double(xf)); m = parity::acos(x); break;
       }
       const bool is_log = p.id == SBRDF_PARITY_PROBE_LOG || p.id == SBRDF_PARITY_PROBE_LOG2;
+      if (p.id == SBRDF_PARITY_PROBE_ACOS) max_abs_acos = std::max(max_abs_acos, std::fabs(double(gpu[i]) - exact));
       if (is_log && xf >= 0.5f && xf <= 2.0f)
         max_abs_inside = std::max(max_abs_inside, std::fabs(double(gpu[i]) - exact));
       else if (exact >= FLT_MIN || exact <= -FLT_MIN)
@@ -1099,7 +1107,9 @@ TEST_CASE("GLSL parity: the driver's exp, exp2, log, log2, pow, sin, cos fit the
     std::printf("parity: probe %s: %zu inputs, max %.3g ulp from the exact value (normal results%s), ", p.name, count,
                 max_ulp_exact, max_abs_inside > 0 ? ", x outside [0.5, 2]" : "");
     if (max_abs_inside > 0) std::printf("max absolute error %.3g on [0.5, 2], ", max_abs_inside);
-    std::printf("%zu outside the lavapipe model\n", outside);
+    if (max_abs_acos > 0) std::printf("max absolute error %.3g, ", max_abs_acos);
+    std::printf("%zu outside the %s\n", outside, p.core_uses ? "lavapipe model" : "Vulkan rule (counted: the core does not call it)");
+    if (!p.core_uses) continue;
     INFO(p.name << "(" << in[2 * worst_at] << ", " << in[2 * worst_at + 1] << ") = " << gpu[worst_at]
                 << " is outside the lavapipe model (parity_interval.hpp lavapipe_model); device: "
                 << runner->driver_info());

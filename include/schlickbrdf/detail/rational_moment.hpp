@@ -53,7 +53,7 @@ SBRDF_FUNC T integer_power(T x, int e) {
 template <class T, int D>
 SBRDF_FUNC T rational_moment(const T (&p)[std::size_t(D) + 1], T n, T C, int k, T s0) {
   check_floating<T>();
-  const T w0 = n * (T(1) - s0) + C * s0;  // same stable form as the lobe (MATH.md section 2)
+  const T w0 = n * (T(1) - s0) + C * s0;  // same stable form as the lobe (docs/normalization.md, section 7)
   const T w1 = C;
   const T z = (C - n) * (T(1) - s0) / (w0 + w1);
 

@@ -1,6 +1,6 @@
 #version 450
-// GLSL parity suite, group "probe": the driver's exp, exp2, log, log2, pow, sin, cos on their
-// own, so the suite can check the driver model behind its check-1 bounds (docs/parity.md).
+// GLSL parity suite, group "probe": the driver's exp, exp2, log, log2, pow, sin, cos, acos on
+// their own, so the suite can check the driver model behind its check-1 bounds (docs/parity.md).
 #extension GL_GOOGLE_include_directive : require
 
 #include "parity_io.glsl"
@@ -15,6 +15,7 @@ float parity_eval(uint fn, uint i) {
     case SBRDF_PARITY_PROBE_POW: return pow(x, y);
     case SBRDF_PARITY_PROBE_SIN: return sin(x);
     case SBRDF_PARITY_PROBE_COS: return cos(x);
+    case SBRDF_PARITY_PROBE_ACOS: return acos(x);
     default: break;
   }
   return parity_unknown();
