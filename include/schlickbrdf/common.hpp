@@ -98,19 +98,6 @@ inline constexpr T specularity_min = T(1e-6);
 template <class T>
 inline constexpr T specularity_max = T(1e10);
 
-// The stated accuracy of a fast normalization (<model>_norm_fast, beside its lobe) against the
-// exact <model>_norm: relative-error bounds on three ranges of n (the larger of the double and
-// the float maximum + 5%, rounded up to two digits; tests/test_fast_norm.cpp checks each), and the
-// condition number of the final sum P + log(m) Q (or P), the maximum over [1e-6, 1e10] of
-// sum |terms| / |result| rounded up, which bounds how far float may be from double.
-// Each lobe header defines <model>_norm_fast_accuracy; model_traits<M>::fast_accuracy reads it.
-struct fast_norm_accuracy {
-  double in_range;   // n in [1, 1e4]
-  double below;      // n in [1e-3, 1)
-  double above;      // n in (1e4, 1e8]
-  double condition;
-};
-
 // Clamps n into [specularity_min, specularity_max] with selects; NaN maps to the minimum.
 template <class T>
 SBRDF_FUNC T clamp_specularity(T n) {

@@ -1,9 +1,9 @@
 #pragma once
 // Fast normalizations: branch-free fitted approximations of the exact normalizations, for shaders
 // in which n varies per pixel (the exact ones switch between a series and a closed form and loop).
-// Each <model>_norm_fast(n) and its stated accuracy <model>_norm_fast_accuracy (the struct
-// fast_norm_accuracy, common.hpp) live beside the model's lobe; this header includes every lobe
-// and says what the forms are and how their constants were found.
+// This header has the two forms, evaluated once (detail::fast_norm_log_form, _poly_form), and the
+// type of a stated accuracy; each <model>_norm_fast(n), with its coefficients, and its accuracy
+// <model>_norm_fast_accuracy live beside the model's lobe, which includes this header.
 //
 //     rational lobes:  coef(n) ~ m / (P(x) + log(m) Q(x))     m = n + K, x = 1/m
 //     Gaussian lobes:  coef(n) ~ m P(x)
@@ -45,4 +45,60 @@
 // `python3 tools/fit_fast_norm.py`.
 // No f-suffixed literals: T(...) rounds decimal -> double -> T like glslang (common.hpp).
 
-#include "lobes.hpp"
+#include <cmath>
+#include <cstddef>
+
+#include "common.hpp"
+
+#include "detail/fp_push.hpp"
+
+namespace schlickbrdf {
+
+// The stated accuracy of a fast normalization against the exact <model>_norm: relative-error
+// bounds on three ranges of n (the larger of the double and the float maximum + 5%, rounded up to
+// two digits; tests/test_fast_norm.cpp checks each), and the condition number of the final sum
+// P + log(m) Q (or P), the maximum over [1e-6, 1e10] of sum |terms| / |result| rounded up, which
+// bounds how far float may be from double. model_traits<M>::fast_accuracy reads it.
+struct fast_norm_accuracy {
+  double in_range;   // n in [1, 1e4]
+  double below;      // n in [1e-3, 1)
+  double above;      // n in (1e4, 1e8]
+  double condition;
+};
+
+namespace detail {
+
+// P(x) by Horner from the highest coefficient c[0] through c[count - 1], one multiply and one add
+// per step (no fma: the C++ of the parity suite is built with -ffp-contract=off, the GLSL twin
+// marks them precise). The arrays are sized for the largest form; count says how many are used.
+template <class T, std::size_t N>
+SBRDF_FUNC T fast_norm_horner(const T (&c)[N], int count, T x) {
+  T v = c[0];
+  for (int i = 1; i < count; ++i) v = v * x + c[std::size_t(i)];
+  return v;
+}
+
+// m / (P(x) + log(m) Q(x)), m = n + K with n clamped like the exact normalizations, x = 1/m:
+// the rational lobes' form. Degrees up to 3 (4 coefficients each).
+template <class T>
+SBRDF_FUNC T fast_norm_log_form(T n, T K, const T (&p)[4], int np, const T (&q)[4], int nq) {
+  T m = clamp_specularity(n) + K;
+  T x = T(1) / m;
+  T log_m = std::log(m);
+  T pv = fast_norm_horner(p, np, x);
+  T qv = fast_norm_horner(q, nq, x);
+  return m / (pv + log_m * qv);
+}
+
+// m P(x), m = n + K, x = 1/m: the Gaussian lobes' form. Degree up to 6 (7 coefficients).
+template <class T>
+SBRDF_FUNC T fast_norm_poly_form(T n, T K, const T (&p)[7], int np) {
+  T m = clamp_specularity(n) + K;
+  T x = T(1) / m;
+  return m * fast_norm_horner(p, np, x);
+}
+
+}  // namespace detail
+}  // namespace schlickbrdf
+
+#include "detail/fp_pop.hpp"

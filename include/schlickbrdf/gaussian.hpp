@@ -30,6 +30,7 @@
 #include <limits>
 
 #include "common.hpp"
+#include "fast_norm.hpp"
 #include "detail/sampling_math.hpp"
 #include "quadrature.hpp"
 
@@ -186,14 +187,9 @@ SBRDF_FUNC T gaussian_lobe_pdf(T u, T n) {
 template <class T>
 SBRDF_FUNC T gaussian_norm_fast(T n) {
   check_floating<T>();
-  T m = clamp_specularity(n) + T(3);
-  T x = T(1) / m;
-  T p = T(3.9498652889953236);
-  p = p * x - T(0.64763460281794583);
-  p = p * x + T(0.12460310448394060);
-  p = p * x - T(0.74441767028140338);
-  p = p * x + T(0.31830988618379069);
-  return m * p;
+  const T p[7] = {T(3.9498652889953236), -T(0.64763460281794583), T(0.12460310448394060),
+                  -T(0.74441767028140338), T(0.31830988618379069), T(0), T(0)};
+  return detail::fast_norm_poly_form(n, T(3), p, 5);
 }
 inline constexpr fast_norm_accuracy gaussian_norm_fast_accuracy{4.5e-5, 2.7e-2, 6.5e-7, 7};
 
@@ -204,16 +200,10 @@ inline constexpr fast_norm_accuracy gaussian_norm_fast_accuracy{4.5e-5, 2.7e-2, 
 template <class T>
 SBRDF_FUNC T gaussian_half_norm_fast(T n) {
   check_floating<T>();
-  T m = clamp_specularity(n) + T(6);
-  T x = T(1) / m;
-  T p = T(1604.7982533326328);
-  p = p * x - T(804.55266029975235);
-  p = p * x + T(129.90655331681123);
-  p = p * x - T(5.1081119870798126);
-  p = p * x + T(0.37282294098145868);
-  p = p * x - T(0.26630254071623088);
-  p = p * x + T(0.079577471545947673);
-  return m * p;
+  const T p[7] = {T(1604.7982533326328), -T(804.55266029975235), T(129.90655331681123),
+                  -T(5.1081119870798126), T(0.37282294098145868), -T(0.26630254071623088),
+                  T(0.079577471545947673)};
+  return detail::fast_norm_poly_form(n, T(6), p, 7);
 }
 inline constexpr fast_norm_accuracy gaussian_half_norm_fast_accuracy{3.2e-5, 3.3e-4, 1.5e-6, 8};
 

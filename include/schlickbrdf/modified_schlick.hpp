@@ -21,6 +21,7 @@
 // (a branch-free fit for shaders, relative error <= 3.3e-5 / 2.2e-5 on [1, 1e4], end of file).
 
 #include "common.hpp"
+#include "fast_norm.hpp"
 #include "detail/sampling_math.hpp"
 #include "detail/rational_moment.hpp"
 
@@ -170,18 +171,10 @@ SBRDF_FUNC T modified_schlick_lobe_pdf(T u, T n) {
 template <class T>
 SBRDF_FUNC T modified_schlick_norm_fast(T n) {
   check_floating<T>();
-  T m = clamp_specularity(n) + T(1.5);
-  T x = T(1) / m;
-  T log_m = std::log(m);
-  T p = -T(122.64457811885626);
-  p = p * x + T(87.617432973844032);
-  p = p * x + T(44.718725959581690);
-  p = p * x + T(8.0424771931898711);
-  T q = -T(83.536495183713669);
-  q = q * x - T(95.287746348876226);
-  q = q * x - T(19.804150264787680);
-  q = q * x;  // Q(0) = 0
-  return m / (p + log_m * q);
+  const T p[4] = {-T(122.64457811885626), T(87.617432973844032), T(44.718725959581690),
+                  T(8.0424771931898711)};
+  const T q[4] = {-T(83.536495183713669), -T(95.287746348876226), -T(19.804150264787680), T(0)};
+  return detail::fast_norm_log_form(n, T(1.5), p, 4, q, 4);
 }
 inline constexpr fast_norm_accuracy modified_schlick_norm_fast_accuracy{3.3e-5, 0.23, 1.1e-5, 19};
 
@@ -192,18 +185,10 @@ inline constexpr fast_norm_accuracy modified_schlick_norm_fast_accuracy{3.3e-5, 
 template <class T>
 SBRDF_FUNC T modified_schlick_half_norm_fast(T n) {
   check_floating<T>();
-  T m = clamp_specularity(n) + T(8);
-  T x = T(1) / m;
-  T log_m = std::log(m);
-  T p = -T(664.87324149723281);
-  p = p * x + T(9431.1665323223951);
-  p = p * x + T(848.24607619130416);
-  p = p * x + T(32.169908772759484);
-  T q = -T(14429.588622441530);
-  q = q * x - T(4160.3081877112227);
-  q = q * x - T(238.82750424594943);
-  q = q * x;  // Q(0) = 0
-  return m / (p + log_m * q);
+  const T p[4] = {-T(664.87324149723281), T(9431.1665323223951), T(848.24607619130416),
+                  T(32.169908772759484)};
+  const T q[4] = {-T(14429.588622441530), -T(4160.3081877112227), -T(238.82750424594943), T(0)};
+  return detail::fast_norm_log_form(n, T(8), p, 4, q, 4);
 }
 inline constexpr fast_norm_accuracy modified_schlick_half_norm_fast_accuracy{2.2e-5, 7.3e-4, 1.1e-5, 20};
 

@@ -18,6 +18,7 @@
 // (a branch-free fit for shaders, relative error <= 4.1e-5 on [1, 1e4], end of file).
 
 #include "common.hpp"
+#include "fast_norm.hpp"
 #include "detail/sampling_math.hpp"
 #include "detail/rational_moment.hpp"
 
@@ -138,17 +139,10 @@ SBRDF_FUNC T schlick_lobe_pdf(T u, T n) {
 template <class T>
 SBRDF_FUNC T schlick_norm_fast(T n) {
   check_floating<T>();
-  T m = clamp_specularity(n) + T(2.5);
-  T x = T(1) / m;
-  T log_m = std::log(m);
-  T p = T(109.72133079511754);
-  p = p * x - T(11.226690519863270);
-  p = p * x - T(49.516859302116735);
-  p = p * x - T(9.4247779607693793);
-  T q = T(91.295621986104251);
-  q = q * x + T(33.671740260967056);
-  q = q * x + T(6.2831853071795862);
-  return m / (p + log_m * q);
+  const T p[4] = {T(109.72133079511754), -T(11.226690519863270), -T(49.516859302116735),
+                  -T(9.4247779607693793)};
+  const T q[4] = {T(91.295621986104251), T(33.671740260967056), T(6.2831853071795862), T(0)};
+  return detail::fast_norm_log_form(n, T(2.5), p, 4, q, 3);
 }
 inline constexpr fast_norm_accuracy schlick_norm_fast_accuracy{4.1e-5, 5.3e-2, 6.0e-6, 10};
 
@@ -160,17 +154,10 @@ inline constexpr fast_norm_accuracy schlick_norm_fast_accuracy{4.1e-5, 5.3e-2, 6
 template <class T>
 SBRDF_FUNC T schlick_half_norm_fast(T n) {
   check_floating<T>();
-  T m = clamp_specularity(n) + T(9.5);
-  T x = T(1) / m;
-  T log_m = std::log(m);
-  T p = T(12019.537488997450);
-  p = p * x - T(4051.8488253513942);
-  p = p * x - T(1038.3463412531635);
-  p = p * x - T(64.762168295238780);
-  T q = T(3304.8156278107208);
-  q = q * x + T(404.00357080976511);
-  q = q * x + T(25.132741228718345);
-  return m / (p + log_m * q);
+  const T p[4] = {T(12019.537488997450), -T(4051.8488253513942), -T(1038.3463412531635),
+                  -T(64.762168295238780)};
+  const T q[4] = {T(3304.8156278107208), T(404.00357080976511), T(25.132741228718345), T(0)};
+  return detail::fast_norm_log_form(n, T(9.5), p, 4, q, 3);
 }
 inline constexpr fast_norm_accuracy schlick_half_norm_fast_accuracy{4.1e-5, 8.4e-4, 1.4e-5, 16};
 

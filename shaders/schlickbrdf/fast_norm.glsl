@@ -1,7 +1,8 @@
 // Fast normalizations: branch-free fitted approximations of the exact normalizations, for shaders
 // in which n varies per pixel (the exact ones switch between a series and a closed form and loop).
-// Each sbrdf_<model>_norm_fast(n) lives beside the model's lobe; this file includes every lobe and
-// says what the forms are and how their constants were found.
+// This file has the two forms, evaluated once (sbrdf_fast_norm_log_form, _poly_form); each
+// sbrdf_<model>_norm_fast(n), with its coefficients, lives beside the model's lobe, which includes
+// this file.
 //
 //     rational lobes:  coef(n) ~ m / (P(x) + log(m) Q(x))     m = n + K, x = 1/m
 //     Gaussian lobes:  coef(n) ~ m P(x)
@@ -45,6 +46,40 @@
 #ifndef SBRDF_FAST_NORM_GLSL
 #define SBRDF_FAST_NORM_GLSL
 
-#include "lobes.glsl"
+#include "common.glsl"
+
+// P(x) by Horner from the highest coefficient c[0] through c[count - 1] (C++
+// detail::fast_norm_horner, templated on the array size; here one per size used).
+float sbrdf_fast_norm_horner_4(float c[4], int count, float x) {
+  SBRDF_PRECISE float v = c[0];
+  for (int i = 1; i < count; ++i) v = v * x + c[i];
+  return v;
+}
+
+float sbrdf_fast_norm_horner_7(float c[7], int count, float x) {
+  SBRDF_PRECISE float v = c[0];
+  for (int i = 1; i < count; ++i) v = v * x + c[i];
+  return v;
+}
+
+// m / (P(x) + log(m) Q(x)), m = n + K with n clamped like the exact normalizations, x = 1/m:
+// the rational lobes' form. Degrees up to 3 (4 coefficients each).
+float sbrdf_fast_norm_log_form(float n, float K, float p[4], int np, float q[4], int nq) {
+  SBRDF_PRECISE float m = sbrdf_clamp_specularity(n) + K;
+  SBRDF_PRECISE float x = 1.0 / m;
+  SBRDF_PRECISE float log_m = log(m);
+  SBRDF_PRECISE float pv = sbrdf_fast_norm_horner_4(p, np, x);
+  SBRDF_PRECISE float qv = sbrdf_fast_norm_horner_4(q, nq, x);
+  SBRDF_PRECISE float coef = m / (pv + log_m * qv);
+  return coef;
+}
+
+// m P(x), m = n + K, x = 1/m: the Gaussian lobes' form. Degree up to 6 (7 coefficients).
+float sbrdf_fast_norm_poly_form(float n, float K, float p[7], int np) {
+  SBRDF_PRECISE float m = sbrdf_clamp_specularity(n) + K;
+  SBRDF_PRECISE float x = 1.0 / m;
+  SBRDF_PRECISE float coef = m * sbrdf_fast_norm_horner_7(p, np, x);
+  return coef;
+}
 
 #endif  // SBRDF_FAST_NORM_GLSL

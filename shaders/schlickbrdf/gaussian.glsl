@@ -31,6 +31,7 @@
 #define SBRDF_GAUSSIAN_GLSL
 
 #include "common.glsl"
+#include "fast_norm.glsl"
 #include "sampling_math.glsl"
 
 float sbrdf_gaussian_lobe(float u, float n) {
@@ -226,32 +227,19 @@ float sbrdf_gaussian_lobe_pdf(float u, float n) {
 // P(0) = 1/pi: coef ~ (n + 2/3 + 8/(45 n)) / pi.
 // Relative error <= 4.5e-5 on [1, 1e4] (measured 4.25e-5, at n ~ 53).
 float sbrdf_gaussian_norm_fast(float n) {
-  SBRDF_PRECISE float m = sbrdf_clamp_specularity(n) + 3.0;
-  SBRDF_PRECISE float x = 1.0 / m;
-  SBRDF_PRECISE float p = 3.9498652889953236;
-  p = p * x - 0.64763460281794583;
-  p = p * x + 0.12460310448394060;
-  p = p * x - 0.74441767028140338;
-  p = p * x + 0.31830988618379069;
-  SBRDF_PRECISE float coef = m * p;
-  return coef;
+  const float p[7] = float[7](3.9498652889953236, -0.64763460281794583, 0.12460310448394060,
+                              -0.74441767028140338, 0.31830988618379069, 0.0, 0.0);
+  return sbrdf_fast_norm_poly_form(n, 3.0, p, 5);
 }
 
 // Fast sbrdf_gaussian_half_norm: m P(x), m = n + 6.
 // P(0) = 1/(4 pi): coef ~ (n + 8/3) / (4 pi).
 // Relative error <= 3.2e-5 on [1, 1e4] (measured 2.96e-5, at n ~ 190).
 float sbrdf_gaussian_half_norm_fast(float n) {
-  SBRDF_PRECISE float m = sbrdf_clamp_specularity(n) + 6.0;
-  SBRDF_PRECISE float x = 1.0 / m;
-  SBRDF_PRECISE float p = 1604.7982533326328;
-  p = p * x - 804.55266029975235;
-  p = p * x + 129.90655331681123;
-  p = p * x - 5.1081119870798126;
-  p = p * x + 0.37282294098145868;
-  p = p * x - 0.26630254071623088;
-  p = p * x + 0.079577471545947673;
-  SBRDF_PRECISE float coef = m * p;
-  return coef;
+  const float p[7] = float[7](1604.7982533326328, -804.55266029975235, 129.90655331681123,
+                              -5.1081119870798126, 0.37282294098145868, -0.26630254071623088,
+                              0.079577471545947673);
+  return sbrdf_fast_norm_poly_form(n, 6.0, p, 7);
 }
 
 #endif  // SBRDF_GAUSSIAN_GLSL

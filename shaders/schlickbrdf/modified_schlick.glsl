@@ -22,6 +22,7 @@
 #define SBRDF_MODIFIED_SCHLICK_GLSL
 
 #include "common.glsl"
+#include "fast_norm.glsl"
 #include "sampling_math.glsl"
 
 // c = 1 + 1/4: the paper's constant; makes lobe(1) = 2/c^3 and puts the removable singularity
@@ -132,38 +133,20 @@ float sbrdf_modified_schlick_lobe_pdf(float u, float n) {
 // P(0) = 2.56 pi = 4 pi / c^2 and Q(0) = 0: 1/coef ~ 2 pi * 1.28 / n with no ln(n)/n term.
 // Relative error <= 3.3e-5 on [1, 1e4] (measured 3.08e-5; extrema at n = 1 and 5.8).
 float sbrdf_modified_schlick_norm_fast(float n) {
-  SBRDF_PRECISE float m = sbrdf_clamp_specularity(n) + 1.5;
-  SBRDF_PRECISE float x = 1.0 / m;
-  SBRDF_PRECISE float log_m = log(m);
-  SBRDF_PRECISE float p = -122.64457811885626;
-  p = p * x + 87.617432973844032;
-  p = p * x + 44.718725959581690;
-  p = p * x + 8.0424771931898711;
-  SBRDF_PRECISE float q = -83.536495183713669;
-  q = q * x - 95.287746348876226;
-  q = q * x - 19.804150264787680;
-  q = q * x;  // Q(0) = 0
-  SBRDF_PRECISE float coef = m / (p + log_m * q);
-  return coef;
+  const float p[4] = float[4](-122.64457811885626, 87.617432973844032, 44.718725959581690,
+                              8.0424771931898711);
+  const float q[4] = float[4](-83.536495183713669, -95.287746348876226, -19.804150264787680, 0.0);
+  return sbrdf_fast_norm_log_form(n, 1.5, p, 4, q, 4);
 }
 
 // Fast sbrdf_modified_schlick_half_norm: m / (P(x) + log(m) Q(x)), m = n + 8.
 // P(0) = 10.24 pi = 16 pi / c^2 and Q(0) = 0: 1/coef ~ 8 pi (2 / c) / (c n).
 // Relative error <= 2.2e-5 on [1, 1e4] (measured 2.02e-5 in float, 1.84e-5 in double).
 float sbrdf_modified_schlick_half_norm_fast(float n) {
-  SBRDF_PRECISE float m = sbrdf_clamp_specularity(n) + 8.0;
-  SBRDF_PRECISE float x = 1.0 / m;
-  SBRDF_PRECISE float log_m = log(m);
-  SBRDF_PRECISE float p = -664.87324149723281;
-  p = p * x + 9431.1665323223951;
-  p = p * x + 848.24607619130416;
-  p = p * x + 32.169908772759484;
-  SBRDF_PRECISE float q = -14429.588622441530;
-  q = q * x - 4160.3081877112227;
-  q = q * x - 238.82750424594943;
-  q = q * x;  // Q(0) = 0
-  SBRDF_PRECISE float coef = m / (p + log_m * q);
-  return coef;
+  const float p[4] = float[4](-664.87324149723281, 9431.1665323223951, 848.24607619130416,
+                              32.169908772759484);
+  const float q[4] = float[4](-14429.588622441530, -4160.3081877112227, -238.82750424594943, 0.0);
+  return sbrdf_fast_norm_log_form(n, 8.0, p, 4, q, 4);
 }
 
 #endif  // SBRDF_MODIFIED_SCHLICK_GLSL

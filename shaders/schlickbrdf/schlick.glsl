@@ -19,6 +19,7 @@
 #define SBRDF_SCHLICK_GLSL
 
 #include "common.glsl"
+#include "fast_norm.glsl"
 #include "sampling_math.glsl"
 
 float sbrdf_schlick_lobe(float u, float n) {
@@ -109,18 +110,10 @@ float sbrdf_schlick_lobe_pdf(float u, float n) {
 // P(0) = -3 pi and Q(0) = 2 pi: 1/coef ~ 2 pi (ln n - 3/2) / n.
 // Relative error <= 4.1e-5 on [1, 1e4] (measured 3.82e-5, at n ~ 39).
 float sbrdf_schlick_norm_fast(float n) {
-  SBRDF_PRECISE float m = sbrdf_clamp_specularity(n) + 2.5;
-  SBRDF_PRECISE float x = 1.0 / m;
-  SBRDF_PRECISE float log_m = log(m);
-  SBRDF_PRECISE float p = 109.72133079511754;
-  p = p * x - 11.226690519863270;
-  p = p * x - 49.516859302116735;
-  p = p * x - 9.4247779607693793;
-  SBRDF_PRECISE float q = 91.295621986104251;
-  q = q * x + 33.671740260967056;
-  q = q * x + 6.2831853071795862;
-  SBRDF_PRECISE float coef = m / (p + log_m * q);
-  return coef;
+  const float p[4] = float[4](109.72133079511754, -11.226690519863270, -49.516859302116735,
+                              -9.4247779607693793);
+  const float q[4] = float[4](91.295621986104251, 33.671740260967056, 6.2831853071795862, 0.0);
+  return sbrdf_fast_norm_log_form(n, 2.5, p, 4, q, 3);
 }
 
 // Fast sbrdf_schlick_half_norm: m / (P(x) + log(m) Q(x)), m = n + 9.5.
@@ -128,18 +121,10 @@ float sbrdf_schlick_norm_fast(float n) {
 // + integral_{s0}^1 (P(s) - 1) / (1 - s) ds) / n with P(s) = 2 s^4 - s^2, s0 = 1/sqrt2.
 // Relative error <= 4.1e-5 on [1, 1e4] (measured 3.87e-5, at n ~ 4.4).
 float sbrdf_schlick_half_norm_fast(float n) {
-  SBRDF_PRECISE float m = sbrdf_clamp_specularity(n) + 9.5;
-  SBRDF_PRECISE float x = 1.0 / m;
-  SBRDF_PRECISE float log_m = log(m);
-  SBRDF_PRECISE float p = 12019.537488997450;
-  p = p * x - 4051.8488253513942;
-  p = p * x - 1038.3463412531635;
-  p = p * x - 64.762168295238780;
-  SBRDF_PRECISE float q = 3304.8156278107208;
-  q = q * x + 404.00357080976511;
-  q = q * x + 25.132741228718345;
-  SBRDF_PRECISE float coef = m / (p + log_m * q);
-  return coef;
+  const float p[4] = float[4](12019.537488997450, -4051.8488253513942, -1038.3463412531635,
+                              -64.762168295238780);
+  const float q[4] = float[4](3304.8156278107208, 404.00357080976511, 25.132741228718345, 0.0);
+  return sbrdf_fast_norm_log_form(n, 9.5, p, 4, q, 3);
 }
 
 #endif  // SBRDF_SCHLICK_GLSL

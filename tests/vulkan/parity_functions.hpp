@@ -39,7 +39,7 @@ gk15_result<basic_vk_float<R>> gauss_kronrod15(F&& f, basic_vk_float<R> a, basic
 #include "schlickbrdf/models.hpp"
 #include "schlickbrdf/vector.hpp"
 #include "schlickbrdf/sampling.hpp"
-#include "schlickbrdf/fast_norm.hpp"
+#include "schlickbrdf/fast_norm.hpp"  // the forms the fast normalizations share
 
 #include "shaders/parity_ids.h"
 

@@ -1,9 +1,9 @@
 #version 450
-// GLSL parity suite, group "fast_norm": the fitted normalizations of fast_norm.glsl.
+// GLSL parity suite, group "fast_norm": the fitted normalizations (<model>_norm_fast, beside each lobe).
 // C++ twin: parity_eval_fast_norm() in tests/vulkan/parity_functions.hpp.
 #extension GL_GOOGLE_include_directive : require
 
-#include "schlickbrdf/fast_norm.glsl"
+#include "schlickbrdf/lobes.glsl"
 #include "parity_io.glsl"
 
 float parity_eval(uint fn, uint i) {
