@@ -215,25 +215,68 @@ VkSurfaceFormatKHR choose_format(const ex::vk_context& ctx, VkSurfaceKHR surface
   return formats[0];
 }
 
-void create_swapchain(const ex::vk_context& ctx, VkSurfaceKHR surface, GLFWwindow* window, VkSurfaceFormatKHR fmt,
-                      VkRenderPass pass, swapchain& sc) {
-  VkSurfaceCapabilitiesKHR caps;
-  ex::vk_check(vkGetPhysicalDeviceSurfaceCapabilitiesKHR(ctx.physical_device(), surface, &caps),
-               "vkGetPhysicalDeviceSurfaceCapabilitiesKHR");
+// The surface's size, or the framebuffer's when the surface takes the swapchain's.
+VkExtent2D swapchain_extent(const VkSurfaceCapabilitiesKHR& caps, GLFWwindow* window) {
   VkExtent2D extent = caps.currentExtent;
-  if (extent.width == 0xFFFFFFFFu) {  // the surface takes the swapchain's size: use the framebuffer's
+  if (extent.width == 0xFFFFFFFFu) {
     int w = 0, h = 0;
     glfwGetFramebufferSize(window, &w, &h);
     extent.width = std::clamp(static_cast<uint32_t>(w), caps.minImageExtent.width, caps.maxImageExtent.width);
     extent.height = std::clamp(static_cast<uint32_t>(h), caps.minImageExtent.height, caps.maxImageExtent.height);
   }
-  uint32_t count = caps.minImageCount + 1;
-  if (caps.maxImageCount > 0) count = std::min(count, caps.maxImageCount);
+  return extent;
+}
+
+// OPAQUE where the surface offers it, else the first other mode it offers.
+VkCompositeAlphaFlagBitsKHR composite_alpha(const VkSurfaceCapabilitiesKHR& caps) {
   VkCompositeAlphaFlagBitsKHR alpha = VK_COMPOSITE_ALPHA_OPAQUE_BIT_KHR;
   if (!(caps.supportedCompositeAlpha & alpha))
     for (VkCompositeAlphaFlagBitsKHR a : {VK_COMPOSITE_ALPHA_INHERIT_BIT_KHR, VK_COMPOSITE_ALPHA_PRE_MULTIPLIED_BIT_KHR,
                                           VK_COMPOSITE_ALPHA_POST_MULTIPLIED_BIT_KHR})
       if (caps.supportedCompositeAlpha & a) { alpha = a; break; }
+  return alpha;
+}
+
+// Per swapchain image: its view, a framebuffer of pass, and the semaphore present waits on.
+void create_image_targets(const ex::vk_context& ctx, VkFormat format, VkRenderPass pass, swapchain& sc) {
+  for (VkImage img : sc.images) {
+    VkImageViewCreateInfo vci{};
+    vci.sType = VK_STRUCTURE_TYPE_IMAGE_VIEW_CREATE_INFO;
+    vci.image = img;
+    vci.viewType = VK_IMAGE_VIEW_TYPE_2D;
+    vci.format = format;
+    vci.subresourceRange = {VK_IMAGE_ASPECT_COLOR_BIT, 0, 1, 0, 1};
+    VkImageView view = VK_NULL_HANDLE;
+    ex::vk_check(vkCreateImageView(ctx.device(), &vci, nullptr, &view), "vkCreateImageView");
+    sc.views.push_back(view);
+    VkFramebufferCreateInfo fci{};
+    fci.sType = VK_STRUCTURE_TYPE_FRAMEBUFFER_CREATE_INFO;
+    fci.renderPass = pass;
+    fci.attachmentCount = 1;
+    fci.pAttachments = &view;
+    fci.width = sc.extent.width;
+    fci.height = sc.extent.height;
+    fci.layers = 1;
+    VkFramebuffer fb = VK_NULL_HANDLE;
+    ex::vk_check(vkCreateFramebuffer(ctx.device(), &fci, nullptr, &fb), "vkCreateFramebuffer");
+    sc.framebuffers.push_back(fb);
+    VkSemaphoreCreateInfo sci{};
+    sci.sType = VK_STRUCTURE_TYPE_SEMAPHORE_CREATE_INFO;
+    VkSemaphore sem = VK_NULL_HANDLE;
+    ex::vk_check(vkCreateSemaphore(ctx.device(), &sci, nullptr, &sem), "vkCreateSemaphore");
+    sc.render_done.push_back(sem);
+  }
+}
+
+// Creates sc (or re-creates it, replacing the old one) for the window's current size.
+void create_swapchain(const ex::vk_context& ctx, VkSurfaceKHR surface, GLFWwindow* window, VkSurfaceFormatKHR fmt,
+                      VkRenderPass pass, swapchain& sc) {
+  VkSurfaceCapabilitiesKHR caps;
+  ex::vk_check(vkGetPhysicalDeviceSurfaceCapabilitiesKHR(ctx.physical_device(), surface, &caps),
+               "vkGetPhysicalDeviceSurfaceCapabilitiesKHR");
+  const VkExtent2D extent = swapchain_extent(caps, window);
+  uint32_t count = caps.minImageCount + 1;
+  if (caps.maxImageCount > 0) count = std::min(count, caps.maxImageCount);
   const bool can_copy = (caps.supportedUsageFlags & VK_IMAGE_USAGE_TRANSFER_SRC_BIT) != 0;
 
   VkSwapchainCreateInfoKHR ci{};
@@ -249,7 +292,7 @@ void create_swapchain(const ex::vk_context& ctx, VkSurfaceKHR surface, GLFWwindo
   ci.preTransform = (caps.supportedTransforms & VK_SURFACE_TRANSFORM_IDENTITY_BIT_KHR)
                         ? VK_SURFACE_TRANSFORM_IDENTITY_BIT_KHR
                         : caps.currentTransform;
-  ci.compositeAlpha = alpha;
+  ci.compositeAlpha = composite_alpha(caps);
   ci.presentMode = VK_PRESENT_MODE_FIFO_KHR;  // always supported
   ci.clipped = VK_TRUE;
   ci.oldSwapchain = sc.handle;
@@ -266,33 +309,7 @@ void create_swapchain(const ex::vk_context& ctx, VkSurfaceKHR surface, GLFWwindo
   ex::vk_check(vkGetSwapchainImagesKHR(ctx.device(), handle, &n, nullptr), "vkGetSwapchainImagesKHR");
   sc.images.resize(n);
   ex::vk_check(vkGetSwapchainImagesKHR(ctx.device(), handle, &n, sc.images.data()), "vkGetSwapchainImagesKHR");
-  for (VkImage img : sc.images) {
-    VkImageViewCreateInfo vci{};
-    vci.sType = VK_STRUCTURE_TYPE_IMAGE_VIEW_CREATE_INFO;
-    vci.image = img;
-    vci.viewType = VK_IMAGE_VIEW_TYPE_2D;
-    vci.format = fmt.format;
-    vci.subresourceRange = {VK_IMAGE_ASPECT_COLOR_BIT, 0, 1, 0, 1};
-    VkImageView view = VK_NULL_HANDLE;
-    ex::vk_check(vkCreateImageView(ctx.device(), &vci, nullptr, &view), "vkCreateImageView");
-    sc.views.push_back(view);
-    VkFramebufferCreateInfo fci{};
-    fci.sType = VK_STRUCTURE_TYPE_FRAMEBUFFER_CREATE_INFO;
-    fci.renderPass = pass;
-    fci.attachmentCount = 1;
-    fci.pAttachments = &view;
-    fci.width = extent.width;
-    fci.height = extent.height;
-    fci.layers = 1;
-    VkFramebuffer fb = VK_NULL_HANDLE;
-    ex::vk_check(vkCreateFramebuffer(ctx.device(), &fci, nullptr, &fb), "vkCreateFramebuffer");
-    sc.framebuffers.push_back(fb);
-    VkSemaphoreCreateInfo sci{};
-    sci.sType = VK_STRUCTURE_TYPE_SEMAPHORE_CREATE_INFO;
-    VkSemaphore sem = VK_NULL_HANDLE;
-    ex::vk_check(vkCreateSemaphore(ctx.device(), &sci, nullptr, &sem), "vkCreateSemaphore");
-    sc.render_done.push_back(sem);
-  }
+  create_image_targets(ctx, fmt.format, pass, sc);
 }
 
 std::string coef_text(int model, float n) {
@@ -340,30 +357,41 @@ struct options {
   bool strict = false;
 };
 
-int run(const options& opt) {
-  glfwSetErrorCallback(on_glfw_error);
-  if (!glfwInit()) {
-    const char* display = std::getenv("DISPLAY");
-    std::fprintf(stderr,
-                 "viewer: cannot open a display (DISPLAY=%s): %s. Run it on a desktop, or headless under "
-                 "xvfb-run -a -s \"-screen 0 1024x768x24\" (render_spheres needs no display)\n",
-                 display && *display ? display : "unset", glfw_error.c_str());
-    return ex::exit_no_device;
-  }
-  struct glfw_guard {
-    ~glfw_guard() { glfwTerminate(); }
-  } guard;
+// ---- setup -------------------------------------------------------------------------------------
+
+// Calls glfwTerminate when run() returns (constructed once glfwInit succeeded).
+struct glfw_library {
+  glfw_library() = default;
+  glfw_library(const glfw_library&) = delete;
+  glfw_library& operator=(const glfw_library&) = delete;
+  ~glfw_library() { glfwTerminate(); }
+};
+
+// Exit status 0 and the window, or exit_no_device after one line on stderr (no Vulkan loader with
+// window-system support, or no window).
+int open_window(const options& opt, GLFWwindow*& window) {
   if (!glfwVulkanSupported()) {
     std::fprintf(stderr, "viewer: GLFW found no Vulkan loader with window-system support: %s\n", glfw_error.c_str());
     return ex::exit_no_device;
   }
   glfwWindowHint(GLFW_CLIENT_API, GLFW_NO_API);
-  GLFWwindow* window = glfwCreateWindow(opt.scene.width, opt.scene.height, "schlickbrdf viewer", nullptr, nullptr);
+  window = glfwCreateWindow(opt.scene.width, opt.scene.height, "schlickbrdf viewer", nullptr, nullptr);
   if (!window) {
     std::fprintf(stderr, "viewer: cannot create a window: %s\n", glfw_error.c_str());
     return ex::exit_no_device;
   }
+  return ex::exit_ok;
+}
 
+void print_no_display() {
+  const char* display = std::getenv("DISPLAY");
+  std::fprintf(stderr,
+               "viewer: cannot open a display (DISPLAY=%s): %s. Run it on a desktop, or headless under "
+               "xvfb-run -a -s \"-screen 0 1024x768x24\" (render_spheres needs no display)\n",
+               display && *display ? display : "unset", glfw_error.c_str());
+}
+
+view_state initial_state(const options& opt) {
   view_state s;
   s.grid = opt.scene;
   // The grid's columns: the --n list, or render_spheres' columns when it names one n only.
@@ -373,13 +401,273 @@ int run(const options& opt) {
   s.light = opt.scene.light;
   s.exposure = opt.scene.exposure;
   s.show_grid = opt.grid;
+  return s;
+}
+
+// The input callbacks above change s; they find it through the window's user pointer.
+void connect_input(GLFWwindow* window, view_state& s) {
   glfwSetWindowUserPointer(window, &s);
   glfwSetKeyCallback(window, on_key);
   glfwSetMouseButtonCallback(window, on_mouse_button);
   glfwSetCursorPosCallback(window, on_cursor);
   glfwSetFramebufferSizeCallback(window, on_resize);
   glfwSetWindowRefreshCallback(window, on_refresh);
+}
 
+// The window surface; destroys it, then the window.
+struct window_surface {
+  const ex::vk_context& ctx;
+  GLFWwindow* window;
+  VkSurfaceKHR surface = VK_NULL_HANDLE;
+  window_surface(const ex::vk_context& c, GLFWwindow* w) : ctx(c), window(w) {
+    ex::vk_check(glfwCreateWindowSurface(ctx.instance(), window, nullptr, &surface), "glfwCreateWindowSurface");
+  }
+  window_surface(const window_surface&) = delete;
+  window_surface& operator=(const window_surface&) = delete;
+  ~window_surface() {
+    vkDestroySurfaceKHR(ctx.instance(), surface, nullptr);
+    glfwDestroyWindow(window);
+  }
+};
+
+// ---- per frame ---------------------------------------------------------------------------------
+
+// Handles events; true when a frame is to be drawn now. Interactive: sleeps until something
+// happens; --frames: draws continuously.
+bool wait_for_frame(GLFWwindow* window, const view_state& s, const options& opt) {
+  if (opt.frames > 0 || s.dirty || s.resized)
+    glfwPollEvents();
+  else
+    glfwWaitEvents();
+  if (glfwWindowShouldClose(window)) return false;
+  int fw = 0, fh = 0;
+  glfwGetFramebufferSize(window, &fw, &fh);
+  if (fw == 0 || fh == 0) {  // minimized: nothing to draw into
+    glfwWaitEvents();
+    return false;
+  }
+  return s.dirty || s.resized || opt.frames > 0;
+}
+
+// What a frame needs: the renderer, the swapchain, one command buffer, its semaphore and fence,
+// and the screenshot read-back buffer (sized on use). One frame in flight at a time.
+class presenter {
+ public:
+  presenter(const ex::vk_context& ctx, const window_surface& ws)
+      : ctx_(ctx), ws_(ws), format_(choose_format(ctx, ws.surface, encode_)),
+        renderer_(ctx, format_.format, VK_IMAGE_LAYOUT_PRESENT_SRC_KHR, encode_) {
+    create_swapchain(ctx_, ws_.surface, ws_.window, format_, renderer_.render_pass(), sc_);
+    create_sync();
+  }
+  presenter(const presenter&) = delete;
+  presenter& operator=(const presenter&) = delete;
+  ~presenter() {
+    vkDeviceWaitIdle(ctx_.device());
+    ctx_.destroy(shot_);
+    vkDestroyFence(ctx_.device(), frame_done_, nullptr);
+    vkDestroySemaphore(ctx_.device(), acquired_, nullptr);
+    destroy_views(ctx_, sc_);
+    if (sc_.handle) vkDestroySwapchainKHR(ctx_.device(), sc_.handle, nullptr);
+  }
+
+  bool can_copy() const { return sc_.can_copy; }
+  // Draws and presents one frame of s (with take_shot also its copy for save_screenshot); false
+  // when no image could be acquired.
+  bool draw(view_state& s, bool take_shot);
+  void save_screenshot(const std::string& path, int frame);
+
+ private:
+  void create_sync();
+  bool acquire(view_state& s, uint32_t& index);
+  void record(const view_state& s, uint32_t index, bool take_shot);
+  void record_screenshot_copy(uint32_t index);
+  void submit_and_present(view_state& s, uint32_t index);
+  VkDeviceSize shot_bytes() const { return VkDeviceSize(sc_.extent.width) * sc_.extent.height * 4; }
+
+  const ex::vk_context& ctx_;
+  const window_surface& ws_;
+  bool encode_ = true;
+  VkSurfaceFormatKHR format_;
+  ex::sphere_renderer renderer_;
+  swapchain sc_;
+  VkCommandBuffer cmd_ = VK_NULL_HANDLE;
+  VkSemaphore acquired_ = VK_NULL_HANDLE;
+  VkFence frame_done_ = VK_NULL_HANDLE;
+  ex::vk_buffer shot_;
+};
+
+void presenter::create_sync() {
+  VkCommandBufferAllocateInfo cai{};
+  cai.sType = VK_STRUCTURE_TYPE_COMMAND_BUFFER_ALLOCATE_INFO;
+  cai.commandPool = ctx_.command_pool();
+  cai.level = VK_COMMAND_BUFFER_LEVEL_PRIMARY;
+  cai.commandBufferCount = 1;
+  ex::vk_check(vkAllocateCommandBuffers(ctx_.device(), &cai, &cmd_), "vkAllocateCommandBuffers");
+  VkSemaphoreCreateInfo sci{};
+  sci.sType = VK_STRUCTURE_TYPE_SEMAPHORE_CREATE_INFO;
+  ex::vk_check(vkCreateSemaphore(ctx_.device(), &sci, nullptr, &acquired_), "vkCreateSemaphore");
+  VkFenceCreateInfo fci{};
+  fci.sType = VK_STRUCTURE_TYPE_FENCE_CREATE_INFO;
+  fci.flags = VK_FENCE_CREATE_SIGNALED_BIT;
+  ex::vk_check(vkCreateFence(ctx_.device(), &fci, nullptr, &frame_done_), "vkCreateFence");
+}
+
+// Waits for the previous frame, rebuilds the swapchain when it is out of date, and acquires an
+// image; false when the swapchain went out of date meanwhile (the next frame rebuilds it).
+bool presenter::acquire(view_state& s, uint32_t& index) {
+  VkDevice dev = ctx_.device();
+  ex::vk_check(vkWaitForFences(dev, 1, &frame_done_, VK_TRUE, UINT64_MAX), "vkWaitForFences");
+  if (s.resized) {
+    vkDeviceWaitIdle(dev);
+    create_swapchain(ctx_, ws_.surface, ws_.window, format_, renderer_.render_pass(), sc_);
+    s.resized = false;
+    s.dirty = true;
+  }
+  VkResult r = vkAcquireNextImageKHR(dev, sc_.handle, UINT64_MAX, acquired_, VK_NULL_HANDLE, &index);
+  if (r == VK_ERROR_OUT_OF_DATE_KHR) {
+    s.resized = true;
+    return false;
+  }
+  if (r != VK_SUBOPTIMAL_KHR) ex::vk_check(r, "vkAcquireNextImageKHR");
+  return true;
+}
+
+bool presenter::draw(view_state& s, bool take_shot) {
+  uint32_t index = 0;
+  if (!acquire(s, index)) return false;
+  if (s.dirty) upload(s, renderer_, sc_.extent);
+  if (take_shot && shot_.size < shot_bytes()) {
+    ctx_.destroy(shot_);
+    shot_ = ctx_.make_buffer(shot_bytes(), VK_BUFFER_USAGE_TRANSFER_DST_BIT, true);
+  }
+  record(s, index, take_shot);
+  submit_and_present(s, index);
+  return true;
+}
+
+void presenter::record(const view_state& s, uint32_t index, bool take_shot) {
+  ex::vk_check(vkResetCommandBuffer(cmd_, 0), "vkResetCommandBuffer");
+  VkCommandBufferBeginInfo bi{};
+  bi.sType = VK_STRUCTURE_TYPE_COMMAND_BUFFER_BEGIN_INFO;
+  bi.flags = VK_COMMAND_BUFFER_USAGE_ONE_TIME_SUBMIT_BIT;
+  ex::vk_check(vkBeginCommandBuffer(cmd_, &bi), "vkBeginCommandBuffer");
+  renderer_.record(cmd_, sc_.framebuffers[index], sc_.extent.width, sc_.extent.height,
+                   ex::make_gpu_scene(s.light, s.exposure, static_cast<int>(sc_.extent.width),
+                                      static_cast<int>(sc_.extent.height)));
+  if (take_shot) record_screenshot_copy(index);
+  ex::vk_check(vkEndCommandBuffer(cmd_), "vkEndCommandBuffer");
+}
+
+// What is presented, copied out before it goes: PRESENT_SRC -> TRANSFER_SRC -> PRESENT_SRC, then
+// the buffer made visible to the host.
+void presenter::record_screenshot_copy(uint32_t index) {
+  VkImageMemoryBarrier b{};
+  b.sType = VK_STRUCTURE_TYPE_IMAGE_MEMORY_BARRIER;
+  b.srcAccessMask = VK_ACCESS_COLOR_ATTACHMENT_WRITE_BIT;
+  b.dstAccessMask = VK_ACCESS_TRANSFER_READ_BIT;
+  b.oldLayout = VK_IMAGE_LAYOUT_PRESENT_SRC_KHR;
+  b.newLayout = VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL;
+  b.srcQueueFamilyIndex = VK_QUEUE_FAMILY_IGNORED;
+  b.dstQueueFamilyIndex = VK_QUEUE_FAMILY_IGNORED;
+  b.image = sc_.images[index];
+  b.subresourceRange = {VK_IMAGE_ASPECT_COLOR_BIT, 0, 1, 0, 1};
+  vkCmdPipelineBarrier(cmd_, VK_PIPELINE_STAGE_COLOR_ATTACHMENT_OUTPUT_BIT, VK_PIPELINE_STAGE_TRANSFER_BIT, 0, 0,
+                       nullptr, 0, nullptr, 1, &b);
+  VkBufferImageCopy copy{};
+  copy.imageSubresource = {VK_IMAGE_ASPECT_COLOR_BIT, 0, 0, 1};
+  copy.imageExtent = {sc_.extent.width, sc_.extent.height, 1};
+  vkCmdCopyImageToBuffer(cmd_, sc_.images[index], VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL, shot_.buffer, 1, &copy);
+  b.srcAccessMask = VK_ACCESS_TRANSFER_READ_BIT;
+  b.dstAccessMask = 0;
+  b.oldLayout = VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL;
+  b.newLayout = VK_IMAGE_LAYOUT_PRESENT_SRC_KHR;
+  vkCmdPipelineBarrier(cmd_, VK_PIPELINE_STAGE_TRANSFER_BIT, VK_PIPELINE_STAGE_BOTTOM_OF_PIPE_BIT, 0, 0, nullptr, 0,
+                       nullptr, 1, &b);
+  VkBufferMemoryBarrier hb{};
+  hb.sType = VK_STRUCTURE_TYPE_BUFFER_MEMORY_BARRIER;
+  hb.srcAccessMask = VK_ACCESS_TRANSFER_WRITE_BIT;
+  hb.dstAccessMask = VK_ACCESS_HOST_READ_BIT;
+  hb.srcQueueFamilyIndex = VK_QUEUE_FAMILY_IGNORED;
+  hb.dstQueueFamilyIndex = VK_QUEUE_FAMILY_IGNORED;
+  hb.buffer = shot_.buffer;
+  hb.size = VK_WHOLE_SIZE;
+  vkCmdPipelineBarrier(cmd_, VK_PIPELINE_STAGE_TRANSFER_BIT, VK_PIPELINE_STAGE_HOST_BIT, 0, 0, nullptr, 1, &hb, 0,
+                       nullptr);
+}
+
+void presenter::submit_and_present(view_state& s, uint32_t index) {
+  ex::vk_check(vkResetFences(ctx_.device(), 1, &frame_done_), "vkResetFences");
+  const VkPipelineStageFlags wait_stage = VK_PIPELINE_STAGE_COLOR_ATTACHMENT_OUTPUT_BIT;
+  VkSubmitInfo si{};
+  si.sType = VK_STRUCTURE_TYPE_SUBMIT_INFO;
+  si.waitSemaphoreCount = 1;
+  si.pWaitSemaphores = &acquired_;
+  si.pWaitDstStageMask = &wait_stage;
+  si.commandBufferCount = 1;
+  si.pCommandBuffers = &cmd_;
+  si.signalSemaphoreCount = 1;
+  si.pSignalSemaphores = &sc_.render_done[index];
+  ex::vk_check(vkQueueSubmit(ctx_.queue(), 1, &si, frame_done_), "vkQueueSubmit");
+  VkPresentInfoKHR pi{};
+  pi.sType = VK_STRUCTURE_TYPE_PRESENT_INFO_KHR;
+  pi.waitSemaphoreCount = 1;
+  pi.pWaitSemaphores = &sc_.render_done[index];
+  pi.swapchainCount = 1;
+  pi.pSwapchains = &sc_.handle;
+  pi.pImageIndices = &index;
+  const VkResult r = vkQueuePresentKHR(ctx_.queue(), &pi);
+  if (r == VK_ERROR_OUT_OF_DATE_KHR || r == VK_SUBOPTIMAL_KHR)
+    s.resized = true;
+  else
+    ex::vk_check(r, "vkQueuePresentKHR");
+}
+
+// Waits for the frame drawn with take_shot and writes its copy as an RGBA PNG.
+void presenter::save_screenshot(const std::string& path, int frame) {
+  ex::vk_check(vkWaitForFences(ctx_.device(), 1, &frame_done_, VK_TRUE, UINT64_MAX), "vkWaitForFences");
+  ex::rgba_image img;
+  img.width = static_cast<int>(sc_.extent.width);
+  img.height = static_cast<int>(sc_.extent.height);
+  img.pixels.resize(static_cast<std::size_t>(shot_bytes()));
+  std::memcpy(img.pixels.data(), shot_.mapped, img.pixels.size());
+  if (sc_.format == VK_FORMAT_B8G8R8A8_UNORM || sc_.format == VK_FORMAT_B8G8R8A8_SRGB)
+    for (std::size_t i = 0; i < img.pixels.size(); i += 4) std::swap(img.pixels[i], img.pixels[i + 2]);
+  ex::write_png(path, img);
+  std::printf("viewer: wrote %s (%ux%u, frame %d, swapchain format %d)\n", path.c_str(), sc_.extent.width,
+              sc_.extent.height, frame, static_cast<int>(sc_.format));
+}
+
+// ---- the program -------------------------------------------------------------------------------
+
+// Draws until the window closes or --frames frames were presented; returns how many were.
+int frame_loop(const options& opt, GLFWwindow* window, view_state& s, presenter& p) {
+  int presented = 0;
+  bool resize_done = opt.resize.empty();
+  while (!glfwWindowShouldClose(window)) {
+    if (!wait_for_frame(window, s, opt)) continue;
+    const bool take_shot = !opt.screenshot.empty() && presented + 1 == opt.frames;
+    if (!p.draw(s, take_shot)) continue;
+    ++presented;
+    if (take_shot) p.save_screenshot(opt.screenshot, presented);
+    if (!resize_done && presented == 1) {
+      // --resize: exercise the swapchain re-creation the way a user dragging the border would.
+      glfwSetWindowSize(window, opt.resize_w, opt.resize_h);
+      resize_done = true;
+    }
+    if (opt.frames > 0 && presented >= opt.frames) break;
+  }
+  return presented;
+}
+
+void print_last_state(int presented, const view_state& s) {
+  std::printf("viewer: %d frame(s) presented; last state: --models %s --n %g --light %.4f,%.4f,%.4f --exposure %g%s\n",
+              presented, sb::model_table[static_cast<std::size_t>(s.model)].name, static_cast<double>(s.n),
+              static_cast<double>(s.light.x), static_cast<double>(s.light.y), static_cast<double>(s.light.z),
+              static_cast<double>(s.exposure), s.show_grid ? " (grid)" : "");
+}
+
+// The Vulkan half: instance with the window system's extensions, surface, device, then frames.
+int run_vulkan(const options& opt, GLFWwindow* window, view_state& s) {
   uint32_t ext_count = 0;
   const char** ext = glfwGetRequiredInstanceExtensions(&ext_count);
   if (!ext) {
@@ -388,203 +676,34 @@ int run(const options& opt) {
   }
   ex::vk_context ctx;
   ctx.create_instance("viewer", std::vector<const char*>(ext, ext + ext_count));
-  VkSurfaceKHR surface = VK_NULL_HANDLE;
-  ex::vk_check(glfwCreateWindowSurface(ctx.instance(), window, nullptr, &surface), "glfwCreateWindowSurface");
-  struct surface_guard {
-    const ex::vk_context& ctx;
-    VkSurfaceKHR surface;
-    GLFWwindow* window;
-    ~surface_guard() {
-      vkDestroySurfaceKHR(ctx.instance(), surface, nullptr);
-      glfwDestroyWindow(window);
-    }
-  } sguard{ctx, surface, window};
-  ctx.create_device(surface);
+  const window_surface ws(ctx, window);
+  ctx.create_device(ws.surface);
   std::printf("viewer: %s\n", ctx.device_description().c_str());
-
-  bool encode = true;
-  const VkSurfaceFormatKHR fmt = choose_format(ctx, surface, encode);
-  ex::sphere_renderer renderer(ctx, fmt.format, VK_IMAGE_LAYOUT_PRESENT_SRC_KHR, encode);
-  swapchain sc;
-  create_swapchain(ctx, surface, window, fmt, renderer.render_pass(), sc);
-  if (!opt.screenshot.empty() && !sc.can_copy)
+  presenter p(ctx, ws);
+  if (!opt.screenshot.empty() && !p.can_copy())
     throw ex::vk_error("the swapchain images do not allow TRANSFER_SRC: no screenshot possible");
-
-  VkDevice dev = ctx.device();
-  VkCommandBufferAllocateInfo cai{};
-  cai.sType = VK_STRUCTURE_TYPE_COMMAND_BUFFER_ALLOCATE_INFO;
-  cai.commandPool = ctx.command_pool();
-  cai.level = VK_COMMAND_BUFFER_LEVEL_PRIMARY;
-  cai.commandBufferCount = 1;
-  VkCommandBuffer cmd = VK_NULL_HANDLE;
-  ex::vk_check(vkAllocateCommandBuffers(dev, &cai, &cmd), "vkAllocateCommandBuffers");
-  VkSemaphoreCreateInfo sci{};
-  sci.sType = VK_STRUCTURE_TYPE_SEMAPHORE_CREATE_INFO;
-  VkSemaphore acquired = VK_NULL_HANDLE;
-  ex::vk_check(vkCreateSemaphore(dev, &sci, nullptr, &acquired), "vkCreateSemaphore");
-  VkFenceCreateInfo fci{};
-  fci.sType = VK_STRUCTURE_TYPE_FENCE_CREATE_INFO;
-  fci.flags = VK_FENCE_CREATE_SIGNALED_BIT;
-  VkFence frame_done = VK_NULL_HANDLE;
-  ex::vk_check(vkCreateFence(dev, &fci, nullptr, &frame_done), "vkCreateFence");
-  ex::vk_buffer shot;  // screenshot read-back, sized on use
-  struct frame_guard {
-    const ex::vk_context& ctx;
-    swapchain& sc;
-    VkSemaphore acquired;
-    VkFence fence;
-    ex::vk_buffer& shot;
-    ~frame_guard() {
-      vkDeviceWaitIdle(ctx.device());
-      ctx.destroy(shot);
-      vkDestroyFence(ctx.device(), fence, nullptr);
-      vkDestroySemaphore(ctx.device(), acquired, nullptr);
-      destroy_views(ctx, sc);
-      if (sc.handle) vkDestroySwapchainKHR(ctx.device(), sc.handle, nullptr);
-    }
-  } fguard{ctx, sc, acquired, frame_done, shot};
-
-  int presented = 0;
-  bool resize_done = opt.resize.empty();
-  while (!glfwWindowShouldClose(window)) {
-    // Interactive: sleep until something happens; --frames: draw continuously.
-    if (opt.frames > 0 || s.dirty || s.resized)
-      glfwPollEvents();
-    else
-      glfwWaitEvents();
-    if (glfwWindowShouldClose(window)) break;
-    int fw = 0, fh = 0;
-    glfwGetFramebufferSize(window, &fw, &fh);
-    if (fw == 0 || fh == 0) {  // minimized: nothing to draw into
-      glfwWaitEvents();
-      continue;
-    }
-    if (!s.dirty && !s.resized && opt.frames == 0) continue;
-
-    ex::vk_check(vkWaitForFences(dev, 1, &frame_done, VK_TRUE, UINT64_MAX), "vkWaitForFences");
-    if (s.resized) {
-      vkDeviceWaitIdle(dev);
-      create_swapchain(ctx, surface, window, fmt, renderer.render_pass(), sc);
-      s.resized = false;
-      s.dirty = true;
-    }
-    uint32_t index = 0;
-    VkResult r = vkAcquireNextImageKHR(dev, sc.handle, UINT64_MAX, acquired, VK_NULL_HANDLE, &index);
-    if (r == VK_ERROR_OUT_OF_DATE_KHR) {
-      s.resized = true;
-      continue;
-    }
-    if (r != VK_SUBOPTIMAL_KHR) ex::vk_check(r, "vkAcquireNextImageKHR");
-    if (s.dirty) upload(s, renderer, sc.extent);
-
-    const bool take_shot = !opt.screenshot.empty() && presented + 1 == opt.frames;
-    const VkDeviceSize shot_bytes = VkDeviceSize(sc.extent.width) * sc.extent.height * 4;
-    if (take_shot && shot.size < shot_bytes) {
-      ctx.destroy(shot);
-      shot = ctx.make_buffer(shot_bytes, VK_BUFFER_USAGE_TRANSFER_DST_BIT, true);
-    }
-
-    ex::vk_check(vkResetCommandBuffer(cmd, 0), "vkResetCommandBuffer");
-    VkCommandBufferBeginInfo bi{};
-    bi.sType = VK_STRUCTURE_TYPE_COMMAND_BUFFER_BEGIN_INFO;
-    bi.flags = VK_COMMAND_BUFFER_USAGE_ONE_TIME_SUBMIT_BIT;
-    ex::vk_check(vkBeginCommandBuffer(cmd, &bi), "vkBeginCommandBuffer");
-    renderer.record(cmd, sc.framebuffers[index], sc.extent.width, sc.extent.height,
-                    ex::make_gpu_scene(s.light, s.exposure, static_cast<int>(sc.extent.width),
-                                       static_cast<int>(sc.extent.height)));
-    if (take_shot) {
-      // What is presented, copied out before it goes: PRESENT_SRC -> TRANSFER_SRC -> PRESENT_SRC.
-      VkImageMemoryBarrier b{};
-      b.sType = VK_STRUCTURE_TYPE_IMAGE_MEMORY_BARRIER;
-      b.srcAccessMask = VK_ACCESS_COLOR_ATTACHMENT_WRITE_BIT;
-      b.dstAccessMask = VK_ACCESS_TRANSFER_READ_BIT;
-      b.oldLayout = VK_IMAGE_LAYOUT_PRESENT_SRC_KHR;
-      b.newLayout = VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL;
-      b.srcQueueFamilyIndex = VK_QUEUE_FAMILY_IGNORED;
-      b.dstQueueFamilyIndex = VK_QUEUE_FAMILY_IGNORED;
-      b.image = sc.images[index];
-      b.subresourceRange = {VK_IMAGE_ASPECT_COLOR_BIT, 0, 1, 0, 1};
-      vkCmdPipelineBarrier(cmd, VK_PIPELINE_STAGE_COLOR_ATTACHMENT_OUTPUT_BIT, VK_PIPELINE_STAGE_TRANSFER_BIT, 0, 0,
-                           nullptr, 0, nullptr, 1, &b);
-      VkBufferImageCopy copy{};
-      copy.imageSubresource = {VK_IMAGE_ASPECT_COLOR_BIT, 0, 0, 1};
-      copy.imageExtent = {sc.extent.width, sc.extent.height, 1};
-      vkCmdCopyImageToBuffer(cmd, sc.images[index], VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL, shot.buffer, 1, &copy);
-      b.srcAccessMask = VK_ACCESS_TRANSFER_READ_BIT;
-      b.dstAccessMask = 0;
-      b.oldLayout = VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL;
-      b.newLayout = VK_IMAGE_LAYOUT_PRESENT_SRC_KHR;
-      vkCmdPipelineBarrier(cmd, VK_PIPELINE_STAGE_TRANSFER_BIT, VK_PIPELINE_STAGE_BOTTOM_OF_PIPE_BIT, 0, 0, nullptr,
-                           0, nullptr, 1, &b);
-      VkBufferMemoryBarrier hb{};
-      hb.sType = VK_STRUCTURE_TYPE_BUFFER_MEMORY_BARRIER;
-      hb.srcAccessMask = VK_ACCESS_TRANSFER_WRITE_BIT;
-      hb.dstAccessMask = VK_ACCESS_HOST_READ_BIT;
-      hb.srcQueueFamilyIndex = VK_QUEUE_FAMILY_IGNORED;
-      hb.dstQueueFamilyIndex = VK_QUEUE_FAMILY_IGNORED;
-      hb.buffer = shot.buffer;
-      hb.size = VK_WHOLE_SIZE;
-      vkCmdPipelineBarrier(cmd, VK_PIPELINE_STAGE_TRANSFER_BIT, VK_PIPELINE_STAGE_HOST_BIT, 0, 0, nullptr, 1, &hb, 0,
-                           nullptr);
-    }
-    ex::vk_check(vkEndCommandBuffer(cmd), "vkEndCommandBuffer");
-
-    ex::vk_check(vkResetFences(dev, 1, &frame_done), "vkResetFences");
-    const VkPipelineStageFlags wait_stage = VK_PIPELINE_STAGE_COLOR_ATTACHMENT_OUTPUT_BIT;
-    VkSubmitInfo si{};
-    si.sType = VK_STRUCTURE_TYPE_SUBMIT_INFO;
-    si.waitSemaphoreCount = 1;
-    si.pWaitSemaphores = &acquired;
-    si.pWaitDstStageMask = &wait_stage;
-    si.commandBufferCount = 1;
-    si.pCommandBuffers = &cmd;
-    si.signalSemaphoreCount = 1;
-    si.pSignalSemaphores = &sc.render_done[index];
-    ex::vk_check(vkQueueSubmit(ctx.queue(), 1, &si, frame_done), "vkQueueSubmit");
-    VkPresentInfoKHR pi{};
-    pi.sType = VK_STRUCTURE_TYPE_PRESENT_INFO_KHR;
-    pi.waitSemaphoreCount = 1;
-    pi.pWaitSemaphores = &sc.render_done[index];
-    pi.swapchainCount = 1;
-    pi.pSwapchains = &sc.handle;
-    pi.pImageIndices = &index;
-    r = vkQueuePresentKHR(ctx.queue(), &pi);
-    if (r == VK_ERROR_OUT_OF_DATE_KHR || r == VK_SUBOPTIMAL_KHR)
-      s.resized = true;
-    else
-      ex::vk_check(r, "vkQueuePresentKHR");
-    ++presented;
-
-    if (take_shot) {
-      ex::vk_check(vkWaitForFences(dev, 1, &frame_done, VK_TRUE, UINT64_MAX), "vkWaitForFences");
-      ex::rgba_image img;
-      img.width = static_cast<int>(sc.extent.width);
-      img.height = static_cast<int>(sc.extent.height);
-      img.pixels.resize(static_cast<std::size_t>(shot_bytes));
-      std::memcpy(img.pixels.data(), shot.mapped, img.pixels.size());
-      if (sc.format == VK_FORMAT_B8G8R8A8_UNORM || sc.format == VK_FORMAT_B8G8R8A8_SRGB)
-        for (std::size_t i = 0; i < img.pixels.size(); i += 4) std::swap(img.pixels[i], img.pixels[i + 2]);
-      ex::write_png(opt.screenshot, img);
-      std::printf("viewer: wrote %s (%ux%u, frame %d, swapchain format %d)\n", opt.screenshot.c_str(),
-                  sc.extent.width, sc.extent.height, presented, static_cast<int>(sc.format));
-    }
-    if (!resize_done && presented == 1) {
-      // --resize: exercise the swapchain re-creation the way a user dragging the border would.
-      glfwSetWindowSize(window, opt.resize_w, opt.resize_h);
-      resize_done = true;
-    }
-    if (opt.frames > 0 && presented >= opt.frames) break;
-  }
-  std::printf("viewer: %d frame(s) presented; last state: --models %s --n %g --light %.4f,%.4f,%.4f --exposure %g%s\n",
-              presented, sb::model_table[static_cast<std::size_t>(s.model)].name, static_cast<double>(s.n),
-              static_cast<double>(s.light.x), static_cast<double>(s.light.y), static_cast<double>(s.light.z),
-              static_cast<double>(s.exposure), s.show_grid ? " (grid)" : "");
+  const int presented = frame_loop(opt, window, s, p);
+  print_last_state(presented, s);
   const std::size_t messages = ctx.validation_message_count();
   if (opt.strict && messages > 0) {
     std::fprintf(stderr, "viewer: %zu validation message(s) (--strict)\n", messages);
     return ex::exit_failure;
   }
   return ex::exit_ok;
+}
+
+int run(const options& opt) {
+  glfwSetErrorCallback(on_glfw_error);
+  if (!glfwInit()) {
+    print_no_display();
+    return ex::exit_no_device;
+  }
+  const glfw_library glfw;
+  GLFWwindow* window = nullptr;
+  if (int code = open_window(opt, window)) return code;
+  view_state s = initial_state(opt);
+  connect_input(window, s);
+  return run_vulkan(opt, window, s);
 }
 
 }  // namespace
