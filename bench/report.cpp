@@ -1,7 +1,10 @@
+// The report: the run's figures gathered once into typed tables (bench_results), then printed
+// from them as the readable tables or as the JSON document (schema schlickbrdf_bench/1).
 #include "report.hpp"
 
 #include <sys/utsname.h>
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
@@ -9,7 +12,9 @@
 #include <fstream>
 #include <iostream>
 #include <limits>
+#include <optional>
 #include <sstream>
+#include <utility>
 
 #include <nlohmann/json.hpp>
 #include <schlickbrdf/version.hpp>
@@ -39,6 +44,16 @@ constexpr double target_batch_vs_schlick = 1.5;    // ... and within 1.5x of the
 constexpr double target_abstraction_margin = 0.05;
 constexpr double target_vulkan_ratio = 2;          // explained in docs/performance.md when below
 
+// The models the report names: phong is the reference of every ratio; modified_schlick is also
+// compared with schlick and ggx.
+const std::string phong = bench_model_name(static_cast<int>(model::phong));
+const std::string modified_schlick = bench_model_name(static_cast<int>(model::modified_schlick));
+const std::string schlick = bench_model_name(static_cast<int>(model::schlick));
+const std::string modified_schlick_half = bench_model_name(static_cast<int>(model::modified_schlick_half));
+const std::string ggx = bench_model_name(ggx_id);
+
+const char* const types[] = {"float", "double"};
+
 struct column {
   const char* id;
   const char* header;
@@ -53,6 +68,15 @@ constexpr column cpu_columns[] = {
     {"lobe_scalar", "lobe scalar", "<lobe>_lobe(u, n) alone, one call at a time (vectorizer off)"},
     {"lobe_batch", "lobe_batch", "lobe_batch<M>(u[], n, out[], 1024) (batch.hpp)"},
 };
+constexpr std::size_t cpu_column_count = std::size(cpu_columns);
+
+std::size_t column_index(const char* id) {
+  for (std::size_t i = 0; i < cpu_column_count; ++i)
+    if (std::string(cpu_columns[i].id) == id) return i;
+  return cpu_column_count;
+}
+
+// ---- the machine -------------------------------------------------------------------------------
 
 std::string read_first_line(const char* path) {
   std::ifstream f(path);
@@ -87,9 +111,127 @@ std::string utc_now() {
   return buf;
 }
 
-// A JSON number, or null for NaN/Inf (JSON has neither).
-json num(double v) { return std::isfinite(v) ? json(v) : json(nullptr); }
-double get(const json& j, const char* key) { return j.contains(key) && j[key].is_number() ? j[key].get<double>() : nan_v; }
+// ---- the typed results -------------------------------------------------------------------------
+// Every figure is finite or NaN; NaN means "none" (a case that did not run, a ratio of nothing)
+// and is null in the JSON.
+
+double figure(double v) { return std::isfinite(v) ? v : nan_v; }
+
+struct machine_info {
+  std::string cpu;
+  int cpus = 0;
+  double mhz = 0;
+  bool frequency_scaling = false;
+  std::string kernel;
+  run_context run;
+};
+
+// One model in one column of the CPU table.
+struct cpu_cell {
+  double ns_per_eval, ns_per_eval_median, speedup_vs_phong;
+  std::optional<double> speedup_vs_schlick, speedup_vs_ggx;  // modified_schlick only
+};
+struct cpu_row {
+  std::string model;
+  std::optional<cpu_cell> cells[cpu_column_count];  // in cpu_columns order
+};
+struct cpu_table {
+  const char* type = "";
+  std::vector<cpu_row> rows;  // bench model order
+};
+
+// The public API against the same formula written by hand.
+struct abstraction_row {
+  const char* type;
+  const char* column;
+  std::string model;
+  double api_ns_per_eval, hand_ns_per_eval, api_over_hand;
+};
+
+// One normalization per call; the ratio is in Phong BRDF evaluations (cos scalar) of its type.
+struct norm_cost {
+  double ns_per_call, phong_brdf_evaluations;
+};
+struct norm_row {
+  std::string model, method;
+  std::optional<norm_cost> by_type[2];  // float, double
+};
+
+struct energy_row {
+  std::string model;
+  double n;
+  double us_per_call, evaluations, ns_per_evaluation;
+  bool converged;
+  double albedo, error_estimate, phong_brdf_evaluations;
+};
+constexpr int energy_theta_deg = 60;
+constexpr double energy_rel_tol = 1e-10;
+
+struct vulkan_cell {
+  double evaluations_per_s, ns_per_eval, ms_per_dispatch, ms_per_dispatch_median, speedup_vs_phong;
+  // Net of inputs_only (the loop without a BRDF) of the same variant; not for inputs_only itself.
+  std::optional<double> ns_per_eval_net, speedup_vs_phong_net;
+  std::optional<double> speedup_vs_schlick, speedup_vs_ggx;  // modified_schlick only
+};
+struct vulkan_row {
+  std::string model;  // inputs_only, then the bench models
+  std::optional<vulkan_cell> generated, buffer, direct;  // direct: modified_schlick only
+};
+// The variants in registration order (vulkan.cpp), as the JSON lists them.
+constexpr std::pair<const char*, std::optional<vulkan_cell> vulkan_row::*> vulkan_variants[] = {
+    {"generated", &vulkan_row::generated}, {"buffer", &vulkan_row::buffer}, {"direct", &vulkan_row::direct}};
+
+struct lobe_reference {
+  double modified_schlick_ns, phong_ns, speedup;
+};
+struct target {
+  target(std::string id_, std::string what_) : id(std::move(id_)), what(std::move(what_)) {}
+  std::string id, what;
+  double measured = nan_v;
+  std::optional<lobe_reference> reference;  // instead of `measured`: two times and their ratio
+  std::optional<double> measured_net_of_inputs;
+  std::optional<std::string> where;
+  std::string required;
+  std::optional<bool> met;  // none: information only
+};
+
+struct bench_results {
+  std::string version, mode;
+  machine_info machine;
+  config cfg;
+  double reflect_cosine_positive_fraction = 0;
+  std::vector<std::string> models;
+  cpu_table cpu[2];  // float, double
+  std::vector<abstraction_row> abstraction;
+  std::vector<norm_row> normalization;
+  std::vector<energy_row> energy;
+  vulkan_status vk;
+  std::vector<vulkan_row> vulkan;  // empty when !vk.available
+  std::vector<target> targets;
+};
+
+const cpu_row* find_row(const cpu_table& t, const std::string& model) {
+  for (const cpu_row& r : t.rows)
+    if (r.model == model) return &r;
+  return nullptr;
+}
+const vulkan_row* find_row(const std::vector<vulkan_row>& rows, const std::string& model) {
+  for (const vulkan_row& r : rows)
+    if (r.model == model) return &r;
+  return nullptr;
+}
+// ns per evaluation of one CPU case; NaN when it did not run.
+double cpu_ns(const bench_results& b, int type, const std::string& model, const char* col) {
+  const cpu_row* r = find_row(b.cpu[type], model);
+  const std::optional<cpu_cell>* c = r ? &r->cells[column_index(col)] : nullptr;
+  return c && *c ? (*c)->ns_per_eval : nan_v;
+}
+double vulkan_ns(const bench_results& b, const std::string& model) {
+  const vulkan_row* r = find_row(b.vulkan, model);
+  return r && r->generated ? r->generated->ns_per_eval : nan_v;
+}
+
+// ---- gathering: Google Benchmark's results, found by their registered names ------------------
 
 class lookup {
  public:
@@ -121,97 +263,69 @@ std::vector<std::string> bench_model_names() {
   return v;
 }
 
-json build_document(const config& cfg, const collector& col, const vulkan_status& vk, const run_context& run) {
-  const lookup L(col);
-  json doc;
-  doc["schema"] = "schlickbrdf_bench/1";
-  doc["version"] = std::to_string(SCHLICKBRDF_VERSION_MAJOR) + "." + std::to_string(SCHLICKBRDF_VERSION_MINOR) + "." +
-                   std::to_string(SCHLICKBRDF_VERSION_PATCH);
-  doc["mode"] = cfg.quick ? "quick" : "full";
+machine_info gather_machine(const run_context& run) {
   utsname u{};
   uname(&u);
   const benchmark::CPUInfo& ci = benchmark::CPUInfo::Get();
-  doc["machine"] = {{"cpu", cpu_model_name()},
-                    {"cpus", ci.num_cpus},
-                    {"mhz", ci.cycles_per_second / 1e6},
-                    {"frequency_scaling", ci.scaling == benchmark::CPUInfo::ENABLED},
-                    {"kernel", std::string(u.sysname) + " " + u.release},
-                    {"load_before", run.load_before},
-                    {"load_after", run.load_after},
-                    {"started_utc", run.started_utc},
-                    {"seconds", run.seconds}};
-  doc["build"] = {{"compiler", SBRDF_BENCH_COMPILER}, {"flags", SBRDF_BENCH_FLAGS}};
-  doc["config"] = {{"n", cfg.n},
-                   {"pool_size", pool_size},
-                   {"chunk_size", chunk_size},
-                   {"seed", input_seed},
-                   {"repetitions", cfg.repetitions},
-                   {"min_time_s", cfg.min_time_s},
-                   {"statistic", "fastest repetition (ns_per_eval); median also given"},
-                   {"clock", "CPU time of the benchmark thread; Vulkan: host time around the dispatch fence"},
-                   {"reflect_cosine_positive_fraction", inputs<float>().fraction_reflect_positive}};
-  doc["models"] = bench_model_names();
+  return {cpu_model_name(), ci.num_cpus, ci.cycles_per_second / 1e6, ci.scaling == benchmark::CPUInfo::ENABLED,
+          std::string(u.sysname) + " " + u.release, run};
+}
 
-  // CPU evaluation table.
-  json cols = json::array();
-  for (const column& c : cpu_columns) cols.push_back({{"id", c.id}, {"what", c.what}});
-  json cpu = json::array();
-  for (const char* type : {"float", "double"}) {
-    for (const std::string& m : bench_model_names()) {
-      for (const column& c : cpu_columns) {
-        const case_result* r = L.find("cpu", c.id, type, m);
-        if (!r) continue;
-        const double t = r->min_ns_per_eval();
-        json e = {{"type", type},
-                  {"column", c.id},
-                  {"model", m},
-                  {"ns_per_eval", num(t)},
-                  {"ns_per_eval_median", num(r->median_ns_per_eval())},
-                  {"speedup_vs_phong", num(L.ns("cpu", c.id, type, "phong") / t)}};
-        if (m == "modified_schlick") {
-          e["speedup_vs_schlick"] = num(L.ns("cpu", c.id, type, "schlick") / t);
-          e["speedup_vs_ggx"] = num(L.ns("cpu", c.id, type, "ggx") / t);
-        }
-        cpu.push_back(e);
-      }
-    }
+std::optional<cpu_cell> gather_cpu_cell(const lookup& L, const char* type, const std::string& m, const char* col) {
+  const case_result* r = L.find("cpu", col, type, m);
+  if (!r) return std::nullopt;
+  const double t = r->min_ns_per_eval();
+  cpu_cell c{figure(t), figure(r->median_ns_per_eval()), figure(L.ns("cpu", col, type, phong) / t), {}, {}};
+  if (m == modified_schlick) {
+    c.speedup_vs_schlick = figure(L.ns("cpu", col, type, schlick) / t);
+    c.speedup_vs_ggx = figure(L.ns("cpu", col, type, ggx) / t);
   }
-  doc["cpu"] = {{"unit", "ns per evaluation"}, {"columns", cols}, {"results", cpu}};
+  return c;
+}
 
-  // Abstraction: the public API against the same formula written by hand.
-  json abst = json::array();
-  for (const char* type : {"float", "double"}) {
-    for (const char* m : {"modified_schlick", "modified_schlick_half", "phong"}) {
+cpu_table gather_cpu(const lookup& L, const char* type) {
+  cpu_table t{type, {}};
+  for (const std::string& m : bench_model_names()) {
+    cpu_row row;
+    row.model = m;
+    for (std::size_t i = 0; i < cpu_column_count; ++i) row.cells[i] = gather_cpu_cell(L, type, m, cpu_columns[i].id);
+    t.rows.push_back(row);
+  }
+  return t;
+}
+
+// Every bench model that has a hand-written twin (the "hand" cases of cpu_kernels.hpp).
+std::vector<abstraction_row> gather_abstraction(const lookup& L) {
+  std::vector<abstraction_row> rows;
+  for (const char* type : types)
+    for (const std::string& m : bench_model_names())
       for (const column& c : cpu_columns) {
         const double hand = L.ns("abstraction", c.id, type, m, "hand");
         if (!std::isfinite(hand)) continue;
         const double api = L.ns("cpu", c.id, type, m);
-        abst.push_back({{"type", type},
-                        {"column", c.id},
-                        {"model", m},
-                        {"api_ns_per_eval", num(api)},
-                        {"hand_ns_per_eval", num(hand)},
-                        {"api_over_hand", num(api / hand)}});
+        rows.push_back({type, c.id, m, figure(api), figure(hand), figure(api / hand)});
       }
-    }
-  }
-  doc["abstraction"] = abst;
+  return rows;
+}
 
-  // Normalizations, per call; the ratio is in Phong BRDF evaluations (cos scalar) of the same type.
-  json norms = json::array();
+// One row per (model, method) in registration order; float and double are registered alike.
+std::vector<norm_row> gather_norms(const lookup& L) {
+  std::vector<norm_row> rows;
   for (const case_info& c : registered_cases()) {
     if (c.section != "norm") continue;
+    const int type = c.type == "float" ? 0 : 1;
     const double t = L.ns("norm", c.column, c.type, c.model);
-    norms.push_back({{"type", c.type},
-                     {"model", c.model},
-                     {"method", c.column},
-                     {"ns_per_call", num(t)},
-                     {"phong_brdf_evaluations", num(t / L.ns("cpu", "brdf_scalar", c.type, "phong"))}});
+    const norm_cost cost{figure(t), figure(t / L.ns("cpu", "brdf_scalar", c.type, phong))};
+    auto same = [&](const norm_row& r) { return r.model == c.model && r.method == c.column; };
+    auto it = std::find_if(rows.begin(), rows.end(), same);
+    if (it == rows.end()) it = rows.insert(rows.end(), norm_row{c.model, c.column, {}});
+    it->by_type[type] = cost;
   }
-  doc["normalization"] = norms;
+  return rows;
+}
 
-  // Energy checks.
-  json energy = json::array();
+std::vector<energy_row> gather_energy(const lookup& L) {
+  std::vector<energy_row> rows;
   for (const case_info& c : registered_cases()) {
     if (c.section != "energy") continue;
     const case_result* r = L.find("energy", c.column, c.type, c.model, c.param);
@@ -222,142 +336,317 @@ json build_document(const config& cfg, const collector& col, const vulkan_status
       return it == r->counters.end() ? nan_v : it->second;
     };
     const double evals = counter("evaluations");
-    energy.push_back({{"model", c.model},
-                      {"n", std::stod(c.param.substr(2))},
-                      {"theta_deg", 60},
-                      {"rel_tol", 1e-10},
-                      {"us_per_call", num(t / 1e3)},
-                      {"evaluations", num(evals)},
-                      {"ns_per_evaluation", num(t / evals)},
-                      {"converged", counter("converged") == 1},
-                      {"albedo", num(counter("value"))},
-                      {"error_estimate", num(counter("error"))},
-                      {"phong_brdf_evaluations", num(t / L.ns("cpu", "brdf_scalar", "double", "phong"))}});
+    rows.push_back({c.model, std::stod(c.param.substr(2)), figure(t / 1e3), figure(evals), figure(t / evals),
+                    counter("converged") == 1, figure(counter("value")), figure(counter("error")),
+                    figure(t / L.ns("cpu", "brdf_scalar", "double", phong))});
   }
-  doc["energy"] = energy;
+  return rows;
+}
 
-  // Vulkan.
+std::optional<vulkan_cell> gather_vulkan_cell(const lookup& L, const std::string& variant, const std::string& m) {
+  const case_result* r = L.find("vulkan", variant, "float", m);
+  if (!r) return std::nullopt;
+  const double t = r->min_ns_per_eval();
+  const double evals = r->info.evals_per_iter;
+  const double ph = L.ns("vulkan", variant, "float", phong);
+  const std::string base_variant = variant == "direct" ? "generated" : variant;
+  const double base = L.ns("vulkan", base_variant, "float", "inputs_only");
+  vulkan_cell c{figure(1e9 / t), figure(t), figure(t * evals / 1e6), figure(r->median_ns_per_eval() * evals / 1e6),
+                figure(ph / t), {}, {}, {}, {}};
+  if (m != "inputs_only") {
+    // Below inputs_only's own time it is noise, not a cost: none.
+    const double net = t - base > 0 ? t - base : nan_v;
+    c.ns_per_eval_net = figure(net);
+    c.speedup_vs_phong_net = figure((ph - base) / net);
+  }
+  if (m == modified_schlick) {
+    c.speedup_vs_schlick = figure(L.ns("vulkan", variant, "float", schlick) / t);
+    c.speedup_vs_ggx = figure(L.ns("vulkan", variant, "float", ggx) / t);
+  }
+  return c;
+}
+
+std::vector<vulkan_row> gather_vulkan(const lookup& L) {
+  std::vector<std::string> names = {"inputs_only"};
+  for (const std::string& m : bench_model_names()) names.push_back(m);
+  std::vector<vulkan_row> rows;
+  for (const std::string& m : names) {
+    vulkan_row row;
+    row.model = m;
+    for (const auto& [variant, cell] : vulkan_variants) row.*cell = gather_vulkan_cell(L, variant, m);
+    rows.push_back(row);
+  }
+  return rows;
+}
+
+// ---- targets -----------------------------------------------------------------------------------
+
+std::vector<target> batch_targets(const bench_results& b) {
+  const double ms = cpu_ns(b, 0, modified_schlick, "brdf_batch");
+  const double ph = cpu_ns(b, 0, phong, "brdf_batch");
+  const double sc = cpu_ns(b, 0, schlick, "brdf_batch");
+  const double lms = cpu_ns(b, 0, modified_schlick, "lobe_batch");
+  const double lph = cpu_ns(b, 0, phong, "lobe_batch");
+  target vs_phong{"batch_float_vs_phong",
+                  "brdf_batch<modified_schlick, float> at least 20x faster than brdf_batch<phong, float>"};
+  vs_phong.measured = figure(ph / ms);
+  vs_phong.required = ">= 20";
+  vs_phong.met = ph / ms >= target_batch_vs_phong;
+  target vs_schlick{"batch_float_vs_schlick",
+                    "brdf_batch<modified_schlick, float> within 1.5x of brdf_batch<schlick, float> (time ratio)"};
+  vs_schlick.measured = figure(ms / sc);
+  vs_schlick.required = "<= 1.5";
+  vs_schlick.met = ms / sc <= target_batch_vs_schlick;
+  target lobe{"lobe_batch_float_reference",
+              "lobe alone, float batch: modified_schlick and phong ns (issue's reference: 0.34 and 18.6)"};
+  lobe.reference = lobe_reference{figure(lms), figure(lph), figure(lph / lms)};
+  lobe.required = "information";
+  return {vs_phong, vs_schlick, lobe};
+}
+
+// The worst API/hand ratio over the rows `use` accepts, and where ("" when none is finite).
+template <class Accept, class Where>
+std::pair<double, std::string> worst_abstraction(const bench_results& b, Accept use, Where where) {
+  double worst = 0;
+  std::string at;
+  for (const abstraction_row& a : b.abstraction)
+    if (use(a) && std::isfinite(a.api_over_hand) && a.api_over_hand > worst) {
+      worst = a.api_over_hand;
+      at = where(a);
+    }
+  return {worst, at};
+}
+
+std::vector<target> abstraction_targets(const bench_results& b) {
+  const auto [worst, where] = worst_abstraction(
+      b, [](const abstraction_row&) { return true; },
+      [](const abstraction_row& a) { return std::string(a.column) + " " + a.type + " " + a.model; });
+  target any{"scalar_api_vs_hand", "public API no slower than the same formula written by hand (worst API/hand time ratio)"};
+  any.measured = b.abstraction.empty() ? nan_v : worst;
+  any.where = where;
+  any.required = "<= 1.05 (5% measurement margin)";
+  any.met = !b.abstraction.empty() && worst <= 1 + target_abstraction_margin;
+  // The same lobe where its branches always go the same way (u = N.H > 0 for every input):
+  // what is left is the abstraction itself, without the branch mispredictions whose cost
+  // depends on how the compiler lays out each copy (docs/performance.md).
+  const auto [worst_pred, where_pred] = worst_abstraction(
+      b, [](const abstraction_row& a) { return a.model == modified_schlick_half; },
+      [](const abstraction_row& a) { return std::string(a.column) + " " + a.type; });
+  target pred{"scalar_api_vs_hand_predictable",
+              "the same, modified Schlick lobe at u = N.H > 0 (branches predictable; worst API/hand)"};
+  pred.measured = worst_pred > 0 ? worst_pred : nan_v;
+  pred.where = where_pred;
+  pred.required = "<= 1.05 (5% measurement margin)";
+  pred.met = worst_pred > 0 && worst_pred <= 1 + target_abstraction_margin;
+  return {any, pred};
+}
+
+target vulkan_target(const bench_results& b) {
+  const double ms = vulkan_ns(b, modified_schlick);
+  const double ph = vulkan_ns(b, phong);
+  const double base = vulkan_ns(b, "inputs_only");
+  target t{"vulkan_vs_phong",
+           "Vulkan, inputs generated in the shader: modified_schlick / phong throughput ratio (explained in "
+           "docs/performance.md when below 2)"};
+  t.measured = figure(ph / ms);
+  t.measured_net_of_inputs = figure((ph - base) / (ms - base));
+  t.required = "report; explain if < 2";
+  t.met = ph / ms >= target_vulkan_ratio;
+  return t;
+}
+
+std::vector<target> gather_targets(const bench_results& b) {
+  std::vector<target> t = batch_targets(b);
+  for (const target& a : abstraction_targets(b)) t.push_back(a);
+  if (b.vk.available) t.push_back(vulkan_target(b));
+  return t;
+}
+
+bench_results gather(const config& cfg, const collector& col, const vulkan_status& vk, const run_context& run) {
+  const lookup L(col);
+  bench_results b;
+  b.version = std::to_string(SCHLICKBRDF_VERSION_MAJOR) + "." + std::to_string(SCHLICKBRDF_VERSION_MINOR) + "." +
+              std::to_string(SCHLICKBRDF_VERSION_PATCH);
+  b.mode = cfg.quick ? "quick" : "full";
+  b.machine = gather_machine(run);
+  b.cfg = cfg;
+  b.reflect_cosine_positive_fraction = inputs<float>().fraction_reflect_positive;
+  b.models = bench_model_names();
+  for (int t = 0; t < 2; ++t) b.cpu[t] = gather_cpu(L, types[t]);
+  b.abstraction = gather_abstraction(L);
+  b.normalization = gather_norms(L);
+  b.energy = gather_energy(L);
+  b.vk = vk;
+  if (vk.available) b.vulkan = gather_vulkan(L);
+  b.targets = gather_targets(b);
+  return b;
+}
+
+// ---- JSON --------------------------------------------------------------------------------------
+
+// A JSON number, or null for NaN/Inf (JSON has neither).
+json num(double v) { return std::isfinite(v) ? json(v) : json(nullptr); }
+
+json machine_json(const machine_info& m) {
+  return {{"cpu", m.cpu},
+          {"cpus", m.cpus},
+          {"mhz", m.mhz},
+          {"frequency_scaling", m.frequency_scaling},
+          {"kernel", m.kernel},
+          {"load_before", m.run.load_before},
+          {"load_after", m.run.load_after},
+          {"started_utc", m.run.started_utc},
+          {"seconds", m.run.seconds}};
+}
+
+json config_json(const bench_results& b) {
+  return {{"n", b.cfg.n},
+          {"pool_size", pool_size},
+          {"chunk_size", chunk_size},
+          {"seed", input_seed},
+          {"repetitions", b.cfg.repetitions},
+          {"min_time_s", b.cfg.min_time_s},
+          {"statistic", "fastest repetition (ns_per_eval); median also given"},
+          {"clock", "CPU time of the benchmark thread; Vulkan: host time around the dispatch fence"},
+          {"reflect_cosine_positive_fraction", b.reflect_cosine_positive_fraction}};
+}
+
+json cpu_json(const bench_results& b) {
+  json cols = json::array();
+  for (const column& c : cpu_columns) cols.push_back({{"id", c.id}, {"what", c.what}});
+  json results = json::array();
+  for (const cpu_table& t : b.cpu)
+    for (const cpu_row& row : t.rows)
+      for (std::size_t i = 0; i < cpu_column_count; ++i) {
+        if (!row.cells[i]) continue;
+        const cpu_cell& c = *row.cells[i];
+        json e = {{"type", t.type},
+                  {"column", cpu_columns[i].id},
+                  {"model", row.model},
+                  {"ns_per_eval", num(c.ns_per_eval)},
+                  {"ns_per_eval_median", num(c.ns_per_eval_median)},
+                  {"speedup_vs_phong", num(c.speedup_vs_phong)}};
+        if (c.speedup_vs_schlick) e["speedup_vs_schlick"] = num(*c.speedup_vs_schlick);
+        if (c.speedup_vs_ggx) e["speedup_vs_ggx"] = num(*c.speedup_vs_ggx);
+        results.push_back(e);
+      }
+  return {{"unit", "ns per evaluation"}, {"columns", cols}, {"results", results}};
+}
+
+json abstraction_json(const bench_results& b) {
+  json rows = json::array();
+  for (const abstraction_row& a : b.abstraction)
+    rows.push_back({{"type", a.type},
+                    {"column", a.column},
+                    {"model", a.model},
+                    {"api_ns_per_eval", num(a.api_ns_per_eval)},
+                    {"hand_ns_per_eval", num(a.hand_ns_per_eval)},
+                    {"api_over_hand", num(a.api_over_hand)}});
+  return rows;
+}
+
+// Registration order: every float method, then every double one.
+json normalization_json(const bench_results& b) {
+  json rows = json::array();
+  for (int t = 0; t < 2; ++t)
+    for (const norm_row& r : b.normalization) {
+      if (!r.by_type[t]) continue;
+      rows.push_back({{"type", types[t]},
+                      {"model", r.model},
+                      {"method", r.method},
+                      {"ns_per_call", num(r.by_type[t]->ns_per_call)},
+                      {"phong_brdf_evaluations", num(r.by_type[t]->phong_brdf_evaluations)}});
+    }
+  return rows;
+}
+
+json energy_json(const bench_results& b) {
+  json rows = json::array();
+  for (const energy_row& e : b.energy)
+    rows.push_back({{"model", e.model},
+                    {"n", e.n},
+                    {"theta_deg", energy_theta_deg},
+                    {"rel_tol", energy_rel_tol},
+                    {"us_per_call", num(e.us_per_call)},
+                    {"evaluations", num(e.evaluations)},
+                    {"ns_per_evaluation", num(e.ns_per_evaluation)},
+                    {"converged", e.converged},
+                    {"albedo", num(e.albedo)},
+                    {"error_estimate", num(e.error_estimate)},
+                    {"phong_brdf_evaluations", num(e.phong_brdf_evaluations)}});
+  return rows;
+}
+
+json vulkan_cell_json(const char* variant, const std::string& model, const vulkan_cell& c) {
+  json e = {{"variant", variant},
+            {"model", model},
+            {"evaluations_per_s", num(c.evaluations_per_s)},
+            {"ns_per_eval", num(c.ns_per_eval)},
+            {"ms_per_dispatch", num(c.ms_per_dispatch)},
+            {"ms_per_dispatch_median", num(c.ms_per_dispatch_median)},
+            {"speedup_vs_phong", num(c.speedup_vs_phong)}};
+  if (c.ns_per_eval_net) e["ns_per_eval_net"] = num(*c.ns_per_eval_net);
+  if (c.speedup_vs_phong_net) e["speedup_vs_phong_net"] = num(*c.speedup_vs_phong_net);
+  if (c.speedup_vs_schlick) e["speedup_vs_schlick"] = num(*c.speedup_vs_schlick);
+  if (c.speedup_vs_ggx) e["speedup_vs_ggx"] = num(*c.speedup_vs_ggx);
+  return e;
+}
+
+json vulkan_json(const bench_results& b) {
+  const vulkan_status& vk = b.vk;
   json v = {{"available", vk.available}};
   if (!vk.available) {
     v["reason"] = vk.reason;
-  } else {
-    v["device"] = vk.device;
-    v["driver"] = vk.driver;
-    v["validation"] = vk.validation;
-    v["evaluations_per_dispatch"] = vk.evals_per_dispatch;
-    v["invocations"] = vk.invocations;
-    v["evaluations_per_invocation"] = vk.evals_per_invocation;
-    v["buffer_inputs"] = vk.buffer_inputs;
-    json res = json::array();
-    for (const case_info& c : registered_cases()) {
-      if (c.section != "vulkan") continue;
-      const case_result* r = L.find("vulkan", c.column, c.type, c.model);
-      if (!r) continue;
-      const double t = r->min_ns_per_eval();
-      const double phong = L.ns("vulkan", c.column, c.type, "phong");
-      const std::string base_variant = c.column == "direct" ? "generated" : c.column;
-      const double base = L.ns("vulkan", base_variant, c.type, "inputs_only");
-      const double phong_net = phong - base;
-      json e = {{"variant", c.column},
-                {"model", c.model},
-                {"evaluations_per_s", num(1e9 / t)},
-                {"ns_per_eval", num(t)},
-                {"ms_per_dispatch", num(r->min_ns_per_eval() * c.evals_per_iter / 1e6)},
-                {"ms_per_dispatch_median", num(r->median_ns_per_eval() * c.evals_per_iter / 1e6)},
-                {"speedup_vs_phong", num(phong / t)}};
-      if (c.model != "inputs_only") {
-        // Net of the loop without a BRDF (inputs_only of the same variant): the BRDF's own cost.
-        // Below inputs_only's own time it is noise, not a cost: null.
-        const double net = t - base > 0 ? t - base : nan_v;
-        e["ns_per_eval_net"] = num(net);
-        e["speedup_vs_phong_net"] = num(phong_net / net);
-      }
-      if (c.model == "modified_schlick") {
-        e["speedup_vs_schlick"] = num(L.ns("vulkan", c.column, c.type, "schlick") / t);
-        e["speedup_vs_ggx"] = num(L.ns("vulkan", c.column, c.type, "ggx") / t);
-      }
-      res.push_back(e);
-    }
-    v["results"] = res;
+    return v;
   }
-  doc["vulkan"] = v;
+  v["device"] = vk.device;
+  v["driver"] = vk.driver;
+  v["validation"] = vk.validation;
+  v["evaluations_per_dispatch"] = vk.evals_per_dispatch;
+  v["invocations"] = vk.invocations;
+  v["evaluations_per_invocation"] = vk.evals_per_invocation;
+  v["buffer_inputs"] = vk.buffer_inputs;
+  json res = json::array();
+  for (const auto& [variant, cell] : vulkan_variants)
+    for (const vulkan_row& row : b.vulkan)
+      if (row.*cell) res.push_back(vulkan_cell_json(variant, row.model, *(row.*cell)));
+  v["results"] = res;
+  return v;
+}
 
-  // Targets.
+json target_json(const target& t) {
+  json j = {{"id", t.id}, {"what", t.what}, {"required", t.required}};
+  j["measured"] = t.reference ? json{{"modified_schlick_ns", num(t.reference->modified_schlick_ns)},
+                                     {"phong_ns", num(t.reference->phong_ns)},
+                                     {"speedup", num(t.reference->speedup)}}
+                              : num(t.measured);
+  if (t.measured_net_of_inputs) j["measured_net_of_inputs"] = num(*t.measured_net_of_inputs);
+  if (t.where) j["where"] = *t.where;
+  j["met"] = t.met ? json(*t.met) : json(nullptr);
+  return j;
+}
+
+json to_json(const bench_results& b) {
+  json doc;
+  doc["schema"] = "schlickbrdf_bench/1";
+  doc["version"] = b.version;
+  doc["mode"] = b.mode;
+  doc["machine"] = machine_json(b.machine);
+  doc["build"] = {{"compiler", SBRDF_BENCH_COMPILER}, {"flags", SBRDF_BENCH_FLAGS}};
+  doc["config"] = config_json(b);
+  doc["models"] = b.models;
+  doc["cpu"] = cpu_json(b);
+  doc["abstraction"] = abstraction_json(b);
+  doc["normalization"] = normalization_json(b);
+  doc["energy"] = energy_json(b);
+  doc["vulkan"] = vulkan_json(b);
   json targets = json::array();
-  {
-    const double ms = L.ns("cpu", "brdf_batch", "float", "modified_schlick");
-    const double ph = L.ns("cpu", "brdf_batch", "float", "phong");
-    const double sc = L.ns("cpu", "brdf_batch", "float", "schlick");
-    targets.push_back({{"id", "batch_float_vs_phong"},
-                       {"what", "brdf_batch<modified_schlick, float> at least 20x faster than brdf_batch<phong, float>"},
-                       {"measured", num(ph / ms)},
-                       {"required", ">= 20"},
-                       {"met", ph / ms >= target_batch_vs_phong}});
-    targets.push_back({{"id", "batch_float_vs_schlick"},
-                       {"what", "brdf_batch<modified_schlick, float> within 1.5x of brdf_batch<schlick, float> (time ratio)"},
-                       {"measured", num(ms / sc)},
-                       {"required", "<= 1.5"},
-                       {"met", ms / sc <= target_batch_vs_schlick}});
-    const double lms = L.ns("cpu", "lobe_batch", "float", "modified_schlick");
-    const double lph = L.ns("cpu", "lobe_batch", "float", "phong");
-    targets.push_back({{"id", "lobe_batch_float_reference"},
-                       {"what", "lobe alone, float batch: modified_schlick and phong ns (issue's reference: 0.34 and 18.6)"},
-                       {"measured", {{"modified_schlick_ns", num(lms)}, {"phong_ns", num(lph)}, {"speedup", num(lph / lms)}}},
-                       {"required", "information"},
-                       {"met", nullptr}});
-  }
-  {
-    double worst = 0;
-    std::string where;
-    for (const json& a : abst) {
-      const double r = get(a, "api_over_hand");
-      if (std::isfinite(r) && r > worst) {
-        worst = r;
-        where = a["column"].get<std::string>() + " " + a["type"].get<std::string>() + " " +
-                a["model"].get<std::string>();
-      }
-    }
-    targets.push_back({{"id", "scalar_api_vs_hand"},
-                       {"what", "public API no slower than the same formula written by hand (worst API/hand time ratio)"},
-                       {"measured", num(abst.empty() ? nan_v : worst)},
-                       {"where", where},
-                       {"required", "<= 1.05 (5% measurement margin)"},
-                       {"met", !abst.empty() && worst <= 1 + target_abstraction_margin}});
-    // The same lobe where its branches always go the same way (u = N.H > 0 for every input):
-    // what is left is the abstraction itself, without the branch mispredictions whose cost
-    // depends on how the compiler lays out each copy (docs/performance.md).
-    double worst_pred = 0;
-    std::string where_pred;
-    for (const json& a : abst) {
-      const double r = get(a, "api_over_hand");
-      if (a["model"] == "modified_schlick_half" && std::isfinite(r) && r > worst_pred) {
-        worst_pred = r;
-        where_pred = a["column"].get<std::string>() + " " + a["type"].get<std::string>();
-      }
-    }
-    targets.push_back({{"id", "scalar_api_vs_hand_predictable"},
-                       {"what", "the same, modified Schlick lobe at u = N.H > 0 (branches predictable; worst API/hand)"},
-                       {"measured", num(worst_pred > 0 ? worst_pred : nan_v)},
-                       {"where", where_pred},
-                       {"required", "<= 1.05 (5% measurement margin)"},
-                       {"met", worst_pred > 0 && worst_pred <= 1 + target_abstraction_margin}});
-  }
-  if (vk.available) {
-    const double ms = L.ns("vulkan", "generated", "float", "modified_schlick");
-    const double ph = L.ns("vulkan", "generated", "float", "phong");
-    targets.push_back({{"id", "vulkan_vs_phong"},
-                       {"what", "Vulkan, inputs generated in the shader: modified_schlick / phong throughput ratio (explained in docs/performance.md when below 2)"},
-                       {"measured", num(ph / ms)},
-                       {"measured_net_of_inputs", num((ph - L.ns("vulkan", "generated", "float", "inputs_only")) /
-                                                      (ms - L.ns("vulkan", "generated", "float", "inputs_only")))},
-                       {"required", "report; explain if < 2"},
-                       {"met", ph / ms >= target_vulkan_ratio}});
-  }
+  for (const target& t : b.targets) targets.push_back(target_json(t));
   doc["targets"] = targets;
   return doc;
 }
 
-// ---- text rendering ------------------------------------------------------------------------
+// ---- text --------------------------------------------------------------------------------------
 
 std::string fmt(const char* f, double v) {
   if (!std::isfinite(v)) return "-";
@@ -385,156 +674,156 @@ std::string pad(const std::string& s, std::size_t w, bool left = false) {
   return left ? s + std::string(w - s.size(), ' ') : std::string(w - s.size(), ' ') + s;
 }
 
-const json* find_entry(const json& arr, std::initializer_list<std::pair<const char*, std::string>> keys) {
-  for (const json& e : arr) {
-    bool ok = true;
-    for (const auto& k : keys)
-      if (!e.contains(k.first) || !e[k.first].is_string() || e[k.first].get<std::string>() != k.second) ok = false;
-    if (ok) return &e;
-  }
-  return nullptr;
-}
-
-void print_text(std::ostream& os, const json& doc, const config& cfg) {
-  const json& m = doc["machine"];
-  os << "schlickbrdf_bench " << doc["version"].get<std::string>() << " (" << doc["mode"].get<std::string>()
-     << " run, n = " << cfg.n << ")\n";
-  os << "machine: " << m["cpu"].get<std::string>() << ", " << m["cpus"] << " CPUs, " << m["kernel"].get<std::string>()
-     << "; load average " << fmt("%.2f", m["load_before"][0].is_number() ? m["load_before"][0].get<double>() : nan_v)
-     << " before, " << fmt("%.2f", m["load_after"][0].is_number() ? m["load_after"][0].get<double>() : nan_v)
-     << " after (1-minute)\n";
-  os << "build: " << doc["build"]["compiler"].get<std::string>() << ", flags: " << doc["build"]["flags"].get<std::string>()
-     << "\n";
-  os << "Each figure is the fastest of " << cfg.repetitions << " repetition(s), CPU time of the benchmark thread; "
+void print_header(std::ostream& os, const bench_results& b) {
+  const machine_info& m = b.machine;
+  os << "schlickbrdf_bench " << b.version << " (" << b.mode << " run, n = " << b.cfg.n << ")\n";
+  os << "machine: " << m.cpu << ", " << m.cpus << " CPUs, " << m.kernel << "; load average "
+     << fmt("%.2f", m.run.load_before[0]) << " before, " << fmt("%.2f", m.run.load_after[0]) << " after (1-minute)\n";
+  os << "build: " << SBRDF_BENCH_COMPILER << ", flags: " << SBRDF_BENCH_FLAGS << "\n";
+  os << "Each figure is the fastest of " << b.cfg.repetitions << " repetition(s), CPU time of the benchmark thread; "
      << "(Nx) = how many times faster than the pow-based Phong BRDF in the same column and run.\n";
   os << "Inputs: " << pool_size << " seeded upper-hemisphere (N, L, V) triples, " << chunk_size
-     << " per call; R.V > 0 for " << fmt("%.0f", 100 * doc["config"]["reflect_cosine_positive_fraction"].get<double>())
-     << "% of them.\n\n";
+     << " per call; R.V > 0 for " << fmt("%.0f", 100 * b.reflect_cosine_positive_fraction) << "% of them.\n\n";
+}
 
-  const json& cpu = doc["cpu"]["results"];
-  const std::size_t w0 = 22, w = 17;
-  for (const char* type : {"float", "double"}) {
-    os << "CPU, " << type << ": ns per evaluation (x faster than phong)\n";
-    os << pad("model", w0, true);
-    for (const column& c : cpu_columns) os << pad(c.header, w);
-    os << "\n";
-    for (const json& name : doc["models"]) {
-      const std::string mname = name.get<std::string>();
-      os << pad(mname, w0, true);
-      for (const column& c : cpu_columns) {
-        const json* e = find_entry(cpu, {{"type", type}, {"column", c.id}, {"model", mname}});
-        std::string cell = e ? fmt_ns(get(*e, "ns_per_eval")) + " (" + fmt_ratio(get(*e, "speedup_vs_phong")) + ")" : "-";
-        os << pad(cell, w);
-      }
-      os << "\n";
-    }
-    os << pad("modified_schlick time", w0, true);
-    for (const column& c : cpu_columns) {
-      const json* e = find_entry(cpu, {{"type", type}, {"column", c.id}, {"model", "modified_schlick"}});
-      os << pad(e ? fmt("%.2f", 1 / get(*e, "speedup_vs_schlick")) + " schlick" : "-", w);
-    }
-    os << "\n" << pad("modified_schlick vs ggx", w0, true);
-    for (const column& c : cpu_columns) {
-      const json* e = find_entry(cpu, {{"type", type}, {"column", c.id}, {"model", "modified_schlick"}});
-      os << pad(e ? fmt_ratio(get(*e, "speedup_vs_ggx")) + " faster" : "-", w);
-    }
-    os << "\n\n";
+// The two rows under the models: modified_schlick's time in schlick's, and its speedup over ggx.
+void print_cpu_comparisons(std::ostream& os, const cpu_table& t, std::size_t w0, std::size_t w) {
+  const cpu_row* ms = find_row(t, modified_schlick);
+  os << pad("modified_schlick time", w0, true);
+  for (std::size_t i = 0; i < cpu_column_count; ++i) {
+    const cpu_cell* c = ms && ms->cells[i] ? &*ms->cells[i] : nullptr;
+    os << pad(c ? fmt("%.2f", 1 / c->speedup_vs_schlick.value_or(nan_v)) + " schlick" : "-", w);
   }
+  os << "\n" << pad("modified_schlick vs ggx", w0, true);
+  for (std::size_t i = 0; i < cpu_column_count; ++i) {
+    const cpu_cell* c = ms && ms->cells[i] ? &*ms->cells[i] : nullptr;
+    os << pad(c ? fmt_ratio(c->speedup_vs_ggx.value_or(nan_v)) + " faster" : "-", w);
+  }
+  os << "\n\n";
+}
+
+void print_cpu(std::ostream& os, const cpu_table& t) {
+  const std::size_t w0 = 22, w = 17;
+  os << "CPU, " << t.type << ": ns per evaluation (x faster than phong)\n";
+  os << pad("model", w0, true);
+  for (const column& c : cpu_columns) os << pad(c.header, w);
+  os << "\n";
+  for (const cpu_row& row : t.rows) {
+    os << pad(row.model, w0, true);
+    for (const std::optional<cpu_cell>& c : row.cells)
+      os << pad(c ? fmt_ns(c->ns_per_eval) + " (" + fmt_ratio(c->speedup_vs_phong) + ")" : "-", w);
+    os << "\n";
+  }
+  print_cpu_comparisons(os, t, w0, w);
+}
+
+void print_columns(std::ostream& os) {
   os << "Columns:\n";
   for (const column& c : cpu_columns) os << "  " << pad(c.header, 13, true) << c.what << "\n";
   os << "  ggx = Filament's D_GGX * V_SmithGGXCorrelated (bench/ggx.hpp), alpha = sqrt(2 / (n + 2)); its lobe is D.\n\n";
+}
 
+void print_abstraction(std::ostream& os, const bench_results& b) {
   os << "Abstraction: public API vs the same formula written by hand, ns per evaluation\n";
   os << pad("column", 17, true) << pad("type", 8, true) << pad("model", 23, true) << pad("API", 9) << pad("hand", 9)
      << pad("API/hand", 10) << "\n";
-  for (const json& a : doc["abstraction"]) {
-    os << pad(a["column"].get<std::string>(), 17, true) << pad(a["type"].get<std::string>(), 8, true)
-       << pad(a["model"].get<std::string>(), 23, true) << pad(fmt_ns(get(a, "api_ns_per_eval")), 9)
-       << pad(fmt_ns(get(a, "hand_ns_per_eval")), 9) << pad(fmt("%.3f", get(a, "api_over_hand")), 10) << "\n";
-  }
+  for (const abstraction_row& a : b.abstraction)
+    os << pad(a.column, 17, true) << pad(a.type, 8, true) << pad(a.model, 23, true) << pad(fmt_ns(a.api_ns_per_eval), 9)
+       << pad(fmt_ns(a.hand_ns_per_eval), 9) << pad(fmt("%.3f", a.api_over_hand), 10) << "\n";
   os << "\n";
+}
 
+std::string norm_cell(const std::optional<norm_cost>& c) {
+  return c ? fmt_ns(c->ns_per_call) + " (=" + fmt("%.2f", c->phong_brdf_evaluations) + ")" : std::string("-");
+}
+
+void print_norms(std::ostream& os, const bench_results& b) {
   os << "Normalization cost per call, n log-uniform in [1, 1000]: ns (= cost in Phong BRDF evaluations, cos scalar)\n";
   os << pad("model", 22, true) << pad("method", 8, true) << pad("float", 20) << pad("double", 20) << "\n";
-  for (const json& e : doc["normalization"]) {
-    if (e["type"] != "float") continue;
-    const json* d = find_entry(doc["normalization"], {{"type", "double"},
-                                                      {"model", e["model"].get<std::string>()},
-                                                      {"method", e["method"].get<std::string>()}});
-    auto cell = [](const json* x) {
-      return x ? fmt_ns(get(*x, "ns_per_call")) + " (=" + fmt("%.2f", get(*x, "phong_brdf_evaluations")) + ")"
-               : std::string("-");
-    };
-    os << pad(e["model"].get<std::string>(), 22, true) << pad(e["method"].get<std::string>(), 8, true)
-       << pad(cell(&e), 20) << pad(cell(d), 20) << "\n";
+  for (const norm_row& r : b.normalization) {
+    if (!r.by_type[0]) continue;
+    os << pad(r.model, 22, true) << pad(r.method, 8, true) << pad(norm_cell(r.by_type[0]), 20)
+       << pad(norm_cell(r.by_type[1]), 20) << "\n";
   }
   os << "\n";
+}
 
+void print_energy(std::ostream& os, const bench_results& b) {
   os << "Energy check: one directional albedo at 60 degrees to 1e-10 relative (double, adaptive Gauss-Kronrod)\n";
   os << pad("model", 22, true) << pad("n", 7) << pad("us/call", 10) << pad("evals", 8) << pad("ns/eval", 9)
      << pad("= Phong", 9) << pad("conv", 6) << pad("albedo", 20) << "\n";
-  for (const json& e : doc["energy"]) {
-    os << pad(e["model"].get<std::string>(), 22, true) << pad(fmt("%.0e", get(e, "n")), 7)
-       << pad(fmt("%.1f", get(e, "us_per_call")), 10) << pad(fmt("%.0f", get(e, "evaluations")), 8)
-       << pad(fmt_ns(get(e, "ns_per_evaluation")), 9) << pad(fmt("%.0f", get(e, "phong_brdf_evaluations")), 9)
-       << pad(e["converged"].get<bool>() ? "yes" : "NO", 6) << pad(fmt("%.15f", get(e, "albedo")), 20) << "\n";
-  }
+  for (const energy_row& e : b.energy)
+    os << pad(e.model, 22, true) << pad(fmt("%.0e", e.n), 7) << pad(fmt("%.1f", e.us_per_call), 10)
+       << pad(fmt("%.0f", e.evaluations), 8) << pad(fmt_ns(e.ns_per_evaluation), 9)
+       << pad(fmt("%.0f", e.phong_brdf_evaluations), 9) << pad(e.converged ? "yes" : "NO", 6)
+       << pad(fmt("%.15f", e.albedo), 20) << "\n";
   os << "  (= Phong: the call's cost in scalar double Phong BRDF evaluations)\n\n";
+}
 
-  const json& v = doc["vulkan"];
-  if (!v["available"].get<bool>()) {
-    os << "Vulkan: skipped: " << v["reason"].get<std::string>() << "\n\n";
+// "rate (ratio)" and "net (ratio)" of one variant's cell, "-" where there is none.
+std::string vulkan_rate(const std::optional<vulkan_cell>& c) {
+  return c ? fmt("%.0f", c->evaluations_per_s / 1e6) + " (" + fmt_ratio(c->speedup_vs_phong) + ")" : "-";
+}
+std::string vulkan_net(const std::optional<vulkan_cell>& c) {
+  if (!c || !c->ns_per_eval_net || !std::isfinite(*c->ns_per_eval_net)) return "-";
+  return fmt("%.3f", *c->ns_per_eval_net) + " (" + fmt_ratio(c->speedup_vs_phong_net.value_or(nan_v)) + ")";
+}
+
+void print_vulkan_table(std::ostream& os, const bench_results& b) {
+  os << pad("model", 22, true) << pad("generated: M evals/s", 24) << pad("net of inputs: ns/eval", 26)
+     << pad("buffer: M evals/s", 22) << pad("net: ns/eval", 20) << "\n";
+  for (const vulkan_row& row : b.vulkan)
+    os << pad(row.model, 22, true) << pad(vulkan_rate(row.generated), 24) << pad(vulkan_net(row.generated), 26)
+       << pad(vulkan_rate(row.buffer), 22) << pad(vulkan_net(row.buffer), 20) << "\n";
+  const vulkan_row* ms = find_row(b.vulkan, modified_schlick);
+  if (ms && ms->direct && ms->generated)
+    os << "  specialization check: sbrdf_modified_schlick_brdf called by name "
+       << fmt("%.0f", ms->direct->evaluations_per_s / 1e6) << " M evals/s, through the specialized sbrdf_brdf switch "
+       << fmt("%.0f", ms->generated->evaluations_per_s / 1e6) << " M evals/s\n";
+}
+
+void print_vulkan(std::ostream& os, const bench_results& b) {
+  const vulkan_status& vk = b.vk;
+  if (!vk.available) {
+    os << "Vulkan: skipped: " << vk.reason << "\n\n";
+    return;
+  }
+  os << "Vulkan: " << vk.driver << "\n";
+  os << "  " << vk.evals_per_dispatch << " evaluations per dispatch (" << vk.invocations << " invocations x "
+     << vk.evals_per_invocation << "); host time around the fence, fastest dispatch; validation "
+     << (vk.validation ? "on" : "off") << "\n";
+  print_vulkan_table(os, b);
+  os << "  (Nx) = throughput relative to phong's; inputs_only = the same loop with no BRDF (input generation or loads,\n"
+     << "  accumulation); net = time per evaluation minus inputs_only's, with its ratio to phong's net time\n\n";
+}
+
+void print_target(std::ostream& os, const target& t) {
+  std::string state = !t.met ? "info" : *t.met ? "met" : "NOT MET";
+  if (t.id == "vulkan_vs_phong" && !t.met.value_or(false)) state = "below 2x: see docs/performance.md";
+  os << "  [" << state << "] " << t.what << ": ";
+  if (t.reference) {
+    os << "modified_schlick " << fmt_ns(t.reference->modified_schlick_ns) << " ns, phong "
+       << fmt_ns(t.reference->phong_ns) << " ns (" << fmt_ratio(t.reference->speedup) << ")";
   } else {
-    os << "Vulkan: " << v["driver"].get<std::string>() << "\n";
-    os << "  " << v["evaluations_per_dispatch"] << " evaluations per dispatch (" << v["invocations"]
-       << " invocations x " << v["evaluations_per_invocation"]
-       << "); host time around the fence, fastest dispatch; validation " << (v["validation"].get<bool>() ? "on" : "off")
-       << "\n";
-    os << pad("model", 22, true) << pad("generated: M evals/s", 24) << pad("net of inputs: ns/eval", 26)
-       << pad("buffer: M evals/s", 22) << pad("net: ns/eval", 20) << "\n";
-    std::vector<std::string> names = {"inputs_only"};
-    for (const json& n : doc["models"]) names.push_back(n.get<std::string>());
-    for (const std::string& mname : names) {
-      os << pad(mname, 22, true);
-      for (const char* variant : {"generated", "buffer"}) {
-        const json* e = find_entry(v["results"], {{"variant", variant}, {"model", mname}});
-        std::string rate = e ? fmt("%.0f", get(*e, "evaluations_per_s") / 1e6) + " (" +
-                                   fmt_ratio(get(*e, "speedup_vs_phong")) + ")"
-                             : "-";
-        std::string net = e && e->contains("ns_per_eval_net") && (*e)["ns_per_eval_net"].is_number()
-                              ? fmt("%.3f", get(*e, "ns_per_eval_net")) + " (" + fmt_ratio(get(*e, "speedup_vs_phong_net")) + ")"
-                              : "-";
-        os << pad(rate, std::string(variant) == "generated" ? 24 : 22) << pad(net, std::string(variant) == "generated" ? 26 : 20);
-      }
-      os << "\n";
-    }
-    const json* direct = find_entry(v["results"], {{"variant", "direct"}, {"model", "modified_schlick"}});
-    const json* spec = find_entry(v["results"], {{"variant", "generated"}, {"model", "modified_schlick"}});
-    if (direct && spec)
-      os << "  specialization check: sbrdf_modified_schlick_brdf called by name " << fmt("%.0f", get(*direct, "evaluations_per_s") / 1e6)
-         << " M evals/s, through the specialized sbrdf_brdf switch " << fmt("%.0f", get(*spec, "evaluations_per_s") / 1e6)
-         << " M evals/s\n";
-    os << "  (Nx) = throughput relative to phong's; inputs_only = the same loop with no BRDF (input generation or loads,\n"
-       << "  accumulation); net = time per evaluation minus inputs_only's, with its ratio to phong's net time\n\n";
+    os << fmt("%.3f", t.measured);
+    if (t.where && !t.where->empty()) os << " (" << *t.where << ")";
+    if (t.measured_net_of_inputs) os << " (" << fmt("%.3f", *t.measured_net_of_inputs) << " net of inputs_only)";
+    os << ", required " << t.required;
   }
+  os << "\n";
+}
 
-  os << "Targets" << (cfg.quick ? " (a --quick run is one short repetition: judge the targets on a full run)" : "")
+void print_text(std::ostream& os, const bench_results& b) {
+  print_header(os, b);
+  for (const cpu_table& t : b.cpu) print_cpu(os, t);
+  print_columns(os);
+  print_abstraction(os, b);
+  print_norms(os, b);
+  print_energy(os, b);
+  print_vulkan(os, b);
+  os << "Targets" << (b.cfg.quick ? " (a --quick run is one short repetition: judge the targets on a full run)" : "")
      << "\n";
-  for (const json& t : doc["targets"]) {
-    std::string state = t["met"].is_null() ? "info" : t["met"].get<bool>() ? "met" : "NOT MET";
-    if (t["id"] == "vulkan_vs_phong" && !t["met"].get<bool>()) state = "below 2x: see docs/performance.md";
-    os << "  [" << state << "] " << t["what"].get<std::string>() << ": ";
-    if (t["measured"].is_object()) {
-      os << "modified_schlick " << fmt_ns(get(t["measured"], "modified_schlick_ns")) << " ns, phong "
-         << fmt_ns(get(t["measured"], "phong_ns")) << " ns (" << fmt_ratio(get(t["measured"], "speedup")) << ")";
-    } else {
-      os << fmt("%.3f", get(t, "measured"));
-      if (t.contains("where") && !t["where"].get<std::string>().empty()) os << " (" << t["where"].get<std::string>() << ")";
-      if (t.contains("measured_net_of_inputs")) os << " (" << fmt("%.3f", get(t, "measured_net_of_inputs")) << " net of inputs_only)";
-      os << ", required " << t["required"].get<std::string>();
-    }
-    os << "\n";
-  }
+  for (const target& t : b.targets) print_target(os, t);
 }
 
 }  // namespace
@@ -555,15 +844,15 @@ void end_run(run_context& run) {
 
 bool print_report(std::ostream& os, const config& cfg, const collector& results, const vulkan_status& vk,
                   const run_context& run) {
-  const json doc = build_document(cfg, results, vk, run);
+  const bench_results b = gather(cfg, results, vk, run);
   if (cfg.json) {
-    os << doc.dump(2) << "\n";
+    os << to_json(b).dump(2) << "\n";
   } else {
-    print_text(os, doc, cfg);
+    print_text(os, b);
   }
   if (cfg.json_out.empty()) return true;
   std::ofstream f(cfg.json_out);
-  f << doc.dump(2) << "\n";
+  f << to_json(b).dump(2) << "\n";
   return static_cast<bool>(f.flush());
 }
 

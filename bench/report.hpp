@@ -1,6 +1,6 @@
 #pragma once
-// The output: one JSON document with every figure and ratio (--json), or the readable tables
-// rendered from that same document.
+// The output: one JSON document with every figure and ratio (--json), or the readable tables;
+// both printed from the same typed results (report.cpp).
 
 #include <ostream>
 #include <string>
