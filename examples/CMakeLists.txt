@@ -11,7 +11,9 @@ add_executable(schlickbrdf_app main.cpp)
 set_target_properties(schlickbrdf_app PROPERTIES OUTPUT_NAME schlickbrdf)
 target_link_libraries(schlickbrdf_app PRIVATE schlickbrdf_cli schlickbrdf_warnings)
 
-# Example programs, each in its own folder (added as they exist).
+# The sphere grid the picture programs share (no GPU dependency), then the example programs,
+# each in its own folder (added as they exist).
+add_subdirectory(scene)
 foreach(example render_spheres viewer cpu_render)
   if(EXISTS "${CMAKE_CURRENT_SOURCE_DIR}/${example}/CMakeLists.txt")
     add_subdirectory(${example})

@@ -14,7 +14,7 @@
 
 #include <schlickbrdf/sampling.hpp>
 
-#include "labels.hpp"
+#include "text.hpp"
 
 namespace cpu_render {
 
@@ -150,11 +150,13 @@ const char* sampling_name(sampling s) {
   return s == sampling::brdf ? "brdf" : s == sampling::mis ? "mis" : "cosine";
 }
 
-std::vector<double> default_ns() { return {2.0, 10.0, 50.0, 250.0, 1000.0}; }
+std::vector<double> default_ns() {
+  const std::vector<float> ns = sbrdf_example::default_ns();
+  return {ns.begin(), ns.end()};
+}
 
 options with_defaults(options o) {
-  if (o.models.empty())
-    for (const sb::model_info& mi : sb::model_table) o.models.push_back(mi.id);
+  if (o.models.empty()) o.models = sbrdf_example::all_models();
   if (o.ns.empty()) o.ns = default_ns();
   return o;
 }
@@ -181,32 +183,8 @@ std::string check_options(const options& o) {
 }
 
 grid_layout make_layout(const options& o) {
-  grid_layout g;
-  g.width = o.width;
-  g.height = o.height;
-  g.rows = static_cast<int>(o.models.size());
-  g.cols = static_cast<int>(o.ns.size());
-  if (g.rows < 1 || g.cols < 1) return g;
-  // Font units: stb_easy_font glyphs are 9 units tall (descenders included), 12 per line; one
-  // font unit per pixel up to 300 px, then 2 and 3.
-  g.text_scale = std::clamp(std::min(o.width, o.height) / 300, 1, 3);
-  const int s = g.text_scale;
-  g.line_height = 12 * s;
-  // The left margin fits the longest name of the whole table, so the grid does not move when the
-  // models change.
-  int longest = 0;
-  for (const sb::model_info& mi : sb::model_table) longest = std::max(longest, text_width(mi.name));
-  g.left = (longest + 10) * s;
-  g.top = g.line_height + 4 * s;
-  g.bottom = g.line_height + 4 * s;
-  const int avail_w = o.width - g.left, avail_h = o.height - g.top - g.bottom;
-  const int cell_px = std::min(avail_w / g.cols, avail_h / g.rows);
-  if (cell_px < 4) return g;  // cell = 0: too small (check_options says so)
-  g.cell = cell_px;
-  g.x0 = g.left + (avail_w - g.cols * g.cell) / 2;
-  g.y0 = g.top + (avail_h - g.rows * g.cell) / 2;
-  g.radius = radius_fraction * static_cast<float>(g.cell);
-  return g;
+  return sbrdf_example::layout_grid(o.width, o.height, static_cast<int>(o.models.size()),
+                                    static_cast<int>(o.ns.size()));
 }
 
 cell make_cell(const options& o, int row, int col) {
@@ -268,19 +246,6 @@ std::uint64_t pixel_seed(std::uint64_t seed, int x, int y, int w) {
 
 glm::dvec3 furnace_normal(const glm::vec3& N) { return glm::normalize(glm::dvec3(N)); }
 
-float srgb_encode(float linear) {
-  float c = linear > 0.0f ? linear : 0.0f;  // NaN -> 0
-  c = c < 1.0f ? c : 1.0f;
-  // 0.0031308 and 12.92: the linear toe of IEC 61966-2-1; 1.055, 1/2.4, 0.055: its power segment.
-  // 0.41666666666666667 = 1/2.4 written out, the constant the shader uses.
-  return c <= 0.0031308f ? 12.92f * c : 1.055f * std::pow(c, 0.41666666666666667f) - 0.055f;
-}
-
-std::uint8_t to_unorm8(float x) {
-  const double c = x > 0.0f ? (x < 1.0f ? static_cast<double>(x) : 1.0) : 0.0;
-  return static_cast<std::uint8_t>(std::lround(c * 255.0));
-}
-
 std::uint8_t encode_channel(float radiance, float exposure) {
   const float e = exposure * radiance;
   return to_unorm8(srgb_encode(e / (1.0f + e)));  // Reinhard
@@ -288,19 +253,10 @@ std::uint8_t encode_channel(float radiance, float exposure) {
 
 namespace {
 
-std::string format_n(double n) {
-  char buf[32];
-  std::snprintf(buf, sizeof buf, "n=%g", static_cast<double>(static_cast<float>(n)));
-  return buf;
-}
-
 std::string caption(const options& o, const glm::vec3& L) {
   char buf[200];
-  if (o.kind == scene::spheres) {
-    std::snprintf(buf, sizeof buf, "light (%.2f, %.2f, %.2f), exposure %g, Reinhard x/(1+x), sRGB",
-                  static_cast<double>(L.x), static_cast<double>(L.y), static_cast<double>(L.z),
-                  static_cast<double>(o.exposure));
-  } else if (o.false_color) {
+  if (o.kind == scene::spheres) return sbrdf_example::scene_caption(L, o.exposure);
+  if (o.false_color) {
     std::snprintf(buf, sizeof buf, "furnace, %d spp %s: blue loss, red gain, full at %g",
                   o.spp, sampling_name(o.sampler), static_cast<double>(o.false_color_range));
   } else {
@@ -310,23 +266,12 @@ std::string caption(const options& o, const glm::vec3& L) {
   return buf;
 }
 
-// Labels of render_spheres: model names left of the rows, "n=..." above the columns, a caption
-// line in the bottom margin.
-std::vector<label> grid_labels(const options& o, const grid_layout& g, const glm::vec3& L) {
-  const int s = g.text_scale;
-  const float fs = static_cast<float>(s);
-  std::vector<label> out;
-  for (int r = 0; r < g.rows; ++r) {
-    std::string name = sb::info(o.models[static_cast<std::size_t>(r)]).name;
-    const float w = static_cast<float>(text_width(name) * s);
-    out.push_back({name, static_cast<float>(g.x0) - 6.0f * fs - w, g.center_y(r) - 4.5f * fs, s});
-  }
-  for (int c = 0; c < g.cols; ++c) {
-    std::string text = format_n(o.ns[static_cast<std::size_t>(c)]);
-    const float w = static_cast<float>(text_width(text) * s);
-    out.push_back({text, g.center_x(c) - 0.5f * w, static_cast<float>(g.y0 - g.line_height), s});
-  }
-  out.push_back({caption(o, L), static_cast<float>(4 * s), static_cast<float>(g.height - g.bottom + 3 * s), s});
+// The grid's labels (model names, "n=..." with n as a float, as render_spheres stores it) and
+// the caption line, in cpu_render's own label style.
+std::vector<sbrdf_example::label> picture_labels(const options& o, const grid_layout& g, const glm::vec3& L) {
+  const std::vector<float> ns(o.ns.begin(), o.ns.end());
+  std::vector<sbrdf_example::label> out = sbrdf_example::grid_labels(g, o.models, ns, sbrdf_example::cpu_label_style);
+  out.push_back(sbrdf_example::caption_label(g, caption(o, L), sbrdf_example::cpu_label_style));
   return out;
 }
 
@@ -351,7 +296,8 @@ void encode(const options& o, const grid_layout& g, const glm::vec3& L, image& i
   }
   if (!o.labels) return;
   const std::array<std::uint8_t, 3>& color = furnace ? furnace_label_rgb8 : label_rgb8;
-  for (const label& l : grid_labels(o, g, L)) draw_label(img.rgb.data(), img.width, img.height, l, color.data());
+  for (const sbrdf_example::label& l : picture_labels(o, g, L))
+    sbrdf_example::draw_label_rgb(img.rgb.data(), img.width, img.height, l, color.data());
 }
 
 }  // namespace

@@ -8,7 +8,8 @@
 //    radiance 1; each pixel is a Monte Carlo estimate (double) of the reflected radiance, whose
 //    expected value is the directional albedo rho(acos(N.V)) of the core's quadrature.
 //
-// Conventions, those of examples/common_vk/scene.hpp (docs/cpu_render.md lists them):
+// Conventions, those of render_spheres (docs/cpu_render.md lists them); the grid, its colours and
+// labels and the display encoding are the ones of examples/scene/sphere_grid.hpp:
 //  * camera space: x right, y up, z toward the viewer; orthographic, V = (0, 0, 1) everywhere;
 //  * pixel (x, y), y down, evaluated once at its centre (x + 0.5, y + 0.5);
 //  * layout: margins for labels (model names left, "n=..." above, a caption below), square
@@ -34,8 +35,19 @@
 
 #include <schlickbrdf/schlickbrdf.hpp>
 
+#include "sphere_grid.hpp"
+
 namespace cpu_render {
 namespace sb = schlickbrdf;
+
+// The sphere grid shared with render_spheres and the viewer.
+using sbrdf_example::ambient_color;
+using sbrdf_example::background_rgb8;
+using sbrdf_example::grid_layout;
+using sbrdf_example::label_rgb8;
+using sbrdf_example::light_color;
+using sbrdf_example::srgb_encode;  // float: IEC 61966-2-1 of a linear value clamped to [0, 1]
+using sbrdf_example::to_unorm8;    // round(255 x) of x clamped to [0, 1] (Vulkan's UNORM conversion)
 
 enum class scene { spheres, furnace };
 // How the furnace picks the direction L of each sample.
@@ -46,16 +58,8 @@ enum class sampling { cosine, brdf, mis };
 // "cosine", "brdf", "mis".
 const char* sampling_name(sampling s);
 
-
-// Colours of the picture (linear radiance unless 8-bit), as in examples/common_vk/scene.hpp.
-constexpr std::array<float, 3> light_color{1.0f, 0.96f, 0.90f};      // irradiance E per channel
-constexpr std::array<float, 3> ambient_color{0.020f, 0.024f, 0.032f};  // sRGB about (37, 41, 49)
-constexpr std::array<std::uint8_t, 3> background_rgb8{14, 14, 18};
-constexpr std::array<std::uint8_t, 3> label_rgb8{200, 200, 205};
 // Furnace labels: dark, the sky behind them is mid grey (sRGB 188 at exposure 1).
 constexpr std::array<std::uint8_t, 3> furnace_label_rgb8{20, 20, 24};
-// Sphere radius as a fraction of the cell: leaves 10% of the cell between neighbours.
-constexpr float radius_fraction = 0.45f;
 
 struct options {
   scene kind = scene::spheres;
@@ -90,19 +94,8 @@ options with_defaults(options o);
 // Empty when o (after with_defaults) can be rendered, else one line saying what is wrong.
 std::string check_options(const options& o);
 
-// Where the grid goes in the image (examples/common_vk/scene.cpp's make_layout, same formula).
-struct grid_layout {
-  int width = 0, height = 0;
-  int rows = 0, cols = 0;
-  int text_scale = 1;  // stb_easy_font pixels per font unit
-  int line_height = 0;
-  int left = 0, top = 0, bottom = 0;  // margins
-  int cell = 0;  // pixels per (square) cell; 0 when the image is too small
-  int x0 = 0, y0 = 0;  // top-left corner of the grid
-  float radius = 0;  // sphere radius in pixels
-  float center_x(int col) const { return static_cast<float>(x0 + col * cell) + 0.5f * static_cast<float>(cell); }
-  float center_y(int row) const { return static_cast<float>(y0 + row * cell) + 0.5f * static_cast<float>(cell); }
-};
+// Where the grid goes in the image: sbrdf_example::layout_grid of o's size, models and ns (cell 0
+// when the image is too small).
 grid_layout make_layout(const options& o);
 
 // One cell of the grid: its model, specularity and the coefficient every pixel uses.
@@ -156,10 +149,6 @@ struct image {
 // end; may be empty. o must pass check_options.
 image render(const options& o, const std::function<void(int, int)>& progress);
 
-// sRGB encoding (IEC 61966-2-1) of a linear value, clamped to [0, 1] first.
-float srgb_encode(float linear);
-// round(255 x) of x clamped to [0, 1] (Vulkan's UNORM conversion).
-std::uint8_t to_unorm8(float x);
 // Display value of one linear radiance: to_unorm8(srgb_encode(reinhard(exposure * radiance))).
 std::uint8_t encode_channel(float radiance, float exposure);
 

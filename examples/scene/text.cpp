@@ -1,13 +1,12 @@
-// See text.hpp.
+// See text.hpp. stb_easy_font is static functions in a header: this is its one includer.
 #include "text.hpp"
 
 #include <stb/stb_easy_font.h>
 
 #include <algorithm>
 #include <cmath>
-#include <cstring>
 
-#include "scene.hpp"
+#include "sphere_grid.hpp"
 
 namespace sbrdf_example {
 namespace {
@@ -17,6 +16,21 @@ struct easy_vertex {
   unsigned char rgba[4];
 };
 static_assert(sizeof(easy_vertex) == 16, "stb_easy_font vertex layout");
+
+// Calls paint(x, y) for every pixel of a width x height image whose centre lies in a glyph
+// rectangle of l.
+template <class Paint>
+void for_each_label_pixel(const label& l, int width, int height, Paint paint) {
+  for (const text_rect& r : text_rects(l)) {
+    // Pixel x is covered when its centre x + 0.5 lies in [x0, x1).
+    const int xa = std::max(0, static_cast<int>(std::ceil(r.x0 - 0.5f)));
+    const int xb = std::min(width, static_cast<int>(std::ceil(r.x1 - 0.5f)));
+    const int ya = std::max(0, static_cast<int>(std::ceil(r.y0 - 0.5f)));
+    const int yb = std::min(height, static_cast<int>(std::ceil(r.y1 - 0.5f)));
+    for (int y = ya; y < yb; ++y)
+      for (int x = xa; x < xb; ++x) paint(x, y);
+  }
+}
 }  // namespace
 
 int text_width(const std::string& text) {
@@ -28,7 +42,7 @@ int text_width(const std::string& text) {
 std::vector<text_rect> text_rects(const label& l) {
   std::vector<char> buf(l.text.begin(), l.text.end());
   buf.push_back('\0');
-  // The header's own estimate is ~270 bytes per character; 4 quads of 64 bytes is its worst case.
+  // 32 vertices (8 quads) per character: above stb_easy_font's worst case of ~270 bytes a character.
   std::vector<easy_vertex> verts((l.text.size() + 1) * 32);
   const int quads = stb_easy_font_print(0, 0, buf.data(), nullptr, verts.data(),
                                         static_cast<int>(verts.size() * sizeof(easy_vertex)));
@@ -49,21 +63,22 @@ std::vector<text_rect> text_rects(const label& l) {
 }
 
 void draw_label(rgba_image& image, const label& l, const std::uint8_t rgb[3]) {
-  for (const text_rect& r : text_rects(l)) {
-    // Pixel x is covered when its centre x + 0.5 lies in [x0, x1).
-    const int xa = std::max(0, static_cast<int>(std::ceil(r.x0 - 0.5f)));
-    const int xb = std::min(image.width, static_cast<int>(std::ceil(r.x1 - 0.5f)));
-    const int ya = std::max(0, static_cast<int>(std::ceil(r.y0 - 0.5f)));
-    const int yb = std::min(image.height, static_cast<int>(std::ceil(r.y1 - 0.5f)));
-    for (int y = ya; y < yb; ++y)
-      for (int x = xa; x < xb; ++x) {
-        std::uint8_t* p = image.at(x, y);
-        p[0] = rgb[0];
-        p[1] = rgb[1];
-        p[2] = rgb[2];
-        p[3] = 255;
-      }
-  }
+  for_each_label_pixel(l, image.width, image.height, [&](int x, int y) {
+    std::uint8_t* p = image.at(x, y);
+    p[0] = rgb[0];
+    p[1] = rgb[1];
+    p[2] = rgb[2];
+    p[3] = 255;
+  });
+}
+
+void draw_label_rgb(std::uint8_t* rgb_pixels, int width, int height, const label& l, const std::uint8_t rgb[3]) {
+  for_each_label_pixel(l, width, height, [&](int x, int y) {
+    std::uint8_t* p = rgb_pixels + 3 * (static_cast<std::size_t>(y) * static_cast<std::size_t>(width) + static_cast<std::size_t>(x));
+    p[0] = rgb[0];
+    p[1] = rgb[1];
+    p[2] = rgb[2];
+  });
 }
 
 }  // namespace sbrdf_example

@@ -1,7 +1,8 @@
 #pragma once
 // Labels with stb_easy_font (Debian libstb-dev): the font is made of axis-aligned quads, so the
-// same rectangles are filled on the CPU (render_spheres, into the read-back image) and drawn as
-// triangles on the GPU (the viewer's overlay).
+// same rectangles are filled on the CPU (render_spheres into its read-back image, cpu_render into
+// its RGB image) and drawn as triangles on the GPU (the viewer's overlay). A pixel takes the label
+// colour when its centre lies in one of them.
 
 #include <cstdint>
 #include <string>
@@ -28,7 +29,9 @@ struct rgba_image {
   const std::uint8_t* at(int x, int y) const { return &pixels[(static_cast<std::size_t>(y) * width + x) * 4]; }
 };
 
-// Fills every pixel whose centre lies in a glyph rectangle (clipped to the image).
+// Fills every pixel whose centre lies in a glyph rectangle (clipped to the image): opaque in an
+// RGBA image, or in an RGB one (3 bytes per pixel, rows top to bottom).
 void draw_label(rgba_image& image, const label& l, const std::uint8_t rgb[3]);
+void draw_label_rgb(std::uint8_t* rgb_pixels, int width, int height, const label& l, const std::uint8_t rgb[3]);
 
 }  // namespace sbrdf_example
