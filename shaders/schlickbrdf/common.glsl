@@ -161,10 +161,8 @@ bool sbrdf_above_horizon(float NoL, float NoV) {
 // with P a polynomial of degree D (coefficients p[0..D], p[i] multiplies s^i). The modified
 // Schlick lobe has C = 1.25, k = 2; Schlick's has C = 1, k = 1; s0 = 0 for the reflection
 // parametrization and 1/sqrt(2) for the half-vector one (docs/normalization.md derives the P).
-// GLSL has no templates: rational_moment<T, D> is written out once per degree the core
-// instantiates, sbrdf_rational_moment_2 (p[3]) and sbrdf_rational_moment_4 (p[5]); the two
-// bodies are identical except for D. (A macro cannot generate them: GLSL 3.30 has no line
-// continuation.)
+// GLSL has no templates: the degree D, a template parameter of rational_moment<T, D>, is an
+// argument of sbrdf_rational_moment, and p has room for the largest degree the core uses (4).
 //
 // Two evaluations, chosen by z = (w(1) - w(s0)) / (w(1) + w(s0)) = (C - n)(1 - s0) / (w0 + C):
 //  * |z| < 1/2: a power series in z. With s = sm + hs v (v in [-1, 1]) w = m (1 + z v), so
@@ -197,97 +195,10 @@ float sbrdf_integer_power(float x, int e) {
   return r;
 }
 
-// detail::rational_moment<float, 2>.
-float sbrdf_rational_moment_2(float p[3], float n, float C, int k, float s0) {
-  SBRDF_PRECISE float w0 = n * (1.0 - s0) + C * s0;  // same stable form as the lobe
-  float w1 = C;
-  SBRDF_PRECISE float z = (C - n) * (1.0 - s0) / (w0 + w1);
-
-  if (abs(z) < sbrdf_rational_moment_series_limit) {
-    SBRDF_PRECISE float sm = 0.5 * (1.0 + s0);
-    SBRDF_PRECISE float hs = 0.5 * (1.0 - s0);
-    SBRDF_PRECISE float m = 0.5 * (w0 + w1);
-    // r_i: coefficients of R(v) = P(sm + hs v) = sum_j p_j (sm + hs v)^j.
-    float r[3];
-    float rmax = 0.0;
-    SBRDF_PRECISE float hs_i = 1.0;
-    for (int i = 0; i <= 2; ++i) {
-      SBRDF_PRECISE float acc = 0.0;
-      SBRDF_PRECISE float binom = 1.0;  // binom(j, i), starting at j = i
-      SBRDF_PRECISE float sm_pow = 1.0;  // sm^(j - i)
-      for (int j = i; j <= 2; ++j) {
-        acc += p[j] * binom * sm_pow;
-        binom = binom * float(j + 1) / float(j + 1 - i);
-        sm_pow *= sm;
-      }
-      SBRDF_PRECISE float ri = acc * hs_i;
-      r[i] = ri;
-      hs_i *= hs;
-      float ar = abs(r[i]);
-      rmax = ar > rmax ? ar : rmax;
-    }
-    SBRDF_PRECISE float total = 0.0;
-    SBRDF_PRECISE float zj = 1.0;  // (-z)^j
-    SBRDF_PRECISE float stop = sbrdf_float_epsilon / 8.0;
-    for (int j = 0; j < sbrdf_rational_moment_max_terms; ++j) {
-      SBRDF_PRECISE float inner = 0.0;
-      for (int i = 0; i <= 2; ++i) {
-        int q = i + j;
-        if (q % 2 == 0) inner += r[i] * (2.0 / float(q + 1));
-      }
-      float cj = k == 2 ? float(j + 1) : 1.0;
-      total += cj * zj * inner;
-      // Remaining terms are bounded by a geometric tail of ratio |z| < 1/2, i.e. at most about
-      // twice the next one; stop once that is below eps/8 of the sum.
-      SBRDF_PRECISE float tail = abs(cj * zj) * rmax;
-      SBRDF_PRECISE float bound = stop * abs(total);
-      if (j > 2 && tail < bound) break;
-      zj *= -z;
-    }
-    SBRDF_PRECISE float mk = k == 2 ? m * m : m;
-    SBRDF_PRECISE float series = hs * total / mk;
-    return series;
-  }
-
-  SBRDF_PRECISE float b = C - n;
-  SBRDF_PRECISE float ss = -n / b;
-  // e_q: Taylor coefficients of P about ss, by repeated synthetic division.
-  float a[3];
-  for (int i = 0; i <= 2; ++i) a[i] = p[i];
-  float e[3];
-  for (int q = 0; q <= 2; ++q) {
-    int top = 2 - q;
-    float acc = a[top];
-    for (int i = top - 1; i >= 0; --i) {
-      SBRDF_PRECISE float next = a[i] + acc * ss;
-      a[i + 1] = acc;  // quotient coefficient of s^i stored one place up
-      acc = next;
-    }
-    e[q] = acc;
-    for (int i = 0; i < top; ++i) a[i] = a[i + 1];
-  }
-  SBRDF_PRECISE float x0 = w0 / b;
-  SBRDF_PRECISE float x1 = w1 / b;
-  SBRDF_PRECISE float total = 0.0;
-  for (int q = 0; q <= 2; ++q) {
-    int ex = q - k + 1;
-    SBRDF_PRECISE float X;
-    if (ex == 0) {
-      X = log(w1 / w0);
-    } else if (ex < 0) {
-      X = (sbrdf_integer_power(1.0 / x1, -ex) - sbrdf_integer_power(1.0 / x0, -ex)) / float(ex);
-    } else {
-      X = (sbrdf_integer_power(x1, ex) - sbrdf_integer_power(x0, ex)) / float(ex);
-    }
-    total += e[q] * X;
-  }
-  SBRDF_PRECISE float bk = k == 2 ? b * b : b;
-  SBRDF_PRECISE float closed = total / bk;
-  return closed;
-}
-
-// detail::rational_moment<float, 4>: the body of sbrdf_rational_moment_2 with D = 4.
-float sbrdf_rational_moment_4(float p[5], float n, float C, int k, float s0) {
+// detail::rational_moment<float, D>(p, n, C, k, s0) with D = degree in [0, 4]; p[i] multiplies
+// s^i, entries above the degree are not read (pad with 0.0).
+float sbrdf_rational_moment(float p[5], int degree, float n, float C, int k, float s0) {
+  int D = clamp(degree, 0, 4);  // an index past p[4] would be undefined behaviour in GLSL
   SBRDF_PRECISE float w0 = n * (1.0 - s0) + C * s0;  // same stable form as the lobe
   float w1 = C;
   SBRDF_PRECISE float z = (C - n) * (1.0 - s0) / (w0 + w1);
@@ -300,11 +211,11 @@ float sbrdf_rational_moment_4(float p[5], float n, float C, int k, float s0) {
     float r[5];
     float rmax = 0.0;
     SBRDF_PRECISE float hs_i = 1.0;
-    for (int i = 0; i <= 4; ++i) {
+    for (int i = 0; i <= D; ++i) {
       SBRDF_PRECISE float acc = 0.0;
       SBRDF_PRECISE float binom = 1.0;  // binom(j, i), starting at j = i
       SBRDF_PRECISE float sm_pow = 1.0;  // sm^(j - i)
-      for (int j = i; j <= 4; ++j) {
+      for (int j = i; j <= D; ++j) {
         acc += p[j] * binom * sm_pow;
         binom = binom * float(j + 1) / float(j + 1 - i);
         sm_pow *= sm;
@@ -320,7 +231,7 @@ float sbrdf_rational_moment_4(float p[5], float n, float C, int k, float s0) {
     SBRDF_PRECISE float stop = sbrdf_float_epsilon / 8.0;
     for (int j = 0; j < sbrdf_rational_moment_max_terms; ++j) {
       SBRDF_PRECISE float inner = 0.0;
-      for (int i = 0; i <= 4; ++i) {
+      for (int i = 0; i <= D; ++i) {
         int q = i + j;
         if (q % 2 == 0) inner += r[i] * (2.0 / float(q + 1));
       }
@@ -330,7 +241,7 @@ float sbrdf_rational_moment_4(float p[5], float n, float C, int k, float s0) {
       // twice the next one; stop once that is below eps/8 of the sum.
       SBRDF_PRECISE float tail = abs(cj * zj) * rmax;
       SBRDF_PRECISE float bound = stop * abs(total);
-      if (j > 4 && tail < bound) break;
+      if (j > D && tail < bound) break;
       zj *= -z;
     }
     SBRDF_PRECISE float mk = k == 2 ? m * m : m;
@@ -342,10 +253,10 @@ float sbrdf_rational_moment_4(float p[5], float n, float C, int k, float s0) {
   SBRDF_PRECISE float ss = -n / b;
   // e_q: Taylor coefficients of P about ss, by repeated synthetic division.
   float a[5];
-  for (int i = 0; i <= 4; ++i) a[i] = p[i];
+  for (int i = 0; i <= D; ++i) a[i] = p[i];
   float e[5];
-  for (int q = 0; q <= 4; ++q) {
-    int top = 4 - q;
+  for (int q = 0; q <= D; ++q) {
+    int top = D - q;
     float acc = a[top];
     for (int i = top - 1; i >= 0; --i) {
       SBRDF_PRECISE float next = a[i] + acc * ss;
@@ -358,7 +269,7 @@ float sbrdf_rational_moment_4(float p[5], float n, float C, int k, float s0) {
   SBRDF_PRECISE float x0 = w0 / b;
   SBRDF_PRECISE float x1 = w1 / b;
   SBRDF_PRECISE float total = 0.0;
-  for (int q = 0; q <= 4; ++q) {
+  for (int q = 0; q <= D; ++q) {
     int ex = q - k + 1;
     SBRDF_PRECISE float X;
     if (ex == 0) {

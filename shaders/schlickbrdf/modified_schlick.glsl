@@ -41,11 +41,11 @@ float sbrdf_modified_schlick_lobe(float u, float n) {
 // Int(n) = integral_0^1 lobe(u, n) u du  (normal incidence, reflection parametrization).
 // Closed form (docs/normalization.md): with b = c - n,
 //     Int(n) = (2/c) [b (1 + n/c) - 2 n ln(c/n)] / b^3,   Int(c) = 1.024 / 3,
-// evaluated through sbrdf_rational_moment_2 with P(u) = 2u^2/c, k = 2.
+// evaluated through sbrdf_rational_moment (degree 2) with P(u) = 2u^2/c, k = 2.
 float sbrdf_modified_schlick_moment(float n) {
   const float c = sbrdf_modified_schlick_c;
-  const float p[3] = float[3](0.0, 0.0, 2.0 / c);
-  return sbrdf_rational_moment_2(p, sbrdf_clamp_specularity(n), c, 2, 0.0);
+  const float p[5] = float[5](0.0, 0.0, 2.0 / c, 0.0, 0.0);
+  return sbrdf_rational_moment(p, 2, sbrdf_clamp_specularity(n), c, 2, 0.0);
 }
 
 // Exact normalization of `modified_schlick`: coef(n) = 1 / (2 pi Int(n)).
@@ -67,11 +67,11 @@ float sbrdf_modified_schlick_norm_paper(float n) {
 
 // Normal-incidence energy of the half-vector variant (u = N.H, L = N, so u = cos(theta_v / 2)):
 //     E(n) = 8 pi integral_{1/sqrt2}^1 lobe(s) s (2 s^2 - 1) ds,
-// i.e. sbrdf_rational_moment_4 with P(s) = (4 s^4 - 2 s^2) / c, k = 2, s0 = 1/sqrt(2).
+// i.e. sbrdf_rational_moment (degree 4) with P(s) = (4 s^4 - 2 s^2) / c, k = 2, s0 = 1/sqrt(2).
 float sbrdf_modified_schlick_half_moment(float n) {
   const float c = sbrdf_modified_schlick_c;
   const float p[5] = float[5](0.0, 0.0, -2.0 / c, 0.0, 4.0 / c);
-  return sbrdf_rational_moment_4(p, sbrdf_clamp_specularity(n), c, 2, sbrdf_inv_sqrt2_v);
+  return sbrdf_rational_moment(p, 4, sbrdf_clamp_specularity(n), c, 2, sbrdf_inv_sqrt2_v);
 }
 
 // Exact normalization of `modified_schlick_half`: coef(n) = 1 / (8 pi moment(n)).

@@ -30,10 +30,10 @@ float sbrdf_schlick_lobe(float u, float n) {
 
 // Int_s(n) = integral_0^1 lobe(u, n) u du. Closed form (docs/normalization.md):
 //     Int_s(n) = [(1 - n)(1 - 3n)/2 - n^2 ln n] / (1 - n)^3,   Int_s(1) = 1/3,
-// evaluated through sbrdf_rational_moment_2 with P(u) = u^2, C = 1, k = 1.
+// evaluated through sbrdf_rational_moment (degree 2) with P(u) = u^2, C = 1, k = 1.
 float sbrdf_schlick_moment(float n) {
-  const float p[3] = float[3](0.0, 0.0, 1.0);
-  return sbrdf_rational_moment_2(p, sbrdf_clamp_specularity(n), 1.0, 1, 0.0);
+  const float p[5] = float[5](0.0, 0.0, 1.0, 0.0, 0.0);
+  return sbrdf_rational_moment(p, 2, sbrdf_clamp_specularity(n), 1.0, 1, 0.0);
 }
 
 // Exact normalization of `schlick`: coef(n) = 1 / (2 pi Int_s(n)).
@@ -43,10 +43,11 @@ float sbrdf_schlick_norm(float n) {
 }
 
 // Normal-incidence energy of the half-vector variant: E = 8 pi integral_{1/sqrt2}^1
-// lobe(s) s (2 s^2 - 1) ds, i.e. sbrdf_rational_moment_4 with P(s) = 2 s^4 - s^2, C = 1, k = 1.
+// lobe(s) s (2 s^2 - 1) ds, i.e. sbrdf_rational_moment (degree 4) with P(s) = 2 s^4 - s^2, C = 1,
+// k = 1.
 float sbrdf_schlick_half_moment(float n) {
   const float p[5] = float[5](0.0, 0.0, -1.0, 0.0, 2.0);
-  return sbrdf_rational_moment_4(p, sbrdf_clamp_specularity(n), 1.0, 1, sbrdf_inv_sqrt2_v);
+  return sbrdf_rational_moment(p, 4, sbrdf_clamp_specularity(n), 1.0, 1, sbrdf_inv_sqrt2_v);
 }
 
 // Exact normalization of `schlick_half`: coef(n) = 1 / (8 pi moment(n)).

@@ -6,7 +6,8 @@
 // with P a polynomial of degree D (coefficients p[0..D], p[i] multiplies s^i). The modified
 // Schlick lobe has C = 1.25, k = 2; Schlick's has C = 1, k = 1; s0 = 0 for the reflection
 // parametrization and 1/sqrt(2) for the half-vector one (docs/normalization.md derives the P).
-// GLSL twin: shaders/schlickbrdf/common.glsl (sbrdf_rational_moment_*).
+// GLSL twin: shaders/schlickbrdf/common.glsl, sbrdf_rational_moment(p, D, n, C, k, s0) (GLSL has
+// no templates: D is an argument there and p a float[5]).
 //
 // Two evaluations, chosen by z = (w(1) - w(s0)) / (w(1) + w(s0)) = (C - n)(1 - s0) / (w0 + C):
 //  * |z| < 1/2: a power series in z. With s = sm + hs v (v in [-1, 1]) w = m (1 + z v), so
@@ -53,7 +54,7 @@ SBRDF_FUNC T integer_power(T x, int e) {
 template <class T, int D>
 SBRDF_FUNC T rational_moment(const T (&p)[std::size_t(D) + 1], T n, T C, int k, T s0) {
   check_floating<T>();
-  const T w0 = n * (T(1) - s0) + C * s0;  // same stable form as the lobe (MATH.md section 2)
+  const T w0 = n * (T(1) - s0) + C * s0;  // same stable form as the lobe
   const T w1 = C;
   const T z = (C - n) * (T(1) - s0) / (w0 + w1);
 
