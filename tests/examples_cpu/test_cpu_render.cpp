@@ -35,6 +35,14 @@ constexpr double rms_z_lo = 0.85;
 constexpr double rms_z_hi = 1.15;
 // Quadrature accuracy of the reference albedo: far below the Monte Carlo error.
 constexpr double albedo_rel_tol = 1e-10;
+// The grids of every model (one row each) were sized for the eight models of the first release:
+// each further row of model_list.inc adds one row of cells of at most 37 pixels, so the cells
+// stay as large (and above min_cell_pixels) instead of shrinking.
+constexpr int sized_for_models = 8;
+constexpr int every_model_row_pixels = 37;
+int every_model_height(int height_for_eight) {
+  return height_for_eight + (sb::model_count - sized_for_models) * every_model_row_pixels;
+}
 
 cr::options small_grid(cr::scene kind, std::vector<sb::model> models, std::vector<double> ns, int w, int h) {
   cr::options o;
@@ -137,7 +145,7 @@ TEST_CASE("furnace pixels agree with the quadrature albedo, cosine sampling", "[
 
 TEST_CASE("furnace pixels agree with the quadrature albedo, brdf sampling", "[cpu_render][furnace][sampling]") {
   // Every model at the large n, where only importance sampling converges.
-  cr::options o = small_grid(cr::scene::furnace, {}, {250.0, 1000.0}, 200, 330);  // cells of 35 pixels, 877 on each sphere
+  cr::options o = small_grid(cr::scene::furnace, {}, {250.0, 1000.0}, 200, every_model_height(330));  // cells of 35 pixels, 877 on each sphere
   o.spp = furnace_spp;
   o.sampler = cr::sampling::brdf;
   check_furnace(o);
@@ -145,14 +153,14 @@ TEST_CASE("furnace pixels agree with the quadrature albedo, brdf sampling", "[cp
 
 TEST_CASE("furnace pixels agree with the quadrature albedo, mis sampling", "[cpu_render][furnace][sampling]") {
   // Every model from a wide lobe to a narrow one: the mixture must converge at both ends.
-  cr::options o = small_grid(cr::scene::furnace, {}, {2.0, 50.0, 1000.0}, 300, 330);
+  cr::options o = small_grid(cr::scene::furnace, {}, {2.0, 50.0, 1000.0}, 300, every_model_height(330));
   o.spp = furnace_spp;
   o.sampler = cr::sampling::mis;
   check_furnace(o);
 }
 
 TEST_CASE("direct-light pixels are the library's BRDF times N.L", "[cpu_render][spheres]") {
-  cr::options o = small_grid(cr::scene::spheres, {}, {}, 280, 380);
+  cr::options o = small_grid(cr::scene::spheres, {}, {}, 280, every_model_height(380));
   const cr::image img = cr::render(o, {});
   const cr::grid_layout g = cr::make_layout(o);
   REQUIRE(g.cell > 0);
