@@ -63,6 +63,12 @@ endif()
 # and with the tests their compile tests (shaders/CMakeLists.txt).
 add_subdirectory(shaders)
 
+# The project's Vulkan runner (vk/: instance, device, compute dispatch), a static library that the
+# examples, the tests and the bench link; never installed.
+if(SCHLICKBRDF_BUILD_TESTS OR SCHLICKBRDF_BUILD_EXAMPLES OR SCHLICKBRDF_BUILD_BENCH)
+  add_subdirectory(vk)
+endif()
+
 if(SCHLICKBRDF_BUILD_EXAMPLES)
   add_subdirectory(examples)
 endif()

@@ -33,19 +33,11 @@ target_compile_definitions(schlickbrdf_bench PRIVATE
   "SBRDF_BENCH_COMPILER=\"${CMAKE_CXX_COMPILER_ID} ${CMAKE_CXX_COMPILER_VERSION}\""
   "SBRDF_BENCH_FLAGS=\"${CMAKE_CXX_FLAGS} ${CMAKE_CXX_FLAGS_${_sbrdf_bench_bt}} ${_sbrdf_bench_opts}\"")
 
-# Vulkan part: the runner of the parity harness and the bench shaders (bench/shaders/*.comp).
-find_package(Vulkan QUIET)
+# Vulkan part: the project's compute runner (vk/, schlickbrdf_vk) and the bench shaders
+# (bench/shaders/*.comp).
 find_program(SBRDF_GLSLANG_VALIDATOR NAMES glslangValidator)
 file(GLOB SBRDF_BENCH_SHADERS CONFIGURE_DEPENDS "${CMAKE_CURRENT_SOURCE_DIR}/shaders/*.comp")
-if(Vulkan_FOUND AND SBRDF_GLSLANG_VALIDATOR AND SBRDF_BENCH_SHADERS)
-  if(NOT TARGET sbrdf_vk_runner)
-    # Built without the tests: compile the same runner for the bench alone.
-    set(_vk_dir "${PROJECT_SOURCE_DIR}/tests/vulkan")
-    add_library(sbrdf_vk_runner STATIC "${_vk_dir}/vk_compute.cpp" "${_vk_dir}/vk_compute.hpp")
-    target_include_directories(sbrdf_vk_runner PUBLIC "${_vk_dir}")
-    target_compile_features(sbrdf_vk_runner PUBLIC cxx_std_17)
-    target_link_libraries(sbrdf_vk_runner PRIVATE Vulkan::Vulkan schlickbrdf_warnings)
-  endif()
+if(TARGET schlickbrdf_vk AND SBRDF_GLSLANG_VALIDATOR AND SBRDF_BENCH_SHADERS)
   include("${PROJECT_SOURCE_DIR}/cmake/SchlickbrdfShaders.cmake")
   set(SBRDF_BENCH_LOCAL_SIZE 64)
   sbrdf_add_spirv_header(sbrdf_bench_shaders
@@ -53,7 +45,7 @@ if(Vulkan_FOUND AND SBRDF_GLSLANG_VALIDATOR AND SBRDF_BENCH_SHADERS)
     INCLUDE_DIRS "${CMAKE_CURRENT_SOURCE_DIR}/shaders" "${SCHLICKBRDF_SHADER_DIR}"
     SHADERS ${SBRDF_BENCH_SHADERS}
     DEFINES "SBRDF_LOCAL_SIZE=${SBRDF_BENCH_LOCAL_SIZE}")
-  target_link_libraries(schlickbrdf_bench PRIVATE sbrdf_vk_runner sbrdf_bench_shaders)
+  target_link_libraries(schlickbrdf_bench PRIVATE schlickbrdf_vk sbrdf_bench_shaders)
   target_compile_definitions(schlickbrdf_bench PRIVATE SBRDF_BENCH_VULKAN=1
                              "SBRDF_LOCAL_SIZE=${SBRDF_BENCH_LOCAL_SIZE}")
 else()

@@ -1,7 +1,7 @@
 # Shared by examples/render_spheres and examples/viewer (added from their CMakeLists.txt):
 # the scene description and its CPU twin (sbrdf_example_scene, no Vulkan: the ctest checker links
 # it too) and the Vulkan helpers with the sphere shaders compiled to SPIR-V headers
-# (sbrdf_example_vk).
+# (sbrdf_example_vk, on the project's Vulkan context: vk/, schlickbrdf_vk).
 include("${PROJECT_SOURCE_DIR}/cmake/SchlickbrdfShaders.cmake")
 
 find_path(SBRDF_STB_INCLUDE_DIR stb/stb_image_write.h DOC "folder holding stb/ (Debian libstb-dev)")
@@ -22,20 +22,8 @@ sbrdf_add_spirv_header(sbrdf_example_shaders
   SHADERS shaders/spheres.vert shaders/spheres.frag shaders/text.vert shaders/text.frag)
 
 add_library(sbrdf_example_vk STATIC vk_context.cpp vk_context.hpp sphere_renderer.cpp sphere_renderer.hpp)
-target_link_libraries(sbrdf_example_vk PUBLIC sbrdf_example_scene Vulkan::Vulkan
+target_link_libraries(sbrdf_example_vk PUBLIC sbrdf_example_scene schlickbrdf_vk
                       PRIVATE sbrdf_example_shaders schlickbrdf_warnings)
-
-# Lavapipe's ICD for the ctests (tests/examples/vk_env.cmake pins it unless the user chose a
-# device or driver at ctest time).
-set(_sbrdf_lvp "")
-foreach(_dir /usr/share/vulkan/icd.d /usr/local/share/vulkan/icd.d)
-  if(EXISTS "${_dir}/lvp_icd.${CMAKE_SYSTEM_PROCESSOR}.json")
-    set(_sbrdf_lvp "${_dir}/lvp_icd.${CMAKE_SYSTEM_PROCESSOR}.json")
-    break()
-  endif()
-endforeach()
-set(SCHLICKBRDF_EXAMPLES_VK_ICD "${_sbrdf_lvp}" CACHE FILEPATH
-  "Vulkan ICD json the example ctests pin (VK_DRIVER_FILES/VK_ICD_FILENAMES) when SCHLICKBRDF_VK_DEVICE, VK_DRIVER_FILES and VK_ICD_FILENAMES are unset at ctest time (empty: loader default)")
 
 if(SCHLICKBRDF_BUILD_TESTS)
   # The pixel checker of the example ctests (tests/examples/).

@@ -1,10 +1,9 @@
 # render_spheres: the offscreen grid of spheres (build/bin/render_spheres), and its ctests.
-find_package(Vulkan QUIET)
 find_package(CLI11 QUIET)
 find_program(SBRDF_GLSLANG_VALIDATOR NAMES glslangValidator)
 find_path(SBRDF_STB_INCLUDE_DIR stb/stb_image_write.h DOC "folder holding stb/ (Debian libstb-dev)")
 set(_missing "")
-if(NOT Vulkan_FOUND)
+if(NOT TARGET schlickbrdf_vk)  # vk/: the project's Vulkan context
   list(APPEND _missing "Vulkan (libvulkan-dev)")
 endif()
 if(NOT SBRDF_GLSLANG_VALIDATOR)
@@ -36,7 +35,7 @@ if(SCHLICKBRDF_BUILD_TESTS)
   add_test(NAME examples.render_spheres_pixels
            COMMAND "${CMAKE_COMMAND}" "-DRENDER=$<TARGET_FILE:render_spheres>"
                    "-DCHECK=$<TARGET_FILE:sbrdf_example_check>" "-DWORK_DIR=${_work}"
-                   "-DICD=${SCHLICKBRDF_EXAMPLES_VK_ICD}" -P "${_tests}/render_spheres_pixels.cmake"
+                   "-DICD=${SCHLICKBRDF_VK_ICD}" -P "${_tests}/render_spheres_pixels.cmake"
            WORKING_DIRECTORY "${CMAKE_CURRENT_BINARY_DIR}")
   # Bad input: one line on stderr, nothing on stdout, exit status 2.
   add_test(NAME examples.render_spheres_bad_input

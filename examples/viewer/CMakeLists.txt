@@ -24,7 +24,7 @@ if(SCHLICKBRDF_BUILD_TESTS)
   add_test(NAME examples.viewer_screenshot_xvfb
            COMMAND "${CMAKE_COMMAND}" "-DVIEWER=$<TARGET_FILE:viewer>" "-DRENDER=$<TARGET_FILE:render_spheres>"
                    "-DCHECK=$<TARGET_FILE:sbrdf_example_check>" "-DWORK_DIR=${_work}"
-                   "-DICD=${SCHLICKBRDF_EXAMPLES_VK_ICD}" -P "${_tests}/viewer_screenshot.cmake"
+                   "-DICD=${SCHLICKBRDF_VK_ICD}" -P "${_tests}/viewer_screenshot.cmake"
            WORKING_DIRECTORY "${CMAKE_CURRENT_BINARY_DIR}")
   set_tests_properties(examples.viewer_screenshot_xvfb PROPERTIES
     LABELS "examples;vulkan;display" SKIP_REGULAR_EXPRESSION "SKIPPED:" TIMEOUT 180)

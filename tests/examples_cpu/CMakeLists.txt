@@ -33,7 +33,7 @@ if(TARGET render_spheres)
   add_test(NAME cpu_render.matches_render_spheres
            COMMAND "${CMAKE_COMMAND}" -DRENDER=$<TARGET_FILE:render_spheres> -DCPU=$<TARGET_FILE:cpu_render>
                    -DCOMPARE=$<TARGET_FILE:cpu_render_compare_png> "-DWORK_DIR=${_work}"
-                   "-DICD=${SCHLICKBRDF_EXAMPLES_VK_ICD}" -DMAX_MEAN=0.02 -DMAX_DIFF=2 -DMAX_OUTLIERS=1e-4
+                   "-DICD=${SCHLICKBRDF_VK_ICD}" -DMAX_MEAN=0.02 -DMAX_DIFF=2 -DMAX_OUTLIERS=1e-4
                    -P "${CMAKE_CURRENT_SOURCE_DIR}/match_render_spheres.cmake")
   set_tests_properties(cpu_render.matches_render_spheres PROPERTIES
     LABELS "examples;vulkan" SKIP_REGULAR_EXPRESSION "SKIPPED:" TIMEOUT 120)

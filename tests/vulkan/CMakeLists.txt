@@ -1,15 +1,10 @@
-# GPU-vs-CPU parity harness: a Vulkan compute runner (sbrdf_vk_runner), the test shaders
-# compiled to SPIR-V headers (sbrdf_vk_test_shaders) and the Catch2 executable
-# schlickbrdf_vulkan_tests. Adding a test is a file tests/vulkan/test_*.cpp; adding a shader is
+# GPU-vs-CPU parity harness: the test shaders compiled to SPIR-V headers (sbrdf_vk_test_shaders)
+# and the Catch2 executable schlickbrdf_vulkan_tests, on the project's compute runner
+# (vk/, schlickbrdf_vk). Adding a test is a file tests/vulkan/test_*.cpp; adding a shader is
 # a file tests/vulkan/shaders/*.comp (then #include "<name>_comp_spv.h"). No edit here.
 
 find_package(Vulkan REQUIRED)
 include("${PROJECT_SOURCE_DIR}/cmake/SchlickbrdfShaders.cmake")
-
-add_library(sbrdf_vk_runner STATIC vk_compute.cpp vk_compute.hpp)
-target_include_directories(sbrdf_vk_runner PUBLIC "${CMAKE_CURRENT_SOURCE_DIR}")
-target_compile_features(sbrdf_vk_runner PUBLIC cxx_std_17)
-target_link_libraries(sbrdf_vk_runner PRIVATE Vulkan::Vulkan schlickbrdf_warnings)
 
 # Workgroup size of every test shader, defined once for glslang (-D) and the C++ (-D).
 set(SBRDF_VK_LOCAL_SIZE 64)
@@ -27,26 +22,16 @@ add_executable(schlickbrdf_vulkan_tests vk_test_main.cpp vk_test_support.hpp ${S
 # tests/CMakeLists.txt).
 set_source_files_properties(vk_test_main.cpp PROPERTIES COMPILE_OPTIONS "$<$<CXX_COMPILER_ID:GNU,Clang,AppleClang>:-O0>")
 target_link_libraries(schlickbrdf_vulkan_tests PRIVATE
-  sbrdf_vk_runner sbrdf_vk_test_shaders schlickbrdf::schlickbrdf schlickbrdf_warnings Catch2::Catch2)
+  schlickbrdf_vk sbrdf_vk_test_shaders schlickbrdf::schlickbrdf schlickbrdf_warnings Catch2::Catch2)
 target_compile_definitions(schlickbrdf_vulkan_tests PRIVATE "SBRDF_LOCAL_SIZE=${SBRDF_VK_LOCAL_SIZE}")
 # The C++ twins must round like the GLSL `precise` code: no a*b+c -> fma contraction (GCC's
 # default for GNU C++ is -ffp-contract=fast, which with FMA hardware breaks bit-exactness).
 target_compile_options(schlickbrdf_vulkan_tests PRIVATE
   $<$<CXX_COMPILER_ID:GNU,Clang,AppleClang>:-ffp-contract=off>)
 
-# Driver for ctest: lavapipe unless the user chose a device or a driver when running ctest.
-set(_sbrdf_lvp_default "")
-foreach(_dir /usr/share/vulkan/icd.d /usr/local/share/vulkan/icd.d)
-  if(EXISTS "${_dir}/lvp_icd.${CMAKE_SYSTEM_PROCESSOR}.json")
-    set(_sbrdf_lvp_default "${_dir}/lvp_icd.${CMAKE_SYSTEM_PROCESSOR}.json")
-    break()
-  endif()
-endforeach()
-set(SCHLICKBRDF_VK_ICD "${_sbrdf_lvp_default}" CACHE FILEPATH
-  "Vulkan ICD json the Vulkan tests pin through VK_DRIVER_FILES/VK_ICD_FILENAMES when SCHLICKBRDF_VK_DEVICE, VK_DRIVER_FILES and VK_ICD_FILENAMES are unset at ctest time (empty: loader default)")
-
 catch_discover_tests(schlickbrdf_vulkan_tests TEST_PREFIX "vulkan.")
-# Properties go through a ctest-time include file: catch_discover_tests' PROPERTIES cannot carry
+# The driver: SCHLICKBRDF_VK_ICD (vk/CMakeLists.txt, lavapipe) unless the user chose a device or a
+# driver when running ctest. Properties go through a ctest-time include file: catch_discover_tests' PROPERTIES cannot carry
 # a list-valued ENVIRONMENT, and only at ctest time can the user's own choice be seen.
 configure_file(ctest_vulkan_env.cmake.in "${CMAKE_CURRENT_BINARY_DIR}/ctest_vulkan_env.cmake" @ONLY)
 set_property(DIRECTORY APPEND PROPERTY TEST_INCLUDE_FILES "${CMAKE_CURRENT_BINARY_DIR}/ctest_vulkan_env.cmake")

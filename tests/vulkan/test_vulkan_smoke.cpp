@@ -11,6 +11,7 @@
 
 #include "smoke_comp_spv.h"
 #include "vk_test_support.hpp"
+#include "vulkan_context.hpp"
 
 namespace {
 

@@ -1,8 +1,9 @@
 #pragma once
-// A small Vulkan compute runner for the GLSL-vs-C++ parity tests: one instance, one device,
-// one compute queue; run() uploads host buffers, dispatches a SPIR-V compute shader once and
-// downloads the buffers again. Plain Vulkan C API behind a pimpl, so users include no Vulkan
-// headers. Not thread-safe: use one runner per thread.
+// The compute dispatch helper of the project's Vulkan runner, for the GLSL-vs-C++ parity tests
+// (tests/vulkan) and the bench's Vulkan section: one vulkan_context (vulkan_context.hpp: instance
+// with the validation layer, device, compute queue); run() uploads host buffers, dispatches a
+// SPIR-V compute shader once and downloads the buffers again. Behind a pimpl, so users include no
+// Vulkan headers. Not thread-safe: use one runner per thread.
 //
 //   std::string why;
 //   auto runner = schlickbrdf::gpu::compute_runner::create(why);  // nullptr + why if no device
@@ -11,35 +12,20 @@
 //   runner->run(my_comp_spv, {{0, in}, {1, out}}, &count, sizeof count,
 //               schlickbrdf::gpu::dispatch_groups(n, 64));
 //
-// Environment:
-//   SCHLICKBRDF_VK_DEVICE      pick the first device whose name contains this (any case);
-//                              unset or empty: the first device the loader lists.
-//   SCHLICKBRDF_VK_VALIDATION  "0" disables VK_LAYER_KHRONOS_validation; otherwise it is enabled
-//                              whenever installed, and every warning/error it reports is kept.
+// Environment: SCHLICKBRDF_VK_DEVICE and SCHLICKBRDF_VK_VALIDATION as for vulkan_context, and
 //   CI=true or SCHLICKBRDF_REQUIRE_VULKAN=1   vulkan_required(): tests fail instead of skipping.
 // The loader itself is left alone: choose the driver with VK_DRIVER_FILES / VK_ICD_FILENAMES.
 
 #include <cstddef>
 #include <cstdint>
 #include <memory>
-#include <stdexcept>
 #include <string>
 #include <type_traits>
 #include <vector>
 
+#include "vulkan_error.hpp"
+
 namespace schlickbrdf::gpu {
-
-// Every failure of compute_runner: a failed VkResult (result() != 0), a bad argument, or a
-// validation-layer error raised while run() was executing. what() is one line.
-class vulkan_error : public std::runtime_error {
- public:
-  explicit vulkan_error(const std::string& what, int vk_result = 0);
-  // The VkResult that failed, 0 when the error is not a failed Vulkan call.
-  int result() const noexcept { return result_; }
-
- private:
-  int result_;
-};
 
 // One storage buffer of descriptor set 0. The bytes are copied into a device buffer before the
 // dispatch and, unless the span is const, copied back afterwards (same size).
@@ -77,16 +63,6 @@ struct run_timing {
   double total_ms = 0;     // all of run() up to the return (destroying its objects follows)
 };
 
-// Which device to use, given the device names in loader order and the wanted substring.
-// index is -1 when nothing fits; reason says what was chosen or why nothing was.
-struct vk_device_choice {
-  int index = -1;
-  std::string reason;
-};
-// Empty wanted: the first device. Otherwise the first whose name contains wanted, compared
-// without regard to ASCII case.
-vk_device_choice choose_vk_device(const std::vector<std::string>& device_names, const std::string& wanted);
-
 // True when CI == "true" or SCHLICKBRDF_REQUIRE_VULKAN == "1": a missing device is a failure.
 bool vulkan_required();
 
@@ -98,6 +74,7 @@ class compute_runner {
  public:
   // Creates instance (Vulkan 1.1), debug messenger, device and compute queue. Returns nullptr and
   // sets why_not (one line) when there is no usable device; never throws for a missing driver.
+  // Every failure of the runner is a vulkan_error (vulkan_error.hpp).
   static std::unique_ptr<compute_runner> create(std::string& why_not);
 
   ~compute_runner();
