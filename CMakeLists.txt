@@ -53,14 +53,15 @@ endif()
 # at the end fails the configure step if one of our targets does not link them.
 include(cmake/SchlickbrdfWarnings.cmake)
 
-# Before the examples: their folders register ctests too.
+# Before every folder, though only tests/ and fuzz/ register ctests: each folder then writes its
+# CTestTestfile.cmake, so a build folder configured when others had tests loses them.
 if(SCHLICKBRDF_BUILD_TESTS)
   enable_testing()
 endif()
 
 # GLSL twins, first: the staging folder SCHLICKBRDF_SHADER_DIR (the shaders and the amalgamation
-# schlickbrdf_all.glsl, made at configure time) that the programs, tests and install rules use,
-# and with the tests their compile tests (shaders/CMakeLists.txt).
+# schlickbrdf_all.glsl, made at configure time) that the programs, tests and install rules use
+# (shaders/CMakeLists.txt).
 add_subdirectory(shaders)
 
 # The project's Vulkan runner (vk/: instance, device, compute dispatch), a static library that the
@@ -69,17 +70,24 @@ if(SCHLICKBRDF_BUILD_TESTS OR SCHLICKBRDF_BUILD_EXAMPLES OR SCHLICKBRDF_BUILD_BE
   add_subdirectory(vk)
 endif()
 
+# The command line (cli/: build/bin/schlickbrdf and the library schlickbrdf_cli): under test, and
+# the first of the programs.
+if(SCHLICKBRDF_BUILD_TESTS OR SCHLICKBRDF_BUILD_EXAMPLES)
+  add_subdirectory(cli)
+endif()
+
+# The programs before the tests: tests/ adds the tests of whichever programs exist.
 if(SCHLICKBRDF_BUILD_EXAMPLES)
   add_subdirectory(examples)
+endif()
+
+if(SCHLICKBRDF_BUILD_BENCH)
+  add_subdirectory(bench)
 endif()
 
 if(SCHLICKBRDF_BUILD_TESTS)
   add_subdirectory(tests)
   add_subdirectory(fuzz)
-endif()
-
-if(SCHLICKBRDF_BUILD_BENCH AND EXISTS "${CMAKE_CURRENT_SOURCE_DIR}/bench/CMakeLists.txt")
-  add_subdirectory(bench)
 endif()
 
 if(SCHLICKBRDF_TOPLEVEL)

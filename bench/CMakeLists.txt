@@ -1,5 +1,6 @@
 # schlickbrdf_bench: throughput of every model on the CPU (Google Benchmark) and, when Vulkan and
-# glslangValidator are found, on a Vulkan device. See docs/performance.md.
+# glslangValidator are found, on a Vulkan device. See docs/performance.md. Its smoke test,
+# bench_quick, is added from tests/CMakeLists.txt.
 
 find_package(benchmark REQUIRED)
 find_package(nlohmann_json 3 REQUIRED)
@@ -50,14 +51,4 @@ if(TARGET schlickbrdf_vk AND SBRDF_GLSLANG_VALIDATOR AND SBRDF_BENCH_SHADERS)
                              "SBRDF_LOCAL_SIZE=${SBRDF_BENCH_LOCAL_SIZE}")
 else()
   message(STATUS "schlickbrdf_bench: no Vulkan section (needs the Vulkan SDK and glslangValidator)")
-endif()
-
-# Smoke test: --quick --json exits 0 and prints one JSON document naming every model that
-# `schlickbrdf models` lists. No timing is checked.
-if(SCHLICKBRDF_BUILD_TESTS AND TARGET schlickbrdf_app)
-  add_test(NAME bench_quick
-           COMMAND "${CMAKE_COMMAND}" -DBENCH=$<TARGET_FILE:schlickbrdf_bench>
-                   -DCLI=$<TARGET_FILE:schlickbrdf_app>
-                   -P "${CMAKE_CURRENT_SOURCE_DIR}/bench_quick.cmake")
-  set_tests_properties(bench_quick PROPERTIES LABELS bench TIMEOUT 120)
 endif()

@@ -8,12 +8,16 @@ add_test(NAME fuzz_contract_short COMMAND schlickbrdf_fuzz --seconds 5 --seed 20
 set_tests_properties(fuzz_contract_short PROPERTIES LABELS fuzz)
 
 option(SCHLICKBRDF_LIBFUZZER "Build the libFuzzer target on the CLI (Clang)" ON)
-if(SCHLICKBRDF_LIBFUZZER AND CMAKE_CXX_COMPILER_ID MATCHES "Clang" AND TARGET schlickbrdf_cli)
+if(SCHLICKBRDF_LIBFUZZER AND CMAKE_CXX_COMPILER_ID MATCHES "Clang")
   find_package(CLI11 REQUIRED)
   find_package(nlohmann_json 3 REQUIRED)
-  # The CLI sources are compiled into the fuzzer itself so they carry its coverage instrumentation.
-  add_executable(schlickbrdf_cli_fuzz fuzz_cli.cpp ../examples/cli.cpp ../examples/report.cpp)
-  target_include_directories(schlickbrdf_cli_fuzz PRIVATE ../examples)
+  # The CLI's sources (cli/, built with the tests) are compiled into the fuzzer itself so they
+  # carry its coverage instrumentation.
+  get_target_property(_cli_dir schlickbrdf_cli SOURCE_DIR)
+  get_target_property(_cli_sources schlickbrdf_cli SOURCES)
+  list(TRANSFORM _cli_sources PREPEND "${_cli_dir}/")
+  add_executable(schlickbrdf_cli_fuzz fuzz_cli.cpp ${_cli_sources})
+  target_include_directories(schlickbrdf_cli_fuzz PRIVATE "${_cli_dir}")
   target_link_libraries(schlickbrdf_cli_fuzz PRIVATE schlickbrdf::schlickbrdf CLI11::CLI11
                         nlohmann_json::nlohmann_json schlickbrdf_warnings)
   target_compile_options(schlickbrdf_cli_fuzz PRIVATE -fsanitize=fuzzer,address,undefined)

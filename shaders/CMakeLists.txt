@@ -3,7 +3,8 @@
 # schlickbrdf_all.glsl (for OpenGL without #include support). Both are made at configure time, so
 # `cmake --install` works right after configure and SCHLICKBRDF_SHADER_DIR names a complete
 # folder in every way the library is consumed (installed, add_subdirectory, FetchContent).
-# With the tests, the GLSL compile tests (tests/glsl) are added from here.
+# The GLSL compile tests (tests/glsl, added from tests/CMakeLists.txt) read the staged list from
+# the global property SCHLICKBRDF_GLSL_STAGED.
 
 file(GLOB_RECURSE SBRDF_GLSL_SOURCES CONFIGURE_DEPENDS "${CMAKE_CURRENT_SOURCE_DIR}/*.glsl")
 file(GLOB_RECURSE SBRDF_GLSL_TEMPLATES CONFIGURE_DEPENDS "${CMAKE_CURRENT_SOURCE_DIR}/*.glsl.in")
@@ -35,6 +36,7 @@ set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS
 # The GLSL files as a shader compiler sees them (the expanded templates included).
 set(SBRDF_GLSL_STAGED "${_staged}")
 list(FILTER SBRDF_GLSL_STAGED INCLUDE REGEX "[.]glsl$")
+set_property(GLOBAL PROPERTY SCHLICKBRDF_GLSL_STAGED "${SBRDF_GLSL_STAGED}")
 set(SBRDF_GLSL_AMALGAMATION "${_stage}/schlickbrdf_all.glsl")
 file(GLOB_RECURSE _old "${_stage}/*.glsl" "${_stage}/*.inc")
 foreach(_f IN LISTS _old)
@@ -59,7 +61,3 @@ set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS "${_amalgamate}")
 set(SCHLICKBRDF_SHADER_DIR "${_stage}" CACHE INTERNAL
     "schlickbrdf GLSL include folder (schlickbrdf.glsl, schlickbrdf/*.glsl, schlickbrdf_all.glsl)")
 set_target_properties(schlickbrdf PROPERTIES SCHLICKBRDF_SHADER_DIR "${_stage}")
-
-if(SCHLICKBRDF_BUILD_TESTS)
-  add_subdirectory("${PROJECT_SOURCE_DIR}/tests/glsl" "${PROJECT_BINARY_DIR}/tests/glsl")
-endif()

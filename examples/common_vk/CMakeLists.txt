@@ -1,7 +1,7 @@
 # Shared by examples/render_spheres and examples/viewer (added from their CMakeLists.txt):
-# the scene description and its CPU twin (sbrdf_example_scene, no Vulkan: the ctest checker links
-# it too) and the Vulkan helpers with the sphere shaders compiled to SPIR-V headers
-# (sbrdf_example_vk, on the project's Vulkan context: vk/, schlickbrdf_vk).
+# the scene description and its CPU twin (sbrdf_example_scene, no Vulkan: the ctests' pixel
+# checker in tests/examples links it too) and the Vulkan helpers with the sphere shaders compiled
+# to SPIR-V headers (sbrdf_example_vk, on the project's Vulkan context: vk/, schlickbrdf_vk).
 include("${PROJECT_SOURCE_DIR}/cmake/SchlickbrdfShaders.cmake")
 
 find_path(SBRDF_STB_INCLUDE_DIR stb/stb_image_write.h DOC "folder holding stb/ (Debian libstb-dev)")
@@ -24,10 +24,3 @@ sbrdf_add_spirv_header(sbrdf_example_shaders
 add_library(sbrdf_example_vk STATIC vk_context.cpp vk_context.hpp sphere_renderer.cpp sphere_renderer.hpp)
 target_link_libraries(sbrdf_example_vk PUBLIC sbrdf_example_scene schlickbrdf_vk
                       PRIVATE sbrdf_example_shaders schlickbrdf_warnings)
-
-if(SCHLICKBRDF_BUILD_TESTS)
-  # The pixel checker of the example ctests (tests/examples/).
-  add_executable(sbrdf_example_check "${PROJECT_SOURCE_DIR}/tests/examples/check_image.cpp")
-  target_link_libraries(sbrdf_example_check PRIVATE sbrdf_example_scene schlickbrdf_warnings)
-  target_compile_options(sbrdf_example_check PRIVATE $<$<CXX_COMPILER_ID:GNU,Clang,AppleClang>:-ffp-contract=off>)
-endif()

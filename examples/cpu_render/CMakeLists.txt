@@ -1,4 +1,5 @@
-# cpu_render: the sphere grid and its white furnace on the CPU (docs/cpu_render.md).
+# cpu_render: the sphere grid and its white furnace on the CPU (docs/cpu_render.md); its tests
+# are in tests/examples_cpu.
 find_package(CLI11 REQUIRED)
 find_package(Threads REQUIRED)
 # stb_image_write and stb_easy_font from Debian's libstb-dev (/usr/include/stb), headers only:
@@ -25,8 +26,3 @@ target_compile_options(cpu_render_core PRIVATE $<$<CXX_COMPILER_ID:GNU,Clang,App
 
 add_executable(cpu_render main.cpp)
 target_link_libraries(cpu_render PRIVATE cpu_render_core CLI11::CLI11 schlickbrdf_warnings)
-
-# Its tests: tests/examples_cpu.
-if(SCHLICKBRDF_BUILD_TESTS AND EXISTS "${PROJECT_SOURCE_DIR}/tests/examples_cpu/CMakeLists.txt")
-  add_subdirectory("${PROJECT_SOURCE_DIR}/tests/examples_cpu" "${CMAKE_CURRENT_BINARY_DIR}/tests")
-endif()

@@ -1,4 +1,5 @@
-# render_spheres: the offscreen grid of spheres (build/bin/render_spheres), and its ctests.
+# render_spheres: the offscreen grid of spheres (build/bin/render_spheres); its ctests are in
+# tests/examples.
 find_package(CLI11 QUIET)
 find_program(SBRDF_GLSLANG_VALIDATOR NAMES glslangValidator)
 find_path(SBRDF_STB_INCLUDE_DIR stb/stb_image_write.h DOC "folder holding stb/ (Debian libstb-dev)")
@@ -27,22 +28,3 @@ endif()
 
 add_executable(render_spheres main.cpp)
 target_link_libraries(render_spheres PRIVATE sbrdf_example_vk schlickbrdf_warnings)
-
-if(SCHLICKBRDF_BUILD_TESTS)
-  set(_tests "${PROJECT_SOURCE_DIR}/tests/examples")
-  set(_work "${CMAKE_CURRENT_BINARY_DIR}/test_out")
-  # The picture is right: a small grid of every model, every pixel checked against the C++ twin.
-  add_test(NAME examples.render_spheres_pixels
-           COMMAND "${CMAKE_COMMAND}" "-DRENDER=$<TARGET_FILE:render_spheres>"
-                   "-DCHECK=$<TARGET_FILE:sbrdf_example_check>" "-DWORK_DIR=${_work}"
-                   "-DICD=${SCHLICKBRDF_VK_ICD}" -P "${_tests}/render_spheres_pixels.cmake"
-           WORKING_DIRECTORY "${CMAKE_CURRENT_BINARY_DIR}")
-  # Bad input: one line on stderr, nothing on stdout, exit status 2.
-  add_test(NAME examples.render_spheres_bad_input
-           COMMAND "${CMAKE_COMMAND}" "-DRENDER=$<TARGET_FILE:render_spheres>" "-DWORK_DIR=${_work}"
-                   -P "${_tests}/bad_input.cmake"
-           WORKING_DIRECTORY "${CMAKE_CURRENT_BINARY_DIR}")
-  set_tests_properties(examples.render_spheres_pixels PROPERTIES
-    LABELS "examples;vulkan" SKIP_REGULAR_EXPRESSION "SKIPPED:" TIMEOUT 120)
-  set_tests_properties(examples.render_spheres_bad_input PROPERTIES LABELS examples TIMEOUT 60)
-endif()

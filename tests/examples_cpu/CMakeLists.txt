@@ -1,5 +1,4 @@
-# Tests of examples/cpu_render (added from examples/cpu_render/CMakeLists.txt; the top-level
-# CMakeLists.txt enables testing before the examples).
+# Tests of examples/cpu_render, added from tests/CMakeLists.txt when cpu_render is built.
 
 find_package(Catch2 2 REQUIRED)
 include(Catch)

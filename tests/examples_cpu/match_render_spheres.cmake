@@ -4,12 +4,9 @@
 # MAX_OUTLIERS of the channels differ by more than MAX_DIFF.
 #   cmake -DRENDER=... -DCPU=... -DCOMPARE=... -DWORK_DIR=... -DICD=... -DMAX_MEAN=... -DMAX_DIFF=...
 #         -DMAX_OUTLIERS=... -P match_render_spheres.cmake
-# The driver: the ICD given (lavapipe) unless the user chose a device or a driver.
-if(NOT ICD STREQUAL "" AND "$ENV{SCHLICKBRDF_VK_DEVICE}" STREQUAL "" AND "$ENV{VK_DRIVER_FILES}" STREQUAL ""
-   AND "$ENV{VK_ICD_FILENAMES}" STREQUAL "")
-  set(ENV{VK_DRIVER_FILES} "${ICD}")
-  set(ENV{VK_ICD_FILENAMES} "${ICD}")
-endif()
+# The driver: the ICD given (lavapipe) unless the user chose a device or a driver, as for the
+# other example ctests.
+include("${CMAKE_CURRENT_LIST_DIR}/../examples/vk_env.cmake")
 file(MAKE_DIRECTORY "${WORK_DIR}")
 
 # 1: every model at the default n and light; 2: render_spheres' own second case (three models,

@@ -1,4 +1,6 @@
-# Compile tests of the GLSL twins (ctest -R glsl), added from shaders/CMakeLists.txt:
+# Compile tests of the GLSL twins (ctest -R glsl) on the staging folder that shaders/CMakeLists.txt
+# makes (SCHLICKBRDF_SHADER_DIR, with the amalgamation; the staged files in the global property
+# SCHLICKBRDF_GLSL_STAGED):
 #   glsl_compile_vulkan450_{vert,frag,comp}  Vulkan GLSL 450 with #include, SPIR-V validated
 #   glsl_compile_gl330_{vert,frag}           OpenGL GLSL 3.30 core against the amalgamation
 #   glsl_compile_gl430_comp                  OpenGL GLSL 4.30 core (compute needs 4.30)
@@ -13,7 +15,14 @@ if(NOT SBRDF_GLSLANG_VALIDATOR)
   return()
 endif()
 
+get_property(_staged GLOBAL PROPERTY SCHLICKBRDF_GLSL_STAGED)
+set(_amalgamation "${SCHLICKBRDF_SHADER_DIR}/schlickbrdf_all.glsl")
+
 set(_call_all "${CMAKE_CURRENT_BINARY_DIR}/call_all.glsl")
+# The expander's state and the model list's variables are directory-scoped: load both here too
+# (shaders/ already made the configure step depend on them).
+include("${PROJECT_SOURCE_DIR}/cmake/SchlickbrdfGlslTemplates.cmake")
+schlickbrdf_read_model_list("${PROJECT_SOURCE_DIR}/include/schlickbrdf/model_list.inc")
 schlickbrdf_expand_glsl_template("${CMAKE_CURRENT_SOURCE_DIR}/call_all.glsl.in" "${_call_all}")
 set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS
              "${CMAKE_CURRENT_SOURCE_DIR}/call_all.glsl.in")
@@ -34,13 +43,13 @@ foreach(shader gl330.vert gl330.frag gl430.comp)
   add_test(NAME glsl_compile_${name}
            COMMAND "${CMAKE_COMMAND}" "-DGLSLANG=${SBRDF_GLSLANG_VALIDATOR}"
                    "-DSHADER=${CMAKE_CURRENT_SOURCE_DIR}/${shader}"
-                   "-DPARTS=${SBRDF_GLSL_AMALGAMATION}|${_call_all}"
+                   "-DPARTS=${_amalgamation}|${_call_all}"
                    "-DOUTPUT=${CMAKE_CURRENT_BINARY_DIR}/${shader}"
                    -P "${CMAKE_CURRENT_SOURCE_DIR}/compile_amalgamated.cmake")
 endforeach()
 
 add_test(NAME glsl_library_rules
-         COMMAND "${CMAKE_COMMAND}" "-DFILES=${SBRDF_GLSL_STAGED}"
+         COMMAND "${CMAKE_COMMAND}" "-DFILES=${_staged}"
                  -P "${CMAKE_CURRENT_SOURCE_DIR}/check_library_rules.cmake")
 
 math(EXPR _sbrdf_expected_version
