@@ -6,6 +6,7 @@
 #include <chrono>
 #include <cstdlib>
 #include <cstring>
+#include <string>
 #include <utility>
 
 #include "vulkan_context.hpp"
@@ -14,9 +15,11 @@ namespace schlickbrdf::gpu {
 namespace {
 
 constexpr uint32_t kSpirvMagic = 0x07230203u;
-// A dispatch that takes longer than this is treated as hung (the slowest parity shader runs in
-// well under a second on lavapipe); ctest's own timeout would otherwise be the only guard.
-constexpr uint64_t kFenceTimeoutNs = 120ull * 1000 * 1000 * 1000;
+// A dispatch that takes longer than this is treated as hung. The slowest parity group (21
+// normalizations and energies, 10^6 inputs each) takes 19 s on lavapipe on an idle 2-core machine
+// and once ran past 120 s while two other builds shared those cores; 600 s is 30x the idle time and
+// still far below ctest's default timeout of 1500 s, which would otherwise be the only guard.
+constexpr uint64_t kFenceTimeoutNs = 600ull * 1000 * 1000 * 1000;
 
 using clock_type = std::chrono::steady_clock;
 
@@ -312,7 +315,9 @@ run_timing compute_runner::run(const uint32_t* spirv, std::size_t spirv_words,
     d.lost = true;
     vkDeviceWaitIdle(device);
   }
-  if (r == VK_TIMEOUT) throw vulkan_error("vkWaitForFences: the dispatch did not finish within 120 s", static_cast<int>(r));
+  if (r == VK_TIMEOUT) throw vulkan_error("vkWaitForFences: the dispatch did not finish within " +
+                                        std::to_string(kFenceTimeoutNs / 1000000000ull) + " s",
+                                    static_cast<int>(r));
   vk_check(r, "vkWaitForFences");
   timing.dispatch_ms = ms_since(t);
 
