@@ -5,5 +5,6 @@
 
 #include "cosine_power.hpp"
 #include "gaussian.hpp"
+#include "kuijk_blake.hpp"
 #include "modified_schlick.hpp"
 #include "schlick.hpp"

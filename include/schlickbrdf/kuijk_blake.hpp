@@ -1,0 +1,294 @@
+#pragma once
+// Three-quadratic lobe: a piecewise-quadratic approximation of Phong's lobe in the lobe angle, on
+// three intervals (the paper attributes it to Bishop).
+//
+//     alpha = acos(u),   a = (n + 5.6) / (n (0.09 n + 5.2)),   b = (n + 65) / (5 n + 31.7)
+//     lobe(u, n) = 1 - alpha^2 / (a b)               for alpha < a
+//                  (alpha - b)^2 / (b (b - a))       for a <= alpha < b
+//                  0                                 for alpha >= b
+//     kuijk_blake:      u = R.V,   kuijk_blake_half: u = N.H;   coef(n) E(n) = 1 at normal incidence
+//
+// The value and the slope agree at alpha = a ((b - a) / b and -2 / b) and at alpha = b (0 and 0),
+// so the lobe is C^1, peaks at lobe(1, n) = 1 and decreases in alpha. As n -> infinity, a -> 0
+// (like 11.1 / n) while b -> 0.2: the lobe does not narrow to a delta but tends to
+// (1 - alpha / 0.2)^2 on alpha < 0.2, and coef tends to a constant (48.0 reflect, 12.2 half).
+// For small n, b exceeds pi/2 (n below 2.22) and a does too (n below 0.80): the support is cut at
+// the horizon u = 0.
+//
+// Citation: Kuijk and Blake 1989, "Faster Phong Shading via Angular Interpolation", Computer
+// Graphics Forum 8(4), with the constants a, b as corrected by Kuijk in comp.graphics.research,
+// 1991. GLSL twin: shaders/schlickbrdf/kuijk_blake.glsl
+//
+// Parameters: u in [0, 1]; n in [specularity_min, specularity_max] (clamped like the
+// normalizations), stated accuracy on [1e-3, 1e8].
+// Small n: a < b only above n_min = 0.629186262923246772552, the positive root of
+// a(n) = b(n), i.e. of 0.09 n^3 + 6.05 n^2 + 278.3 n - 177.52 = 0 (below it the middle interval
+// would have negative length and the lobe would jump). Every function here clamps n up to n_min:
+// the model is the same for every n <= n_min (lobe 1 - alpha^2 / b^2 on alpha < b = 1.883, cut at
+// the horizon), and a is held at b where rounding puts it above (n within a rounding of n_min).
+// Edges: u <= 0 (or NaN) gives 0; u > 1 is treated as 1; n < 0, NaN and n <= n_min behave like
+// n_min; n = +infinity and n > 1e10 like n = 1e10 (clamp_specularity), 1 at u = 1 and the limit
+// lobe above. The float twin takes alpha from acos_poly (2.2e-8 absolute, common.hpp), as the
+// Gaussian lobe does, because the driver's acos is worse (docs/gpu-precision.md).
+//
+// Normalization (docs/normalization.md, section 8): E(n) = pi J(a, b) (reflect), pi J(2a, 2b)
+// (half), J(a, b) = integral_0^{pi/2} lobe(alpha) sin(2 alpha) d alpha, in closed form per piece,
+// every term non-negative:
+//   a >= pi/2:  J = 1 - (pi^2/8 - 1/2) / (a b)
+//   else        J = [(b - a) a sin^2(a) + W(a)] / (a b) + P2,   W(a) = (a^2 - a sin 2a + sin^2 a) / 2,
+//     b >= pi/2:  P2 = [S2(h) + 2 s0 S1(h) + s0^2 S0(h)] / (b (b - a)),  h = pi/2 - a, s0 = b - pi/2,
+//                 Sk(h) = integral_0^h r^k sin(2r) dr
+//     b <  pi/2:  P2 = [sin(2a) Uc(d) + cos(2a) Us(d)] / (b d),  d = b - a,
+//                 Uc(d) = (2d - sin 2d) / 4,  Us(d) = (2 d^2 - 1 + cos 2d) / 4.
+// Every argument of W, Sk, Uc, Us, sin 2a, cos 2a lies in [0, pi/2), where the closed forms
+// cancel (W ~ a^4 / 2, Uc ~ d^3 / 3 for small arguments) but the Taylor series in the argument
+// converge with terms at most 1.7 times the sum: all of them are summed from one series
+// (detail::kuijk_blake_series), so the normalization uses + - * / only (0 ULP in GLSL).
+// Measured against mpmath: 8.8e-16 relative in double on [1e-3, 1e10] (tests/test_kuijk_blake.cpp
+// holds it to 1e-14).
+// No fast normalization: the exact one costs three 15-term (8 in float) series of + - * / and no
+// transcendental call, once per material (docs/fast_norm.md).
+//
+// Sampling (the density of u is not invertible in closed form): a two-piece proposal in alpha,
+// each piece drawn exactly, with its exact density p(u) and the ratio lobe / p:
+//   alpha < a:      q(alpha) ~ alpha lobe(alpha): the CDF is quadratic in alpha^2, inverted with
+//                   one sqrt; lobe / p = Z sin(alpha) / alpha, in [2 Z / pi, Z];
+//   a <= alpha < b: q(alpha) ~ b - alpha (s = b - alpha with density ~ s, s^2 uniform); lobe / p
+//                   = s sin(alpha) Z (s1^2 - s0^2) / (2 m2 b (b - a)), bounded;
+// with the pieces' probabilities m1 / Z, m2 / Z the masses of alpha lobe(alpha) (so the proposal
+// follows lobe(u) du = lobe(alpha) sin(alpha) d alpha with sin(alpha) ~ alpha), Z = m1 + m2.
+
+#include <cmath>
+#include <limits>
+
+#include "common.hpp"
+#include "detail/sampling_math.hpp"
+
+#include "detail/fp_push.hpp"
+
+namespace schlickbrdf {
+
+namespace detail {
+
+// n_min: the positive root of 0.09 n^3 + 6.05 n^2 + 278.3 n - 177.52 (a(n) = b(n)), 21 digits
+// (mpmath.findroot at 40 digits, tools/make_references.py kb_n_min).
+template <class T>
+inline constexpr T kuijk_blake_n_min = T(0.629186262923246772552);
+// pi^2 / 8 - 1/2 = integral_0^{pi/2} alpha^2 sin(2 alpha) d alpha, 21 digits: J for a >= pi/2.
+template <class T>
+inline constexpr T kuijk_blake_full_moment = T(0.733700550136169827354);
+// Terms of kuijk_blake_series: the j-th term is at most pi^(2j) / (2j+1)! of the leading one
+// (argument below pi/2); the first omitted one is below eps / 8 of the sum: j = 8 in float
+// (pi^16 / 17! = 2.5e-7, times the factor 1 / ((2j+2)(2j+4)) <= 1/360), 15 in double
+// (pi^30 / 31! = 1e-19), 18 in long double (pi^36 / 37! = 6e-26).
+SBRDF_FUNC constexpr int kuijk_blake_terms(int digits) { return digits <= 24 ? 8 : digits <= 53 ? 15 : 18; }
+
+template <class T>
+struct kuijk_blake_breaks {
+  T a;  // end of the inner quadratic
+  T b;  // end of the support
+};
+
+// a and b of the clamped n (clamp_specularity, then up to n_min); a held at b.
+template <class T>
+SBRDF_FUNC kuijk_blake_breaks<T> kuijk_blake_ab(T n) {
+  T nc = clamp_specularity(n);
+  nc = nc > kuijk_blake_n_min<T> ? nc : kuijk_blake_n_min<T>;
+  T a = (nc + T(5.6)) / (nc * (T(0.09) * nc + T(5.2)));
+  T b = (nc + T(65)) / (T(5) * nc + T(31.7));
+  a = a < b ? a : b;  // n within a rounding of n_min
+  return {a, b};
+}
+
+// The integrals J is made of, at one argument x in [0, pi/2), from one Taylor series
+// f_j = (-2x)^(2j) / (2j+1)! (sin(2x) = 2x sum f_j):
+//   s0 = integral_0^x sin 2r dr = sin^2 x,   s1 = integral_0^x r sin 2r dr,   s2 = integral_0^x r^2 sin 2r dr,
+//   w = integral_0^x (x^2 - r^2) sin 2r dr,  uc = integral_0^x (x - r)^2 cos 2r dr,
+//   us = integral_0^x (x - r)^2 sin 2r dr,   sin2 = sin 2x,   cos2 = cos 2x.
+template <class T>
+struct kuijk_blake_sums {
+  T s0, s1, s2, w, uc, us, sin2, cos2;
+};
+
+template <class T>
+SBRDF_FUNC kuijk_blake_sums<T> kuijk_blake_series(T x) {
+  T z = -(T(2) * x) * (T(2) * x);
+  T f = T(1);
+  T s0 = T(0), s1 = T(0), s2 = T(0), w = T(0), uc = T(0), us = T(0), sn = T(0), cs = T(0);
+  for (int j = 0; j < kuijk_blake_terms(std::numeric_limits<T>::digits); ++j) {
+    T k = T(2 * j);
+    s0 = s0 + f / (k + T(2));
+    s1 = s1 + f / (k + T(3));
+    s2 = s2 + f / (k + T(4));
+    w = w + f / ((k + T(2)) * (k + T(4)));
+    uc = uc + f / ((k + T(2)) * (k + T(3)));
+    us = us + f / ((k + T(2)) * (k + T(3)) * (k + T(4)));
+    sn = sn + f;
+    cs = cs + f * (k + T(1));
+    f = f * z / ((k + T(2)) * (k + T(3)));
+  }
+  T x2 = x * x;
+  return {T(2) * x2 * s0, T(2) * x2 * x * s1, T(2) * x2 * x2 * s2, T(4) * x2 * x2 * w,
+          T(2) * x2 * x * uc, T(4) * x2 * x2 * us, T(2) * x * sn, cs};
+}
+
+// J(a, b) = integral_0^{pi/2} lobe(alpha) sin(2 alpha) d alpha for breakpoints a <= b (file comment).
+template <class T>
+SBRDF_FUNC T kuijk_blake_moment(T a, T b) {
+  const T half_pi = T(0.5) * pi_v<T>;
+  T ab = a * b;
+  if (a >= half_pi) return (ab - kuijk_blake_full_moment<T>) / ab;
+  const kuijk_blake_sums<T> A = kuijk_blake_series(a);
+  T d = b - a;  // > 0: a < pi/2 needs n > 0.80, where b - a > 1
+  T bd = b * d;
+  T p1 = (d * a * A.s0 + A.w) / ab;
+  T p2;
+  if (b >= half_pi) {
+    T h = half_pi - a;
+    T s0 = b - half_pi;
+    const kuijk_blake_sums<T> H = kuijk_blake_series(h);
+    p2 = (H.s2 + T(2) * s0 * H.s1 + s0 * s0 * H.s0) / bd;
+  } else {
+    const kuijk_blake_sums<T> D = kuijk_blake_series(d);
+    p2 = (A.sin2 * D.uc + A.cos2 * D.us) / bd;
+  }
+  return p1 + p2;
+}
+
+}  // namespace detail
+
+template <class T>
+SBRDF_FUNC T kuijk_blake_lobe(T u, T n) {
+  check_floating<T>();
+  T uc = saturate(u);
+  T alpha = lobe_acos(uc);
+  const detail::kuijk_blake_breaks<T> br = detail::kuijk_blake_ab(n);
+  T inner = T(1) - alpha * alpha / (br.a * br.b);
+  T e = alpha - br.b;
+  // b - a floored: 0 at n = n_min, where the middle interval is empty and never selected.
+  T outer = e * e / (br.b * floor_denominator(br.b - br.a));
+  T value = alpha < br.a ? inner : alpha < br.b ? outer : T(0);
+  return uc > T(0) ? value : T(0);
+}
+
+// Normal-incidence energy of `kuijk_blake` (coef = 1): pi J(a, b).
+template <class T>
+SBRDF_FUNC T kuijk_blake_energy(T n) {
+  check_floating<T>();
+  const detail::kuijk_blake_breaks<T> br = detail::kuijk_blake_ab(n);
+  return pi_v<T> * detail::kuijk_blake_moment(br.a, br.b);
+}
+
+// Normal-incidence energy of `kuijk_blake_half` (coef = 1): with beta the angle of H,
+// E = 2 pi integral_0^{pi/4} lobe(beta) sin(4 beta) d beta = pi J(2a, 2b) (gamma = 2 beta).
+template <class T>
+SBRDF_FUNC T kuijk_blake_half_energy(T n) {
+  check_floating<T>();
+  const detail::kuijk_blake_breaks<T> br = detail::kuijk_blake_ab(n);
+  return pi_v<T> * detail::kuijk_blake_moment(T(2) * br.a, T(2) * br.b);
+}
+
+// Exact normalization of `kuijk_blake`: 1 / E(n).
+template <class T>
+SBRDF_FUNC T kuijk_blake_norm(T n) {
+  check_floating<T>();
+  return T(1) / kuijk_blake_energy(n);
+}
+
+// Exact normalization of `kuijk_blake_half`: 1 / E(n).
+template <class T>
+SBRDF_FUNC T kuijk_blake_half_norm(T n) {
+  check_floating<T>();
+  return T(1) / kuijk_blake_half_energy(n);
+}
+
+namespace detail {
+
+// The two-piece proposal of the lobe angle (file comment): breakpoints, the cut ones
+// a1 = min(a, pi/2), b1 = min(b, pi/2), s = b - alpha on [s0, s1] = [b - b1, b - a1], the masses
+// m1 = integral_0^{a1} alpha (1 - alpha^2 / (a b)) d alpha and
+// m2 = integral_{a1}^{b1} alpha lobe(alpha) d alpha = integral_{s0}^{s1} s^2 (b - s) ds / (b (b - a)),
+// span = s1^2 - s0^2 = 2 integral_{a1}^{b1} (b - alpha) d alpha.
+template <class T>
+struct kuijk_blake_proposal {
+  T a, b, a1, b1, s0, s1, m1, m2, span, bd;
+};
+
+template <class T>
+SBRDF_FUNC kuijk_blake_proposal<T> kuijk_blake_proposal_of(T n) {
+  const T half_pi = T(0.5) * pi_v<T>;
+  const kuijk_blake_breaks<T> br = kuijk_blake_ab(n);
+  T a1 = br.a < half_pi ? br.a : half_pi;
+  T b1 = br.b < half_pi ? br.b : half_pi;
+  T y1 = a1 * a1;
+  T m1 = T(0.5) * y1 - T(0.25) * y1 * y1 / (br.a * br.b);
+  T s0 = br.b - b1;
+  T s1 = br.b - a1;
+  T len = b1 - a1;  // s1 - s0, 0 where the middle piece is beyond the horizon
+  T bd = br.b * floor_denominator(br.b - br.a);
+  // s1^3 - s0^3 = len (s1^2 + s1 s0 + s0^2), s1^4 - s0^4 = len (s1 + s0)(s1^2 + s0^2)
+  T m2 = len * (br.b * (s1 * s1 + s1 * s0 + s0 * s0) / T(3) - (s1 + s0) * (s1 * s1 + s0 * s0) / T(4)) / bd;
+  T span = len * (s1 + s0);
+  return {br.a, br.b, a1, b1, s0, s1, m1, nonnegative(m2), span, bd};
+}
+
+}  // namespace detail
+
+// Importance sampling of the lobe cosine (sampling.hpp says how a sample is made): draw u from xi
+// and the density of u per du on [0, 1] (0 for u <= 0, u > 1 read as 1).
+// kuijk_blake (file comment): t = x Z; piece 1 (t <= m1): alpha^2 = y with
+// y - y^2 / (2 a b) = 2 t, y = 4 t / (1 + sqrt(1 - 4 t / (a b))) (no cancellation; the root's
+// argument is (1 - y / (a b))^2 >= 0, held at 0 against rounding), alpha held at a1;
+// p = (alpha / sin alpha) lobe / Z, lobe / p = Z sin(alpha) / alpha.
+// piece 2: s^2 = s0^2 + v span with v = (1 - x) Z / m2 in [0, 1] (v = 1 at the join, v = 0 at
+// alpha = b1: x = 1 gives the end of the support, lobe 0, never the join), alpha = b - s;
+// p = 2 m2 s / (Z span sin alpha), lobe / p = s sin(alpha) Z span / (2 m2 b (b - a)).
+template <class T>
+SBRDF_FUNC lobe_sample<T> kuijk_blake_sample_lobe(T xi, T n) {
+  check_floating<T>();
+  const detail::kuijk_blake_proposal<T> p = detail::kuijk_blake_proposal_of(n);
+  T x = saturate(xi);
+  T Z = p.m1 + p.m2;
+  T t = x * Z;
+  T alpha, s, density, ratio;
+  if (t <= p.m1) {
+    T ab = p.a * p.b;
+    T y = T(4) * t / (T(1) + std::sqrt(nonnegative(T(1) - T(4) * t / ab)));
+    alpha = std::sqrt(y);
+    alpha = alpha < p.a1 ? alpha : p.a1;
+    s = std::sin(alpha);
+    T r = s > T(0) ? alpha / s : T(1);  // alpha / sin(alpha) -> 1 at alpha = 0
+    density = r * (T(1) - alpha * alpha / ab) / Z;
+    ratio = Z / r;
+  } else {
+    T v = (T(1) - x) * Z / p.m2;  // m2 > 0 here: t > m1
+    v = v < T(1) ? v : T(1);
+    T sq = std::sqrt(p.s0 * p.s0 + v * p.span);
+    alpha = p.b - sq;
+    s = std::sin(alpha);
+    density = T(2) * p.m2 * sq / (Z * floor_denominator(p.span) * floor_denominator(s));
+    ratio = sq * s * Z * p.span / (T(2) * p.m2 * p.bd);
+  }
+  T u = saturate(std::cos(alpha));  // cos(float(pi/2)) = -4.4e-8: held at 0
+  return {u, s, density, ratio};
+}
+
+// Density of kuijk_blake_sample_lobe's u: the proposal's q(alpha) / sin(alpha) at alpha = acos(u).
+template <class T>
+SBRDF_FUNC T kuijk_blake_lobe_pdf(T u, T n) {
+  check_floating<T>();
+  const detail::kuijk_blake_proposal<T> p = detail::kuijk_blake_proposal_of(n);
+  T uc = saturate(u);
+  T alpha = lobe_acos(uc);
+  T s = std::sqrt((T(1) - uc) * (T(1) + uc));
+  T Z = p.m1 + p.m2;
+  T r = s > T(0) ? alpha / s : T(1);
+  T d1 = r * (T(1) - alpha * alpha / (p.a * p.b)) / Z;
+  T d2 = T(2) * p.m2 * (p.b - alpha) / (Z * floor_denominator(p.span) * floor_denominator(s));
+  T density = alpha < p.a1 ? d1 : alpha < p.b1 ? d2 : T(0);
+  return uc > T(0) ? density : T(0);
+}
+
+}  // namespace schlickbrdf
+
+#include "detail/fp_pop.hpp"

@@ -1,0 +1,262 @@
+// Three-quadratic lobe: a piecewise-quadratic approximation of Phong's lobe in the lobe angle, on
+// three intervals (the paper attributes it to Bishop).
+//
+//     alpha = acos(u),   a = (n + 5.6) / (n (0.09 n + 5.2)),   b = (n + 65) / (5 n + 31.7)
+//     lobe(u, n) = 1 - alpha^2 / (a b)               for alpha < a
+//                  (alpha - b)^2 / (b (b - a))       for a <= alpha < b
+//                  0                                 for alpha >= b
+//     kuijk_blake:      u = R.V,   kuijk_blake_half: u = N.H;   coef(n) E(n) = 1 at normal incidence
+//
+// C^1 at a and b, peak lobe(1, n) = 1; as n -> infinity a -> 0 and b -> 0.2 (no delta: coef tends
+// to a constant); the support is cut at the horizon for n below 2.22.
+// Citation: Kuijk and Blake 1989, "Faster Phong Shading via Angular Interpolation", Computer
+// Graphics Forum 8(4), constants as corrected by Kuijk in comp.graphics.research, 1991.
+// GLSL twin of include/schlickbrdf/kuijk_blake.hpp (derivations there and in
+// docs/normalization.md, section 8).
+//
+// Parameters: u in [0, 1]; n clamped into [specularity_min, specularity_max], then up to
+// n_min = 0.629186262923246772552 (the root of a(n) = b(n); below it the middle interval would
+// have negative length): every n <= n_min gives the same model.
+// Edges: u <= 0 (or NaN) gives 0; u > 1 is treated as 1; n < 0, NaN and n <= n_min behave like
+// n_min, n above 1e10 like 1e10. alpha comes from sbrdf_acos_poly (2.2e-8 absolute), as in C++
+// float, because the driver's acos is off by 1.56e-4 near 1 (docs/gpu-precision.md).
+// GPU note: the lobe, its normalizations and sbrdf_kuijk_blake_lobe_pdf use only + - * / sqrt and
+// selects (0 ULP against C++ float built with -ffp-contract=off); the sampler calls sin and cos.
+
+#ifndef SBRDF_KUIJK_BLAKE_GLSL
+#define SBRDF_KUIJK_BLAKE_GLSL
+
+#include "common.glsl"
+#include "sampling_math.glsl"
+
+// ---- detail (C++ namespace schlickbrdf::detail) ----
+
+// n_min: the positive root of 0.09 n^3 + 6.05 n^2 + 278.3 n - 177.52 (a(n) = b(n)).
+const float sbrdf_kuijk_blake_n_min = 0.629186262923246772552;
+// pi^2 / 8 - 1/2 = integral_0^{pi/2} alpha^2 sin(2 alpha) d alpha: J for a >= pi/2.
+const float sbrdf_kuijk_blake_full_moment = 0.733700550136169827354;
+// Terms of sbrdf_kuijk_blake_series in float (C++ detail::kuijk_blake_terms(24)): the first
+// omitted term is below eps / 8 of the sum for arguments below pi/2.
+const int sbrdf_kuijk_blake_terms = 8;
+
+struct sbrdf_kuijk_blake_breaks {
+  float a;  // end of the inner quadratic
+  float b;  // end of the support
+};
+
+// a and b of the clamped n (clamp_specularity, then up to n_min); a held at b.
+sbrdf_kuijk_blake_breaks sbrdf_kuijk_blake_ab(float n) {
+  float nc = sbrdf_clamp_specularity(n);
+  nc = nc > sbrdf_kuijk_blake_n_min ? nc : sbrdf_kuijk_blake_n_min;
+  SBRDF_PRECISE float a = (nc + 5.6) / (nc * (0.09 * nc + 5.2));
+  SBRDF_PRECISE float b = (nc + 65.0) / (5.0 * nc + 31.7);
+  float ah = a < b ? a : b;  // n within a rounding of n_min
+  return sbrdf_kuijk_blake_breaks(ah, b);
+}
+
+// The integrals J is made of at one argument x in [0, pi/2), from the Taylor series
+// f_j = (-2x)^(2j) / (2j+1)! (C++: detail::kuijk_blake_sums, with the meaning of each member).
+struct sbrdf_kuijk_blake_sums {
+  float s0;
+  float s1;
+  float s2;
+  float w;
+  float uc;
+  float us;
+  float sin2;
+  float cos2;
+};
+
+sbrdf_kuijk_blake_sums sbrdf_kuijk_blake_series(float x) {
+  SBRDF_PRECISE float z = -(2.0 * x) * (2.0 * x);
+  SBRDF_PRECISE float f = 1.0;
+  SBRDF_PRECISE float s0 = 0.0;
+  SBRDF_PRECISE float s1 = 0.0;
+  SBRDF_PRECISE float s2 = 0.0;
+  SBRDF_PRECISE float w = 0.0;
+  SBRDF_PRECISE float uc = 0.0;
+  SBRDF_PRECISE float us = 0.0;
+  SBRDF_PRECISE float sn = 0.0;
+  SBRDF_PRECISE float cs = 0.0;
+  for (int j = 0; j < sbrdf_kuijk_blake_terms; ++j) {
+    float k = float(2 * j);
+    s0 = s0 + f / (k + 2.0);
+    s1 = s1 + f / (k + 3.0);
+    s2 = s2 + f / (k + 4.0);
+    w = w + f / ((k + 2.0) * (k + 4.0));
+    uc = uc + f / ((k + 2.0) * (k + 3.0));
+    us = us + f / ((k + 2.0) * (k + 3.0) * (k + 4.0));
+    sn = sn + f;
+    cs = cs + f * (k + 1.0);
+    f = f * z / ((k + 2.0) * (k + 3.0));
+  }
+  SBRDF_PRECISE float x2 = x * x;
+  SBRDF_PRECISE float r0 = 2.0 * x2 * s0;
+  SBRDF_PRECISE float r1 = 2.0 * x2 * x * s1;
+  SBRDF_PRECISE float r2 = 2.0 * x2 * x2 * s2;
+  SBRDF_PRECISE float rw = 4.0 * x2 * x2 * w;
+  SBRDF_PRECISE float rc = 2.0 * x2 * x * uc;
+  SBRDF_PRECISE float rs = 4.0 * x2 * x2 * us;
+  SBRDF_PRECISE float rn = 2.0 * x * sn;
+  return sbrdf_kuijk_blake_sums(r0, r1, r2, rw, rc, rs, rn, cs);
+}
+
+// J(a, b) = integral_0^{pi/2} lobe(alpha) sin(2 alpha) d alpha for breakpoints a <= b.
+float sbrdf_kuijk_blake_moment(float a, float b) {
+  const float half_pi = 0.5 * sbrdf_pi_v;
+  SBRDF_PRECISE float ab = a * b;
+  if (a >= half_pi) {
+    SBRDF_PRECISE float full = (ab - sbrdf_kuijk_blake_full_moment) / ab;
+    return full;
+  }
+  sbrdf_kuijk_blake_sums A = sbrdf_kuijk_blake_series(a);
+  SBRDF_PRECISE float d = b - a;
+  SBRDF_PRECISE float bd = b * d;
+  SBRDF_PRECISE float p1 = (d * a * A.s0 + A.w) / ab;
+  SBRDF_PRECISE float p2;
+  if (b >= half_pi) {
+    SBRDF_PRECISE float h = half_pi - a;
+    SBRDF_PRECISE float s0 = b - half_pi;
+    sbrdf_kuijk_blake_sums H = sbrdf_kuijk_blake_series(h);
+    p2 = (H.s2 + 2.0 * s0 * H.s1 + s0 * s0 * H.s0) / bd;
+  } else {
+    sbrdf_kuijk_blake_sums D = sbrdf_kuijk_blake_series(d);
+    p2 = (A.sin2 * D.uc + A.cos2 * D.us) / bd;
+  }
+  SBRDF_PRECISE float J = p1 + p2;
+  return J;
+}
+
+// ---- end of detail ----
+
+float sbrdf_kuijk_blake_lobe(float u, float n) {
+  float uc = sbrdf_saturate(u);
+  float alpha = sbrdf_lobe_acos(uc);
+  sbrdf_kuijk_blake_breaks br = sbrdf_kuijk_blake_ab(n);
+  SBRDF_PRECISE float inner = 1.0 - alpha * alpha / (br.a * br.b);
+  SBRDF_PRECISE float e = alpha - br.b;
+  // b - a floored: 0 at n = n_min, where the middle interval is empty and never selected.
+  SBRDF_PRECISE float outer = e * e / (br.b * sbrdf_floor_denominator(br.b - br.a));
+  float value = alpha < br.a ? inner : alpha < br.b ? outer : 0.0;
+  return uc > 0.0 ? value : 0.0;
+}
+
+// Normal-incidence energy of `kuijk_blake` (coef = 1): pi J(a, b).
+float sbrdf_kuijk_blake_energy(float n) {
+  sbrdf_kuijk_blake_breaks br = sbrdf_kuijk_blake_ab(n);
+  SBRDF_PRECISE float E = sbrdf_pi_v * sbrdf_kuijk_blake_moment(br.a, br.b);
+  return E;
+}
+
+// Normal-incidence energy of `kuijk_blake_half` (coef = 1): pi J(2a, 2b).
+float sbrdf_kuijk_blake_half_energy(float n) {
+  sbrdf_kuijk_blake_breaks br = sbrdf_kuijk_blake_ab(n);
+  SBRDF_PRECISE float E = sbrdf_pi_v * sbrdf_kuijk_blake_moment(2.0 * br.a, 2.0 * br.b);
+  return E;
+}
+
+// Exact normalization of `kuijk_blake`: 1 / E(n).
+float sbrdf_kuijk_blake_norm(float n) {
+  SBRDF_PRECISE float coef = 1.0 / sbrdf_kuijk_blake_energy(n);
+  return coef;
+}
+
+// Exact normalization of `kuijk_blake_half`: 1 / E(n).
+float sbrdf_kuijk_blake_half_norm(float n) {
+  SBRDF_PRECISE float coef = 1.0 / sbrdf_kuijk_blake_half_energy(n);
+  return coef;
+}
+
+// ---- detail: the two-piece proposal of the lobe angle (C++: detail::kuijk_blake_proposal) ----
+
+struct sbrdf_kuijk_blake_proposal {
+  float a;
+  float b;
+  float a1;    // min(a, pi/2)
+  float b1;    // min(b, pi/2)
+  float s0;    // b - b1
+  float s1;    // b - a1
+  float m1;    // integral_0^{a1} alpha (1 - alpha^2 / (a b)) d alpha
+  float m2;    // integral_{a1}^{b1} alpha lobe(alpha) d alpha
+  float span;  // s1^2 - s0^2
+  float bd;    // b (b - a), floored
+};
+
+sbrdf_kuijk_blake_proposal sbrdf_kuijk_blake_proposal_of(float n) {
+  const float half_pi = 0.5 * sbrdf_pi_v;
+  sbrdf_kuijk_blake_breaks br = sbrdf_kuijk_blake_ab(n);
+  float a1 = br.a < half_pi ? br.a : half_pi;
+  float b1 = br.b < half_pi ? br.b : half_pi;
+  SBRDF_PRECISE float y1 = a1 * a1;
+  SBRDF_PRECISE float m1 = 0.5 * y1 - 0.25 * y1 * y1 / (br.a * br.b);
+  SBRDF_PRECISE float s0 = br.b - b1;
+  SBRDF_PRECISE float s1 = br.b - a1;
+  SBRDF_PRECISE float len = b1 - a1;  // s1 - s0, 0 where the middle piece is beyond the horizon
+  SBRDF_PRECISE float bd = br.b * sbrdf_floor_denominator(br.b - br.a);
+  // s1^3 - s0^3 = len (s1^2 + s1 s0 + s0^2), s1^4 - s0^4 = len (s1 + s0)(s1^2 + s0^2)
+  SBRDF_PRECISE float m2 = len * (br.b * (s1 * s1 + s1 * s0 + s0 * s0) / 3.0 - (s1 + s0) * (s1 * s1 + s0 * s0) / 4.0) / bd;
+  SBRDF_PRECISE float span = len * (s1 + s0);
+  return sbrdf_kuijk_blake_proposal(br.a, br.b, a1, b1, s0, s1, m1, sbrdf_nonnegative(m2), span, bd);
+}
+
+// ---- end of detail ----
+
+// Importance sampling of the lobe cosine (C++: the same functions in the lobe's header, where
+// the method is derived): piece 1 alpha^2 = 4 t / (1 + sqrt(1 - 4 t / (a b))), piece 2
+// s = b - alpha with s^2 = s0^2 + v span.
+sbrdf_lobe_sample sbrdf_kuijk_blake_sample_lobe(float xi, float n) {
+  sbrdf_kuijk_blake_proposal p = sbrdf_kuijk_blake_proposal_of(n);
+  float x = sbrdf_saturate(xi);
+  SBRDF_PRECISE float Z = p.m1 + p.m2;
+  SBRDF_PRECISE float t = x * Z;
+  float alpha;
+  float s;
+  float density;
+  float ratio;
+  if (t <= p.m1) {
+    SBRDF_PRECISE float ab = p.a * p.b;
+    SBRDF_PRECISE float y = 4.0 * t / (1.0 + sqrt(sbrdf_nonnegative(1.0 - 4.0 * t / ab)));
+    SBRDF_PRECISE float root = sqrt(y);
+    alpha = root < p.a1 ? root : p.a1;
+    SBRDF_PRECISE float sa = sin(alpha);
+    s = sa;
+    SBRDF_PRECISE float rq = alpha / s;
+    float r = s > 0.0 ? rq : 1.0;  // alpha / sin(alpha) -> 1 at alpha = 0
+    SBRDF_PRECISE float d1 = r * (1.0 - alpha * alpha / ab) / Z;
+    SBRDF_PRECISE float q1 = Z / r;
+    density = d1;
+    ratio = q1;
+  } else {
+    SBRDF_PRECISE float vq = (1.0 - x) * Z / p.m2;  // m2 > 0 here: t > m1
+    float v = vq < 1.0 ? vq : 1.0;
+    SBRDF_PRECISE float sq = sqrt(p.s0 * p.s0 + v * p.span);
+    SBRDF_PRECISE float al = p.b - sq;
+    alpha = al;
+    SBRDF_PRECISE float sa = sin(alpha);
+    s = sa;
+    SBRDF_PRECISE float d2 = 2.0 * p.m2 * sq / (Z * sbrdf_floor_denominator(p.span) * sbrdf_floor_denominator(s));
+    SBRDF_PRECISE float q2 = sq * s * Z * p.span / (2.0 * p.m2 * p.bd);
+    density = d2;
+    ratio = q2;
+  }
+  SBRDF_PRECISE float cu = cos(alpha);
+  float u = sbrdf_saturate(cu);  // cos(float(pi/2)) = -4.4e-8: held at 0
+  return sbrdf_lobe_sample(u, s, density, ratio);
+}
+
+// Density of sbrdf_kuijk_blake_sample_lobe's u: q(alpha) / sin(alpha) at alpha = acos(u).
+float sbrdf_kuijk_blake_lobe_pdf(float u, float n) {
+  sbrdf_kuijk_blake_proposal p = sbrdf_kuijk_blake_proposal_of(n);
+  float uc = sbrdf_saturate(u);
+  float alpha = sbrdf_lobe_acos(uc);
+  SBRDF_PRECISE float s = sqrt((1.0 - uc) * (1.0 + uc));
+  SBRDF_PRECISE float Z = p.m1 + p.m2;
+  SBRDF_PRECISE float rq = alpha / s;
+  float r = s > 0.0 ? rq : 1.0;
+  SBRDF_PRECISE float d1 = r * (1.0 - alpha * alpha / (p.a * p.b)) / Z;
+  SBRDF_PRECISE float d2 = 2.0 * p.m2 * (p.b - alpha) / (Z * sbrdf_floor_denominator(p.span) * sbrdf_floor_denominator(s));
+  float density = alpha < p.a1 ? d1 : alpha < p.b1 ? d2 : 0.0;
+  return uc > 0.0 ? density : 0.0;
+}
+
+#endif  // SBRDF_KUIJK_BLAKE_GLSL
