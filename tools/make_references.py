@@ -19,6 +19,11 @@ Definitions (c = 1.25):
     schlick           u / (n(1-u) + u)
     cosine_power      u^n
     gaussian          exp(-n acos(u)^2)
+    kuijk_blake       with alpha = acos(u), n clamped to KB_N_MIN (the root of a(n) = b(n)),
+                      a = (n + 5.6) / (n (0.09 n + 5.2)), b = (n + 65) / (5 n + 31.7):
+                      1 - alpha^2 / (a b) for alpha < a, (alpha - b)^2 / (b (b - a)) for
+                      a <= alpha < b, 0 beyond (C^1 at a and b: breakpoints there, in every
+                      quadrature below)
   parametrizations: "reflect" u = R.V (R = mirror of L about N), "half" u = N.H.
   E(n)  = integral over the upper hemisphere of lobe(u) cos(theta_v) dV with L = N
           reflect: 2 pi Int_0^1 lobe(u) u du
@@ -188,7 +193,52 @@ def lobe(kind, n, u, t):
     if kind == "gaussian":
         a = 2 * mpmath.asin(mpmath.sqrt(t / 2))  # = acos(u), accurate near u = 1
         return mpmath.exp(-n * a * a)
+    if kind == "kuijk_blake":
+        a, b = kb_ab(n)
+        al = 2 * mpmath.asin(mpmath.sqrt(t / 2))  # = acos(u), accurate near u = 1
+        if al < a:
+            return 1 - al * al / (a * b)
+        if al < b:
+            return (al - b) ** 2 / (b * (b - a))
+        return mpf(0)
     raise ValueError(kind)
+
+
+def kb_n_min():
+    """Kuijk-Blake: the n where a(n) = b(n), the positive root of
+    (n + 5.6)(5 n + 31.7) = n (0.09 n + 5.2)(n + 65), i.e. 0.09 n^3 + 6.05 n^2 + 278.3 n - 177.52 = 0;
+    below it a > b and the middle interval is empty, so the lobe clamps n up to it.
+    Cached per working precision (the lobe asks for it at every evaluation)."""
+    key = ("n_min", mp.prec)
+    if key not in _KB_CACHE:
+        _KB_CACHE[key] = _kb_n_min()
+    return _KB_CACHE[key]
+
+
+_KB_CACHE = {}
+
+
+def _kb_n_min():
+    return mpmath.findroot(lambda x: mpf("0.09") * x ** 3 + mpf("6.05") * x ** 2 + mpf("278.3") * x - mpf("177.52"),
+                           mpf("0.63"))
+
+
+def kb_ab(n):
+    """Kuijk-Blake breakpoints (a, b) in the lobe angle, n clamped up to kb_n_min() (cached)."""
+    key = ("ab", mp.prec, n)
+    if key not in _KB_CACHE:
+        m = max(mpf(n), kb_n_min())
+        a = (m + mpf("5.6")) / (m * (mpf("0.09") * m + mpf("5.2")))
+        b = (m + 65) / (5 * m + mpf("31.7"))
+        _KB_CACHE[key] = (min(a, b), b)
+    return _KB_CACHE[key]
+
+
+def lobe_kinks_alpha(kind, n):
+    """Lobe angles where the lobe is not analytic (breakpoints for every quadrature)."""
+    if kind == "kuijk_blake":
+        return list(kb_ab(n))
+    return []
 
 
 def lobe_scale_t(kind, n):
@@ -253,6 +303,11 @@ def energy_t(kind, param, n):
     ps = pole_scale_u(kind, n)
     if param == "reflect" and ps is not None:
         pts += [T - x for x in graded_from(mpf(0), T, ps / 4, 4)]
+    for k in lobe_kinks_alpha(kind, n):
+        tk = 2 * mpmath.sin(k / 2) ** 2          # 1 - cos(k)
+        if tk < T:
+            pts.append(tk)
+            pts += [tk - x for x in graded_from(mpf(0), tk, tk / 16, 4)]
     pts = clean(pts)
     v, err, _ = cquad(f, pts, "tanh-sinh", rel_tol=COEF_REL_TOL)
     return factor * v, factor * err, len(pts) - 1
@@ -337,6 +392,26 @@ def energy_closed(kind, param, n):
         z = mpmath.exp(-mpf(m) ** 2 / (4 * n)) * mpmath.sqrt(pi) / (2 * sq) * (
             mpmath.erf(sq * A - j * m / (2 * sq)) - mpmath.erf(-j * m / (2 * sq)))
         return factor * z.imag
+    if kind == "kuijk_blake":
+        # E = 2 pi Int_0^{pi/2} lobe(alpha) cos(alpha) sin(alpha) d alpha (reflect); the half model,
+        # with beta the angle of H: E = 2 pi Int_0^{pi/4} lobe(beta) sin(4 beta) d beta, which is the
+        # reflect integral of the lobe with breakpoints 2a, 2b.  Each piece is q(x) sin(2x) with a
+        # quadratic q, whose antiderivative is -(q/2 - q''/8) cos(2x) + q' sin(2x) / 4.
+        a, b = kb_ab(n)
+        if param == "half":
+            a, b = 2 * a, 2 * b
+        top = pi / 2
+
+        def piece(q0, q1, q2, x0, x1):       # q(x) = q0 + q1 x + q2 x^2
+            def F(x):
+                q = q0 + q1 * x + q2 * x * x
+                return -(q / 2 - q2 / 4) * mpmath.cos(2 * x) + (q1 + 2 * q2 * x) * mpmath.sin(2 * x) / 4
+            return F(x1) - F(x0)
+        total = piece(mpf(1), mpf(0), -1 / (a * b), mpf(0), min(a, top))
+        if a < top:
+            k = 1 / (b * (b - a))
+            total += piece(b * b * k, -2 * b * k, k, a, min(b, top))
+        return pi * total
     raise ValueError(kind)
 
 
@@ -400,6 +475,7 @@ def albedo_2d(kind, param, n, th_i):
     w = min(mpf(1), 1 / mpmath.sqrt(n))          # lobe half-width in the lobe angle
     inner_err = [mpf(0)]
     evals = [0]
+    kinks = [k for k in lobe_kinks_alpha(kind, n) if k < half_pi]
     # terminator u = 0 enters the hemisphere at theta_t (reflect only; N.H >= 0 always)
     theta_t = half_pi - th_i if (param == "reflect" and th_i > 0) else None
 
@@ -446,6 +522,12 @@ def albedo_2d(kind, param, n, th_i):
         pts = [mpf(0), phi0]
         if s is not None and s < phi0:
             pts += graded_from(mpf(0), phi0, max(s, mpf("1e-5")), 2)
+        for k in kinks:
+            c = kink_cos_phi(param, k, th, ct, st, ci, si)
+            if c is not None and -1 < c < 1:
+                pk = mpmath.acos(c)
+                if pk < phi0:
+                    pts.append(pk)
         pts = clean(pts)
 
         v, e, k = cquad(f, pts, "gauss-legendre", abs_tol=ALBEDO_INNER_TOL)
@@ -465,11 +547,29 @@ def albedo_2d(kind, param, n, th_i):
         pts += [half_pi - x for x in graded_from(mpf(0), half_pi, g, 2)]
     if theta_t is not None:
         pts.append(theta_t)
+    # lobe kinks: theta where the kink's circle in (theta_v, phi_v) touches phi = 0 or pi; the
+    # inner integral has half-integer powers of the distance there, which x^2 substitutions on
+    # both sides of such a point remove
+    tangents = kink_tangencies(param, kinks, ci, si)
+    pts += tangents
+    if th_i == 0:
+        # L = N: the kinks are rings theta_v = k (reflect) and theta_v = 2k (half, H at theta_v / 2)
+        pts += [k if param == "reflect" else 2 * k for k in kinks if (k if param == "reflect" else 2 * k) < half_pi]
     pts = clean(pts)
     total = mpf(0)
     outer_err = mpf(0)
+    near = lambda x: any(abs(x - y) < mpf(10) ** (-(mp.dps - 5)) for y in tangents)
     for a, b in zip(pts[:-1], pts[1:]):
-        if theta_t is not None and a == theta_t:
+        if tangents and (near(a) or near(b)):
+            v, e = mpf(0), mpf(0)
+            m = (a + b) / 2
+            for lo, hi, sign in ((a, m, 1), (b, m, -1)):
+                d = abs(hi - lo)
+                vv, ee, _ = cquad(lambda x, lo=lo, d=d, sign=sign: inner(lo + sign * d * x * x) * 2 * d * x,
+                                  [mpf(0), mpf(1)], "gauss-legendre", abs_tol=ALBEDO_OUTER_TOL)
+                v += vv
+                e += ee
+        elif theta_t is not None and a == theta_t:
             d = b - a
             v, e, _ = cquad(lambda x: inner(a + d * x * x) * 2 * d * x, [mpf(0), mpf(1)],
                             "gauss-legendre", abs_tol=ALBEDO_OUTER_TOL)
@@ -479,6 +579,42 @@ def albedo_2d(kind, param, n, th_i):
         outer_err += e
     err = outer_err + inner_err[0] * 2 * half_pi
     return total, err, evals[0]
+
+
+def kink_cos_phi(param, k, th, ct, st, ci, si):
+    """cos(phi_v) on the circle of V where the lobe angle equals k, at theta_v = th (None if the
+    ring theta_v = th is a single point); L = (-sin th_i, 0, cos th_i)."""
+    P = st * si
+    if P <= 0:
+        return None
+    if param == "reflect":
+        # 1 - u = 1 - cos(th - th_i) + 2 P sin^2(phi/2) = 1 - cos(k)
+        sh = mpmath.sin((th - mpmath.atan2(si, ci)) / 2)
+        t0 = 2 * sh * sh
+        return 1 - (2 * mpmath.sin(k / 2) ** 2 - t0) / P
+    # half: the angle of H = V + L from N is k where |H_horizontal|^2 = hz^2 tan^2(k)
+    hz = ct + ci
+    return (st * st + si * si - hz * hz * mpmath.tan(k) ** 2) / (2 * P)
+
+
+def kink_tangencies(param, kinks, ci, si):
+    """theta_v in (0, pi/2) where kink_cos_phi = +-1 (the kink circle touches phi = 0 or pi)."""
+    out = []
+    if si == 0:
+        return out
+    half_pi = mp.pi / 2
+    th_i = mpmath.atan2(si, ci)
+    grid = [half_pi * i / 400 for i in range(1, 400)]
+    for k in kinks:
+        for target in (-1, 1):
+            def g(th, k=k, tg=target):
+                ct, st = mpmath.cos_sin(th)
+                return kink_cos_phi(param, k, th, ct, st, ci, si) - tg
+            vals = [g(x) for x in grid]
+            for x0, x1, g0, g1 in zip(grid[:-1], grid[1:], vals[:-1], vals[1:]):
+                if (g0 > 0) != (g1 > 0):
+                    out.append(bisect_root(g, x0, x1))
+    return out
 
 
 def bisect_root(g, lo, hi, iters=200):
@@ -514,6 +650,7 @@ def albedo_1d(kind, param, n, th_i):
             sh = mpmath.sin(al / 2)
             return lobe(kind, n, ca, 2 * sh * sh) * sa * A
         pts = [mpf(0), half_pi] + graded_from(mpf(0), half_pi, w / 2, 2)
+        pts += [k for k in lobe_kinks_alpha(kind, n) if k < half_pi]
         if th_i > 0:
             pts.append(half_pi - th_i)
     else:
@@ -546,6 +683,7 @@ def albedo_1d(kind, param, n, th_i):
             sh = mpmath.sin(be / 2)
             return lobe(kind, n, cb, 2 * sh * sh) * sb * (8 * cb * P2 - 4 * ci * P1)
         pts = [mpf(0), half_pi] + graded_from(mpf(0), half_pi, w / 2, 2)
+        pts += [k for k in lobe_kinks_alpha(kind, n) if k < half_pi]
         if th_i > 0:
             grid = [half_pi * i / 400 for i in range(1, 400)]
             for target in (-1, 1):
@@ -731,6 +869,9 @@ def main():
     w("// Definitions (c = 1.25):")
     w("//   modified_schlick: 2u / (c (n(1-u) + c u)^2)   schlick: u / (n(1-u) + u)")
     w("//   cosine_power: u^n                            gaussian: exp(-n acos(u)^2)")
+    w("//   kuijk_blake: alpha = acos(u), n clamped up to %s (a = b), a = (n + 5.6) / (n (0.09 n + 5.2)),"
+      % mp.nstr(kb_n_min(), 21))
+    w("//     b = (n + 65) / (5 n + 31.7): 1 - alpha^2/(a b) below a, (alpha - b)^2/(b (b - a)) below b, 0 beyond")
     w("//   reflect models (%s): u = R.V, R = mirror of L about N" % models_with("reflect"))
     w("//   half models (%s): u = N.H" % models_with("half"))
     w("//   E(n) = Int_{upper hemisphere} lobe(u) cos(theta_v) dV with L = N;  coef(n) = 1 / E(n)")

@@ -49,14 +49,15 @@
 // No fast normalization: the exact one costs three 15-term (8 in float) series of + - * / and no
 // transcendental call, once per material (docs/fast_norm.md).
 //
-// Sampling (the density of u is not invertible in closed form): a two-piece proposal in alpha,
-// each piece drawn exactly, with its exact density p(u) and the ratio lobe / p:
-//   alpha < a:      q(alpha) ~ alpha lobe(alpha): the CDF is quadratic in alpha^2, inverted with
-//                   one sqrt; lobe / p = Z sin(alpha) / alpha, in [2 Z / pi, Z];
-//   a <= alpha < b: q(alpha) ~ b - alpha (s = b - alpha with density ~ s, s^2 uniform); lobe / p
-//                   = s sin(alpha) Z (s1^2 - s0^2) / (2 m2 b (b - a)), bounded;
-// with the pieces' probabilities m1 / Z, m2 / Z the masses of alpha lobe(alpha) (so the proposal
-// follows lobe(u) du = lobe(alpha) sin(alpha) d alpha with sin(alpha) ~ alpha), Z = m1 + m2.
+// Sampling (the density of u, lobe(alpha) sin(alpha) d alpha, has a closed-form CDF in alpha but
+// no closed-form inverse): a proposal in alpha that replaces sin(alpha) by alpha, drawn exactly,
+// with its exact density p(u) and the ratio lobe / p:
+//   q(alpha) = alpha lobe(alpha) for alpha < a: the CDF is quadratic in alpha^2, inverted with one
+//              sqrt; lobe / p = Z sin(alpha) / alpha, in [2 Z / pi, Z];
+//   q(alpha) = alpha lobe(a) for a <= alpha < b: continuous at a, alpha^2 uniform; lobe / p
+//              = Z (sin(alpha) / alpha) lobe(alpha) / lobe(a), in (0, Z];
+// Z = the mass of q. The weight lobe / p varies most at large n, where the outer piece carries
+// almost all the mass: relative variance (1 - x)^2 against the density 2x, 1.4.
 
 #include <cmath>
 #include <limits>
@@ -204,14 +205,13 @@ SBRDF_FUNC T kuijk_blake_half_norm(T n) {
 
 namespace detail {
 
-// The two-piece proposal of the lobe angle (file comment): breakpoints, the cut ones
-// a1 = min(a, pi/2), b1 = min(b, pi/2), s = b - alpha on [s0, s1] = [b - b1, b - a1], the masses
-// m1 = integral_0^{a1} alpha (1 - alpha^2 / (a b)) d alpha and
-// m2 = integral_{a1}^{b1} alpha lobe(alpha) d alpha = integral_{s0}^{s1} s^2 (b - s) ds / (b (b - a)),
-// span = s1^2 - s0^2 = 2 integral_{a1}^{b1} (b - alpha) d alpha.
+// The two-piece proposal of the lobe angle (file comment): q(alpha) = alpha lobe(alpha) below a1,
+// alpha lobe(a) from a1 to b1, 0 beyond; a1 = min(a, pi/2), b1 = min(b, pi/2) (the horizon cuts
+// both), lobe(a) = (b - a) / b = la; the masses m1 = integral_0^{a1} alpha (1 - alpha^2 / (a b))
+// = a1^2 / 2 - a1^4 / (4 a b) and m2 = la (b1^2 - a1^2) / 2 (0 where a >= pi/2), span = b1^2 - a1^2.
 template <class T>
 struct kuijk_blake_proposal {
-  T a, b, a1, b1, s0, s1, m1, m2, span, bd;
+  T a, b, a1, b1, la, m1, m2, span;
 };
 
 template <class T>
@@ -222,27 +222,26 @@ SBRDF_FUNC kuijk_blake_proposal<T> kuijk_blake_proposal_of(T n) {
   T b1 = br.b < half_pi ? br.b : half_pi;
   T y1 = a1 * a1;
   T m1 = T(0.5) * y1 - T(0.25) * y1 * y1 / (br.a * br.b);
-  T s0 = br.b - b1;
-  T s1 = br.b - a1;
-  T len = b1 - a1;  // s1 - s0, 0 where the middle piece is beyond the horizon
-  T bd = br.b * floor_denominator(br.b - br.a);
-  // s1^3 - s0^3 = len (s1^2 + s1 s0 + s0^2), s1^4 - s0^4 = len (s1 + s0)(s1^2 + s0^2)
-  T m2 = len * (br.b * (s1 * s1 + s1 * s0 + s0 * s0) / T(3) - (s1 + s0) * (s1 * s1 + s0 * s0) / T(4)) / bd;
-  T span = len * (s1 + s0);
-  return {br.a, br.b, a1, b1, s0, s1, m1, nonnegative(m2), span, bd};
+  T la = (br.b - br.a) / br.b;
+  T span = (b1 - a1) * (b1 + a1);  // 0 where the outer piece is beyond the horizon
+  T m2 = T(0.5) * la * span;
+  return {br.a, br.b, a1, b1, la, m1, m2, span};
 }
 
 }  // namespace detail
 
 // Importance sampling of the lobe cosine (sampling.hpp says how a sample is made): draw u from xi
 // and the density of u per du on [0, 1] (0 for u <= 0, u > 1 read as 1).
-// kuijk_blake (file comment): t = x Z; piece 1 (t <= m1): alpha^2 = y with
+// kuijk_blake (file comment): t = x Z, Z = m1 + m2. Inner piece (t <= m1): alpha^2 = y with
 // y - y^2 / (2 a b) = 2 t, y = 4 t / (1 + sqrt(1 - 4 t / (a b))) (no cancellation; the root's
-// argument is (1 - y / (a b))^2 >= 0, held at 0 against rounding), alpha held at a1;
-// p = (alpha / sin alpha) lobe / Z, lobe / p = Z sin(alpha) / alpha.
-// piece 2: s^2 = s0^2 + v span with v = (1 - x) Z / m2 in [0, 1] (v = 1 at the join, v = 0 at
-// alpha = b1: x = 1 gives the end of the support, lobe 0, never the join), alpha = b - s;
-// p = 2 m2 s / (Z span sin alpha), lobe / p = s sin(alpha) Z span / (2 m2 b (b - a)).
+// argument is (1 - y / (a b))^2 >= 0, held at 0 against rounding), alpha held at a1.
+// Outer piece: alpha^2 = a1^2 + v span, v = (t - m1) / m2 held at 1.
+// With r = alpha / sin(alpha) (1 at alpha = 0): p = r q(alpha) / alpha / Z, i.e. r lobe / Z (inner)
+// and r la / Z (outer); lobe / p = Z / r (inner) and Z lobe / (la r) (outer). q is continuous and
+// > 0 up to b1, so p(u) is continuous and a rounding of alpha (float acos_poly: 2.2e-8) moves it by
+// a relative r'(alpha) 2.2e-8 at most (a proposal ~ b - alpha that vanished at b was tried first:
+// its density had a relative error 2.2e-8 / (b - alpha), 1.7e-4 at xi = 1 - 2^-24, beyond the
+// sampler's consistency tolerance).
 template <class T>
 SBRDF_FUNC lobe_sample<T> kuijk_blake_sample_lobe(T xi, T n) {
   check_floating<T>();
@@ -250,30 +249,33 @@ SBRDF_FUNC lobe_sample<T> kuijk_blake_sample_lobe(T xi, T n) {
   T x = saturate(xi);
   T Z = p.m1 + p.m2;
   T t = x * Z;
-  T alpha, s, density, ratio;
+  T ab = p.a * p.b;
+  T alpha, level;
   if (t <= p.m1) {
-    T ab = p.a * p.b;
     T y = T(4) * t / (T(1) + std::sqrt(nonnegative(T(1) - T(4) * t / ab)));
     alpha = std::sqrt(y);
     alpha = alpha < p.a1 ? alpha : p.a1;
-    s = std::sin(alpha);
-    T r = s > T(0) ? alpha / s : T(1);  // alpha / sin(alpha) -> 1 at alpha = 0
-    density = r * (T(1) - alpha * alpha / ab) / Z;
-    ratio = Z / r;
+    level = T(1);
   } else {
-    T v = (T(1) - x) * Z / p.m2;  // m2 > 0 here: t > m1
+    T v = (t - p.m1) / p.m2;  // m2 > 0 here: t > m1
     v = v < T(1) ? v : T(1);
-    T sq = std::sqrt(p.s0 * p.s0 + v * p.span);
-    alpha = p.b - sq;
-    s = std::sin(alpha);
-    density = T(2) * p.m2 * sq / (Z * floor_denominator(p.span) * floor_denominator(s));
-    ratio = sq * s * Z * p.span / (T(2) * p.m2 * p.bd);
+    alpha = std::sqrt(p.a1 * p.a1 + v * p.span);
+    level = p.la;
   }
+  T s = std::sin(alpha);
+  T r = s > T(0) ? alpha / s : T(1);  // alpha / sin(alpha) -> 1 at alpha = 0
+  T inner = T(1) - alpha * alpha / ab;
+  T e = alpha - p.b;
+  T outer = e * e / (p.b * floor_denominator(p.b - p.a));
+  T lobe = t <= p.m1 ? inner : outer;
+  T q = t <= p.m1 ? inner : level;  // q(alpha) / alpha
+  T density = r * q / Z;
+  T ratio = Z * lobe / (floor_denominator(q) * r);
   T u = saturate(std::cos(alpha));  // cos(float(pi/2)) = -4.4e-8: held at 0
   return {u, s, density, ratio};
 }
 
-// Density of kuijk_blake_sample_lobe's u: the proposal's q(alpha) / sin(alpha) at alpha = acos(u).
+// Density of kuijk_blake_sample_lobe's u: (alpha / sin(alpha)) q(alpha) / (alpha Z) at alpha = acos(u).
 template <class T>
 SBRDF_FUNC T kuijk_blake_lobe_pdf(T u, T n) {
   check_floating<T>();
@@ -283,9 +285,9 @@ SBRDF_FUNC T kuijk_blake_lobe_pdf(T u, T n) {
   T s = std::sqrt((T(1) - uc) * (T(1) + uc));
   T Z = p.m1 + p.m2;
   T r = s > T(0) ? alpha / s : T(1);
-  T d1 = r * (T(1) - alpha * alpha / (p.a * p.b)) / Z;
-  T d2 = T(2) * p.m2 * (p.b - alpha) / (Z * floor_denominator(p.span) * floor_denominator(s));
-  T density = alpha < p.a1 ? d1 : alpha < p.b1 ? d2 : T(0);
+  T inner = T(1) - alpha * alpha / (p.a * p.b);
+  T q = alpha < p.a1 ? inner : alpha < p.b1 ? p.la : T(0);
+  T density = r * q / Z;
   return uc > T(0) ? density : T(0);
 }
 

@@ -167,19 +167,17 @@ float sbrdf_kuijk_blake_half_norm(float n) {
   return coef;
 }
 
-// ---- detail: the two-piece proposal of the lobe angle (C++: detail::kuijk_blake_proposal) ----
+// ---- detail: the proposal of the lobe angle (C++: detail::kuijk_blake_proposal) ----
 
 struct sbrdf_kuijk_blake_proposal {
   float a;
   float b;
   float a1;    // min(a, pi/2)
   float b1;    // min(b, pi/2)
-  float s0;    // b - b1
-  float s1;    // b - a1
+  float la;    // lobe(a) = (b - a) / b
   float m1;    // integral_0^{a1} alpha (1 - alpha^2 / (a b)) d alpha
-  float m2;    // integral_{a1}^{b1} alpha lobe(alpha) d alpha
-  float span;  // s1^2 - s0^2
-  float bd;    // b (b - a), floored
+  float m2;    // la (b1^2 - a1^2) / 2
+  float span;  // b1^2 - a1^2
 };
 
 sbrdf_kuijk_blake_proposal sbrdf_kuijk_blake_proposal_of(float n) {
@@ -189,62 +187,54 @@ sbrdf_kuijk_blake_proposal sbrdf_kuijk_blake_proposal_of(float n) {
   float b1 = br.b < half_pi ? br.b : half_pi;
   SBRDF_PRECISE float y1 = a1 * a1;
   SBRDF_PRECISE float m1 = 0.5 * y1 - 0.25 * y1 * y1 / (br.a * br.b);
-  SBRDF_PRECISE float s0 = br.b - b1;
-  SBRDF_PRECISE float s1 = br.b - a1;
-  SBRDF_PRECISE float len = b1 - a1;  // s1 - s0, 0 where the middle piece is beyond the horizon
-  SBRDF_PRECISE float bd = br.b * sbrdf_floor_denominator(br.b - br.a);
-  // s1^3 - s0^3 = len (s1^2 + s1 s0 + s0^2), s1^4 - s0^4 = len (s1 + s0)(s1^2 + s0^2)
-  SBRDF_PRECISE float m2 = len * (br.b * (s1 * s1 + s1 * s0 + s0 * s0) / 3.0 - (s1 + s0) * (s1 * s1 + s0 * s0) / 4.0) / bd;
-  SBRDF_PRECISE float span = len * (s1 + s0);
-  return sbrdf_kuijk_blake_proposal(br.a, br.b, a1, b1, s0, s1, m1, sbrdf_nonnegative(m2), span, bd);
+  SBRDF_PRECISE float la = (br.b - br.a) / br.b;
+  SBRDF_PRECISE float span = (b1 - a1) * (b1 + a1);  // 0 where the outer piece is beyond the horizon
+  SBRDF_PRECISE float m2 = 0.5 * la * span;
+  return sbrdf_kuijk_blake_proposal(br.a, br.b, a1, b1, la, m1, m2, span);
 }
 
 // ---- end of detail ----
 
 // Importance sampling of the lobe cosine (C++: the same functions in the lobe's header, where
-// the method is derived): piece 1 alpha^2 = 4 t / (1 + sqrt(1 - 4 t / (a b))), piece 2
-// s = b - alpha with s^2 = s0^2 + v span.
+// the method is derived): q(alpha) = alpha lobe(alpha) below a (alpha^2 from one sqrt),
+// alpha lobe(a) from a to b (alpha^2 uniform); p = (alpha / sin alpha) q / (alpha Z).
 sbrdf_lobe_sample sbrdf_kuijk_blake_sample_lobe(float xi, float n) {
   sbrdf_kuijk_blake_proposal p = sbrdf_kuijk_blake_proposal_of(n);
   float x = sbrdf_saturate(xi);
   SBRDF_PRECISE float Z = p.m1 + p.m2;
   SBRDF_PRECISE float t = x * Z;
+  SBRDF_PRECISE float ab = p.a * p.b;
   float alpha;
-  float s;
-  float density;
-  float ratio;
+  float level;
   if (t <= p.m1) {
-    SBRDF_PRECISE float ab = p.a * p.b;
     SBRDF_PRECISE float y = 4.0 * t / (1.0 + sqrt(sbrdf_nonnegative(1.0 - 4.0 * t / ab)));
     SBRDF_PRECISE float root = sqrt(y);
     alpha = root < p.a1 ? root : p.a1;
-    SBRDF_PRECISE float sa = sin(alpha);
-    s = sa;
-    SBRDF_PRECISE float rq = alpha / s;
-    float r = s > 0.0 ? rq : 1.0;  // alpha / sin(alpha) -> 1 at alpha = 0
-    SBRDF_PRECISE float d1 = r * (1.0 - alpha * alpha / ab) / Z;
-    SBRDF_PRECISE float q1 = Z / r;
-    density = d1;
-    ratio = q1;
+    level = 1.0;
   } else {
-    SBRDF_PRECISE float vq = (1.0 - x) * Z / p.m2;  // m2 > 0 here: t > m1
+    SBRDF_PRECISE float vq = (t - p.m1) / p.m2;  // m2 > 0 here: t > m1
     float v = vq < 1.0 ? vq : 1.0;
-    SBRDF_PRECISE float sq = sqrt(p.s0 * p.s0 + v * p.span);
-    SBRDF_PRECISE float al = p.b - sq;
-    alpha = al;
-    SBRDF_PRECISE float sa = sin(alpha);
-    s = sa;
-    SBRDF_PRECISE float d2 = 2.0 * p.m2 * sq / (Z * sbrdf_floor_denominator(p.span) * sbrdf_floor_denominator(s));
-    SBRDF_PRECISE float q2 = sq * s * Z * p.span / (2.0 * p.m2 * p.bd);
-    density = d2;
-    ratio = q2;
+    SBRDF_PRECISE float root = sqrt(p.a1 * p.a1 + v * p.span);
+    alpha = root;
+    level = p.la;
   }
+  SBRDF_PRECISE float s = sin(alpha);
+  SBRDF_PRECISE float rq = alpha / s;
+  float r = s > 0.0 ? rq : 1.0;  // alpha / sin(alpha) -> 1 at alpha = 0
+  SBRDF_PRECISE float inner = 1.0 - alpha * alpha / ab;
+  SBRDF_PRECISE float e = alpha - p.b;
+  SBRDF_PRECISE float outer = e * e / (p.b * sbrdf_floor_denominator(p.b - p.a));
+  float lobe = t <= p.m1 ? inner : outer;
+  float q = t <= p.m1 ? inner : level;  // q(alpha) / alpha
+  SBRDF_PRECISE float density = r * q / Z;
+  SBRDF_PRECISE float ratio = Z * lobe / (sbrdf_floor_denominator(q) * r);
   SBRDF_PRECISE float cu = cos(alpha);
   float u = sbrdf_saturate(cu);  // cos(float(pi/2)) = -4.4e-8: held at 0
   return sbrdf_lobe_sample(u, s, density, ratio);
 }
 
-// Density of sbrdf_kuijk_blake_sample_lobe's u: q(alpha) / sin(alpha) at alpha = acos(u).
+// Density of sbrdf_kuijk_blake_sample_lobe's u: (alpha / sin alpha) q(alpha) / (alpha Z) at
+// alpha = acos(u).
 float sbrdf_kuijk_blake_lobe_pdf(float u, float n) {
   sbrdf_kuijk_blake_proposal p = sbrdf_kuijk_blake_proposal_of(n);
   float uc = sbrdf_saturate(u);
@@ -253,9 +243,9 @@ float sbrdf_kuijk_blake_lobe_pdf(float u, float n) {
   SBRDF_PRECISE float Z = p.m1 + p.m2;
   SBRDF_PRECISE float rq = alpha / s;
   float r = s > 0.0 ? rq : 1.0;
-  SBRDF_PRECISE float d1 = r * (1.0 - alpha * alpha / (p.a * p.b)) / Z;
-  SBRDF_PRECISE float d2 = 2.0 * p.m2 * (p.b - alpha) / (Z * sbrdf_floor_denominator(p.span) * sbrdf_floor_denominator(s));
-  float density = alpha < p.a1 ? d1 : alpha < p.b1 ? d2 : 0.0;
+  SBRDF_PRECISE float inner = 1.0 - alpha * alpha / (p.a * p.b);
+  float q = alpha < p.a1 ? inner : alpha < p.b1 ? p.la : 0.0;
+  SBRDF_PRECISE float density = r * q / Z;
   return uc > 0.0 ? density : 0.0;
 }
 
