@@ -8,8 +8,10 @@
 // Definitions (c = 1.25):
 //   modified_schlick: 2u / (c (n(1-u) + c u)^2)   schlick: u / (n(1-u) + u)
 //   cosine_power: u^n                            gaussian: exp(-n acos(u)^2)
-//   reflect models (modified_schlick, schlick, phong, gaussian): u = R.V, R = mirror of L about N
-//   half models (modified_schlick_half, schlick_half, blinn_phong, gaussian_half): u = N.H
+//   kuijk_blake: alpha = acos(u), n clamped up to 0.629186262923246772552 (a = b), a = (n + 5.6) / (n (0.09 n + 5.2)),
+//     b = (n + 65) / (5 n + 31.7): 1 - alpha^2/(a b) below a, (alpha - b)^2/(b (b - a)) below b, 0 beyond
+//   reflect models (modified_schlick, schlick, phong, gaussian, kuijk_blake): u = R.V, R = mirror of L about N
+//   half models (modified_schlick_half, schlick_half, blinn_phong, gaussian_half, kuijk_blake_half): u = N.H
 //   E(n) = Int_{upper hemisphere} lobe(u) cos(theta_v) dV with L = N;  coef(n) = 1 / E(n)
 //   albedo(theta_i) = coef(n) * Int_{upper hemisphere} lobe(u(L,V)) cos(theta_v) dV, lobe = 0 for u <= 0
 //
@@ -19,7 +21,7 @@
 // coef_refs: mp.dps = 40, tanh-sinh quadrature in t = 1 - u with geometric breakpoints at the peak scale;
 //   lobes evaluated from t without cancellation (u^n as exp(n log1p(-t))); gaussian with
 //   n >= 1e5 integrated in alpha = acos(u) with breakpoints k/sqrt(n).  Max relative quadrature error
-//   estimate 1.1e-43 (sum over pieces of |I_d - I_(d-1)|).  Checked (|difference| / coef < 1.0e-30 asserted)
+//   estimate 2.2e-43 (sum over pieces of |I_d - I_(d-1)|).  Checked (|difference| / coef < 1.0e-30 asserted)
 //   against closed forms evaluated at 120 digits, max relative differences:
 //     closed form (this script): 2.0e-41
 //     the paper's Int(n): 2.0e-41
@@ -32,8 +34,8 @@
 //   error_bound = 2 * max(|2D - 1D| + err(1D), err(2D), 1e-19), rounded up to one digit, where err() is
 //   the sum over pieces of |I_d - I_(d-1)| of the accepted degree d (inner errors integrated over theta_v)
 //   and 1e-19 allows for the 20-digit working precision; for theta = 0 also |albedo - 1| (exact value 1).
-//   Max |2D - 1D| 2.2e-21, max err(2D) 2.6e-21, largest error_bound 2.0e-19 (target was 1e-12).
-//   All 120 (model, n, theta) combinations of n in {1, 10, 100}, theta in {0, 30, 60, 80, 89} are present.
+//   Max |2D - 1D| 2.2e-21, max err(2D) 3.6e-21, largest error_bound 2.0e-19 (target was 1e-12).
+//   All 150 (model, n, theta) combinations of n in {1, 10, 100}, theta in {0, 30, 60, 80, 89} are present.
 // paper_refs: the coef values of modified_schlick printed (rounded to 3 decimals) in the paper's Fig. 2;
 //   the script asserts that its exact coef rounds to each of them.
 
@@ -286,6 +288,66 @@ inline constexpr coef_ref coef_refs[] = {
     {"gaussian_half", 100000.0, 7.95795936344910157360e+3L},
     {"gaussian_half", 1000000.0, 7.95776837527648108613e+4L},
     {"gaussian_half", 100000000.0, 7.95774736680135984117e+6L},
+    {"kuijk_blake", 0.001, 4.01317289593485453138e-1L},
+    {"kuijk_blake", 0.01, 4.01317289593485453138e-1L},
+    {"kuijk_blake", 0.1, 4.01317289593485453138e-1L},
+    {"kuijk_blake", 0.5, 4.01317289593485453138e-1L},
+    {"kuijk_blake", 0.999999, 4.71147644383093515018e-1L},
+    {"kuijk_blake", 1.0, 4.71147846492801853747e-1L},
+    {"kuijk_blake", 1.000001, 4.71148048602511264073e-1L},
+    {"kuijk_blake", 1.2, 5.11197568589718010605e-1L},
+    {"kuijk_blake", 1.2499, 5.20974730253928664753e-1L},
+    {"kuijk_blake", 1.249999999, 5.20994213692193547627e-1L},
+    {"kuijk_blake", 1.25, 5.20994213887027650269e-1L},
+    {"kuijk_blake", 1.250000001, 5.20994214081861752865e-1L},
+    {"kuijk_blake", 1.2501, 5.21013697071212301987e-1L},
+    {"kuijk_blake", 1.3, 5.30678948402455691126e-1L},
+    {"kuijk_blake", 2.0, 6.54937357008199972731e-1L},
+    {"kuijk_blake", 3.0, 8.10502369910105422163e-1L},
+    {"kuijk_blake", 5.0, 1.10418682780855175278L},
+    {"kuijk_blake", 7.0, 1.40347022893363969176L},
+    {"kuijk_blake", 9.0, 1.71408158774418293146L},
+    {"kuijk_blake", 10.0, 1.87341052800373452203L},
+    {"kuijk_blake", 30.0, 5.29372193470634639135L},
+    {"kuijk_blake", 40.0, 6.99303806898294428640L},
+    {"kuijk_blake", 50.0, 8.62165267566573150083L},
+    {"kuijk_blake", 70.0, 1.16232669985220982768e+1L},
+    {"kuijk_blake", 100.0, 1.54900277745575000880e+1L},
+    {"kuijk_blake", 1000.0, 4.07517317638735125226e+1L},
+    {"kuijk_blake", 10000.0, 4.71861572346008066299e+1L},
+    {"kuijk_blake", 100000.0, 4.79191924822147096862e+1L},
+    {"kuijk_blake", 1000000.0, 4.79934949964384054989e+1L},
+    {"kuijk_blake", 100000000.0, 4.80016794862067183043e+1L},
+    {"kuijk_blake_half", 0.001, 3.35667004330907566128e-1L},
+    {"kuijk_blake_half", 0.01, 3.35667004330907566128e-1L},
+    {"kuijk_blake_half", 0.1, 3.35667004330907566128e-1L},
+    {"kuijk_blake_half", 0.5, 3.35667004330907566128e-1L},
+    {"kuijk_blake_half", 0.999999, 3.46648714072672088071e-1L},
+    {"kuijk_blake_half", 1.0, 3.46648744520542518174e-1L},
+    {"kuijk_blake_half", 1.000001, 3.46648774968417605090e-1L},
+    {"kuijk_blake_half", 1.2, 3.52833414048288943954e-1L},
+    {"kuijk_blake_half", 1.2499, 3.54406883484208713943e-1L},
+    {"kuijk_blake_half", 1.249999999, 3.54410049190072239377e-1L},
+    {"kuijk_blake_half", 1.25, 3.54410049221729868289e-1L},
+    {"kuijk_blake_half", 1.250000001, 3.54410049253387497207e-1L},
+    {"kuijk_blake_half", 1.2501, 3.54413215009468352399e-1L},
+    {"kuijk_blake_half", 1.3, 3.55999238938744500003e-1L},
+    {"kuijk_blake_half", 2.0, 3.79658055848171884560e-1L},
+    {"kuijk_blake_half", 3.0, 4.15673021222479496670e-1L},
+    {"kuijk_blake_half", 5.0, 4.84082171312678300988e-1L},
+    {"kuijk_blake_half", 7.0, 5.50878333939224560050e-1L},
+    {"kuijk_blake_half", 9.0, 6.19732823049152728030e-1L},
+    {"kuijk_blake_half", 10.0, 6.55404587140054454122e-1L},
+    {"kuijk_blake_half", 30.0, 1.47907922388289237692L},
+    {"kuijk_blake_half", 40.0, 1.90074715472558095453L},
+    {"kuijk_blake_half", 50.0, 2.30671038908390883486L},
+    {"kuijk_blake_half", 70.0, 3.05724600388249623738L},
+    {"kuijk_blake_half", 100.0, 4.02631841203720628208L},
+    {"kuijk_blake_half", 1000.0, 1.03719645662105566055e+1L},
+    {"kuijk_blake_half", 10000.0, 1.19888676096714161343e+1L},
+    {"kuijk_blake_half", 100000.0, 1.21730563507734133736e+1L},
+    {"kuijk_blake_half", 1000000.0, 1.21917260212429090566e+1L},
+    {"kuijk_blake_half", 100000000.0, 1.21937824999784944361e+1L},
 };
 
 inline constexpr albedo_ref albedo_refs[] = {
@@ -409,6 +471,36 @@ inline constexpr albedo_ref albedo_refs[] = {
     {"gaussian_half", 100.0, 60.0, 2.57550857339327635307e-1L, 2.0e-19L},
     {"gaussian_half", 100.0, 80.0, 4.01306156415399556805e-2L, 2.0e-19L},
     {"gaussian_half", 100.0, 89.0, 6.66949623379554895836e-3L, 2.0e-19L},
+    {"kuijk_blake", 1.0, 0.0, 1.00000000000000000000L, 2.0e-19L},
+    {"kuijk_blake", 1.0, 30.0, 8.81395159190483676992e-1L, 2.0e-19L},
+    {"kuijk_blake", 1.0, 60.0, 6.09490311874181015589e-1L, 2.0e-19L},
+    {"kuijk_blake", 1.0, 80.0, 4.10718010655474652138e-1L, 2.0e-19L},
+    {"kuijk_blake", 1.0, 89.0, 3.27909050822085151278e-1L, 2.0e-19L},
+    {"kuijk_blake", 10.0, 0.0, 1.00000000000000000000L, 2.0e-19L},
+    {"kuijk_blake", 10.0, 30.0, 8.66025403784438646765e-1L, 2.0e-19L},
+    {"kuijk_blake", 10.0, 60.0, 5.03890417051899399781e-1L, 2.0e-19L},
+    {"kuijk_blake", 10.0, 80.0, 2.27742788292193430684e-1L, 2.0e-19L},
+    {"kuijk_blake", 10.0, 89.0, 1.31778204272079519978e-1L, 2.0e-19L},
+    {"kuijk_blake", 100.0, 0.0, 1.00000000000000000000L, 2.0e-19L},
+    {"kuijk_blake", 100.0, 30.0, 8.66025403784438646763e-1L, 2.0e-19L},
+    {"kuijk_blake", 100.0, 60.0, 5.00000000000000000001e-1L, 2.0e-19L},
+    {"kuijk_blake", 100.0, 80.0, 1.74899302223132909795e-1L, 2.0e-19L},
+    {"kuijk_blake", 100.0, 89.0, 4.94011441236825693917e-2L, 2.0e-19L},
+    {"kuijk_blake_half", 1.0, 0.0, 1.00000000000000000000L, 2.0e-19L},
+    {"kuijk_blake_half", 1.0, 30.0, 9.57306545750601196688e-1L, 2.0e-19L},
+    {"kuijk_blake_half", 1.0, 60.0, 8.25166796663128023503e-1L, 2.0e-19L},
+    {"kuijk_blake_half", 1.0, 80.0, 6.80331094975029569077e-1L, 2.0e-19L},
+    {"kuijk_blake_half", 1.0, 89.0, 5.98543610562561231190e-1L, 2.0e-19L},
+    {"kuijk_blake_half", 10.0, 0.0, 1.00000000000000000000L, 2.0e-19L},
+    {"kuijk_blake_half", 10.0, 30.0, 8.05770733023810732130e-1L, 2.0e-19L},
+    {"kuijk_blake_half", 10.0, 60.0, 4.02555613102114837530e-1L, 2.0e-19L},
+    {"kuijk_blake_half", 10.0, 80.0, 1.77465205834239301386e-1L, 2.0e-19L},
+    {"kuijk_blake_half", 10.0, 89.0, 1.06644653376479090938e-1L, 2.0e-19L},
+    {"kuijk_blake_half", 100.0, 0.0, 9.99999999999999999999e-1L, 2.0e-19L},
+    {"kuijk_blake_half", 100.0, 30.0, 7.54964854506280094628e-1L, 2.0e-19L},
+    {"kuijk_blake_half", 100.0, 60.0, 2.64901819433914739024e-1L, 2.0e-19L},
+    {"kuijk_blake_half", 100.0, 80.0, 4.94835481237347198913e-2L, 2.0e-19L},
+    {"kuijk_blake_half", 100.0, 89.0, 1.21861725729577860700e-2L, 2.0e-19L},
 };
 
 inline constexpr paper_ref paper_refs[] = {

@@ -68,7 +68,13 @@ TEMPLATE_TEST_CASE("edges: n = infinity gives the n -> infinity limit, not NaN (
     CHECK(sbrdf_test::finite_nonnegative(sb::lobe(mi.lobe, T(0.5), inf)));
     CHECK(sb::lobe(mi.lobe, T(0.5), inf) < std::numeric_limits<T>::min());
     CHECK(sbrdf_test::finite_nonnegative(sb::lobe(mi.lobe, T(1) - std::numeric_limits<T>::epsilon(), inf)));
-    CHECK(sb::lobe(mi.lobe, T(1) - std::numeric_limits<T>::epsilon(), inf) < T(1e-30));
+    if (mi.lobe == sb::lobe_kind::kuijk_blake) {
+      // The three-quadratic lobe has no delta limit (b -> 0.2): n = inf is n = specularity_max.
+      CHECK(sbrdf_test::same(sb::lobe(mi.lobe, T(1) - std::numeric_limits<T>::epsilon(), inf),
+                             sb::lobe(mi.lobe, T(1) - std::numeric_limits<T>::epsilon(), sb::specularity_max<T>)));
+    } else {
+      CHECK(sb::lobe(mi.lobe, T(1) - std::numeric_limits<T>::epsilon(), inf) < T(1e-30));
+    }
     // The BRDF at the mirror / normal configuration stays finite: coef(inf) = coef(1e10).
     const T coef = sb::norm(mi.id, inf);
     CHECK(sbrdf_test::same(coef, sb::norm(mi.id, sb::specularity_max<T>)));

@@ -73,6 +73,10 @@ TEST_CASE("energy: exact normalizations agree with adaptive quadrature at normal
 TEST_CASE("energy: the 1-D albedo reduction matches a brute-force 2-D integral", "[energy]") {
   // Moderate n: the nested 2-D integral resolves these peaks; the 1-D reduction handles more.
   for (const sb::model_info& mi : sb::model_table) {
+    // The three-quadratic lobe is only C^1 at its join and support end; brute_albedo has no
+    // breakpoints on those curves and was 1.6e-9 off. Its 1-D albedo is checked against the
+    // mpmath 2-D references (with the kinks as breakpoints) in test_known_values.cpp instead.
+    if (mi.lobe == sb::lobe_kind::kuijk_blake) continue;
     for (double n : {0.05, 1.0, 10.0, 60.0}) {
       for (double t : {0.0, 25.0, 50.0, 75.0, 88.0}) {
         CAPTURE(mi.name, n, t);

@@ -85,7 +85,7 @@ T half_azimuthal(T u, T cos_i, T sin_i) {
 }
 
 // Breakpoints: the kinks of the azimuthal factor and the peak scales 1 - 4^j / n.
-// Returns the count written into pts (capacity 40).
+// Returns the count written into pts (capacity 40; at most 38, lobe_breakpoints adds 2).
 template <class T>
 int albedo_breakpoints(parametrization param, T n, T theta_i, T* pts) {
   int count = 0;
@@ -99,6 +99,20 @@ int albedo_breakpoints(parametrization param, T n, T theta_i, T* pts) {
   while (scale < T(1) && count < 38) {
     pts[count++] = T(1) - scale;
     scale *= T(4);
+  }
+  return count;
+}
+
+// Lobe angles where a lobe is not analytic, as breakpoints in u: the three-quadratic lobe's join
+// u = cos(a) and the end of its support u = cos(b) (its second derivative jumps there; without
+// them the integrator's error estimate was optimistic across the kinks: 3.6e-9 instead of 1e-13
+// at n = 30). Points outside (0, 1) are ignored by integrate(). Appends to pts (capacity 40).
+template <class T>
+int lobe_breakpoints(lobe_kind l, T n, T* pts, int count) {
+  if (l == lobe_kind::kuijk_blake) {
+    const kuijk_blake_breaks<T> br = kuijk_blake_ab(n);
+    pts[count++] = std::cos(br.a);
+    pts[count++] = std::cos(br.b);
   }
   return count;
 }
@@ -119,6 +133,7 @@ albedo_result<T> directional_albedo(model m, T n, T coef, T theta_i, T rel_tol) 
   };
   T pts[40];
   int np = detail::albedo_breakpoints(mi.param, n, theta_i, pts);
+  np = detail::lobe_breakpoints(mi.lobe, n, pts, np);
   integration_result<T> r =
       integrate(integrand, T(0), T(1), pts, np, T(0), rel_tol, detail::albedo_max_intervals);
   return {coef * r.value, coef * r.error, r.evaluations, r.converged};

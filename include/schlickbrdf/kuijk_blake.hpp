@@ -209,6 +209,15 @@ namespace detail {
 // alpha lobe(a) from a1 to b1, 0 beyond; a1 = min(a, pi/2), b1 = min(b, pi/2) (the horizon cuts
 // both), lobe(a) = (b - a) / b = la; the masses m1 = integral_0^{a1} alpha (1 - alpha^2 / (a b))
 // = a1^2 / 2 - a1^4 / (4 a b) and m2 = la (b1^2 - a1^2) / 2 (0 where a >= pi/2), span = b1^2 - a1^2.
+// Relative width of the band below b1 where neither the sampler nor the pdf puts density: 2^-12
+// in float, 2^-26 in double (sqrt(eps), like sampling_min_cosine). The proposal ends with a jump
+// there, and a drawn alpha within the float acos_poly error (2.2e-8) of the jump read back on the
+// other side (pdf 0 for a valid sample at xi1 = 1 - 2^-24); such draws are now invalid (weight 0).
+// The band holds a proposal mass below 2^-12 b1 la b1 / Z (float), 2^-26 ... (double: < 1e-8), and
+// a lobe below (2^-12 b)^2 / (b (b - a)), i.e. it loses no energy at double precision.
+template <class T>
+inline constexpr T kuijk_blake_end_band = T(std::numeric_limits<T>::digits <= 24 ? 0.000244140625 : 1.4901161193847656e-08);
+
 template <class T>
 struct kuijk_blake_proposal {
   T a, b, a1, b1, la, m1, m2, span;
@@ -268,7 +277,8 @@ SBRDF_FUNC lobe_sample<T> kuijk_blake_sample_lobe(T xi, T n) {
   T e = alpha - p.b;
   T outer = e * e / (p.b * floor_denominator(p.b - p.a));
   T lobe = t <= p.m1 ? inner : outer;
-  T q = t <= p.m1 ? inner : level;  // q(alpha) / alpha
+  T end = p.b1 - p.b1 * detail::kuijk_blake_end_band<T>;
+  T q = t <= p.m1 ? inner : alpha < end ? level : T(0);  // q(alpha) / alpha
   T density = r * q / Z;
   T ratio = Z * lobe / (floor_denominator(q) * r);
   T u = saturate(std::cos(alpha));  // cos(float(pi/2)) = -4.4e-8: held at 0
@@ -286,7 +296,8 @@ SBRDF_FUNC T kuijk_blake_lobe_pdf(T u, T n) {
   T Z = p.m1 + p.m2;
   T r = s > T(0) ? alpha / s : T(1);
   T inner = T(1) - alpha * alpha / (p.a * p.b);
-  T q = alpha < p.a1 ? inner : alpha < p.b1 ? p.la : T(0);
+  T end = p.b1 - p.b1 * detail::kuijk_blake_end_band<T>;
+  T q = alpha < p.a1 ? inner : alpha < end ? p.la : T(0);
   T density = r * q / Z;
   return uc > T(0) ? density : T(0);
 }

@@ -169,6 +169,10 @@ float sbrdf_kuijk_blake_half_norm(float n) {
 
 // ---- detail: the proposal of the lobe angle (C++: detail::kuijk_blake_proposal) ----
 
+// Relative width of the band below b1 where neither the sampler nor the pdf puts density (float:
+// 2^-12; C++ detail::kuijk_blake_end_band says why).
+const float sbrdf_kuijk_blake_end_band = 0.000244140625;
+
 struct sbrdf_kuijk_blake_proposal {
   float a;
   float b;
@@ -225,7 +229,8 @@ sbrdf_lobe_sample sbrdf_kuijk_blake_sample_lobe(float xi, float n) {
   SBRDF_PRECISE float e = alpha - p.b;
   SBRDF_PRECISE float outer = e * e / (p.b * sbrdf_floor_denominator(p.b - p.a));
   float lobe = t <= p.m1 ? inner : outer;
-  float q = t <= p.m1 ? inner : level;  // q(alpha) / alpha
+  SBRDF_PRECISE float end = p.b1 - p.b1 * sbrdf_kuijk_blake_end_band;
+  float q = t <= p.m1 ? inner : alpha < end ? level : 0.0;  // q(alpha) / alpha
   SBRDF_PRECISE float density = r * q / Z;
   SBRDF_PRECISE float ratio = Z * lobe / (sbrdf_floor_denominator(q) * r);
   SBRDF_PRECISE float cu = cos(alpha);
@@ -244,7 +249,8 @@ float sbrdf_kuijk_blake_lobe_pdf(float u, float n) {
   SBRDF_PRECISE float rq = alpha / s;
   float r = s > 0.0 ? rq : 1.0;
   SBRDF_PRECISE float inner = 1.0 - alpha * alpha / (p.a * p.b);
-  float q = alpha < p.a1 ? inner : alpha < p.b1 ? p.la : 0.0;
+  SBRDF_PRECISE float end = p.b1 - p.b1 * sbrdf_kuijk_blake_end_band;
+  float q = alpha < p.a1 ? inner : alpha < end ? p.la : 0.0;
   SBRDF_PRECISE float density = r * q / Z;
   return uc > 0.0 ? density : 0.0;
 }

@@ -93,6 +93,7 @@ const transcription_bound kExpSin{"exp, sin"};
 const transcription_bound kAll{"log, pow, exp, exp2, sin"};
 const transcription_bound kLogExp{"log, exp"};
 const transcription_bound kSampling{"log, pow, exp, exp2, sin, cos"};
+const transcription_bound kSinCos{"sin, cos"};
 
 using input_set = std::shared_ptr<const std::vector<float>>;
 input_set share(std::vector<float> v) { return std::make_shared<const std::vector<float>>(std::move(v)); }
@@ -530,6 +531,9 @@ lobe_parity parity_of(lobe_kind l) {
     case lobe_kind::schlick: return {kExact, kLogExp, kLog, {kLog, kLog}, norm_cost::moment, kLog};
     case lobe_kind::cosine_power: return {kPow, kLogExp, kPow, {kExact, kExp2}, norm_cost::plain, kAll};
     case lobe_kind::gaussian: return {kExp, kSampling, kExp, {kExpSin, kExpSin}, norm_cost::panels, kExact};
+    // acos_poly, + - * / sqrt and selects everywhere but the sampler's sin and cos; the
+    // normalizations' series loop like a moment (no fast normalization: kExact is unused).
+    case lobe_kind::kuijk_blake: return {kExact, kSinCos, kExact, {kExact, kExact}, norm_cost::moment, kExact};
   }
   return {};
 }
