@@ -54,10 +54,12 @@
 // with its exact density p(u) and the ratio lobe / p:
 //   q(alpha) = alpha lobe(alpha) for alpha < a: the CDF is quadratic in alpha^2, inverted with one
 //              sqrt; lobe / p = Z sin(alpha) / alpha, in [2 Z / pi, Z];
-//   q(alpha) = alpha lobe(a) for a <= alpha < b: continuous at a, alpha^2 uniform; lobe / p
-//              = Z (sin(alpha) / alpha) lobe(alpha) / lobe(a), in (0, Z];
-// Z = the mass of q. The weight lobe / p varies most at large n, where the outer piece carries
-// almost all the mass: relative variance (1 - x)^2 against the density 2x, 1.4.
+//   q(alpha) = alpha lobe(a) (b^2 - alpha^2) / (b^2 - a^2) for a <= alpha < b: continuous at a,
+//              0 at b like the lobe (a density that jumps to 0 at b defeats the quadrature of
+//              the half-vector pdf over the sphere); linear in alpha^2, inverted with one sqrt;
+//              lobe / p = Z (sin(alpha) / alpha) (b - alpha) (b + a) / ((b - a) (b + alpha)),
+//              in (0, Z];
+// Z = the mass of q.
 
 #include <cmath>
 #include <limits>
@@ -206,13 +208,15 @@ SBRDF_FUNC T kuijk_blake_half_norm(T n) {
 namespace detail {
 
 // The two-piece proposal of the lobe angle (file comment): q(alpha) = alpha lobe(alpha) below a1,
-// alpha lobe(a) from a1 to b1, 0 beyond; a1 = min(a, pi/2), b1 = min(b, pi/2) (the horizon cuts
-// both), lobe(a) = (b - a) / b = la; the masses m1 = integral_0^{a1} alpha (1 - alpha^2 / (a b))
-// = a1^2 / 2 - a1^4 / (4 a b) and m2 = la (b1^2 - a1^2) / 2 (0 where a >= pi/2), span = b1^2 - a1^2.
+// alpha scale (b^2 - alpha^2) from a1 to b1, 0 beyond; a1 = min(a, pi/2), b1 = min(b, pi/2) (the
+// horizon cuts both), lobe(a) = (b - a) / b = la, scale = la / (b^2 - a^2); the masses
+// m1 = integral_0^{a1} alpha (1 - alpha^2 / (a b)) = a1^2 / 2 - a1^4 / (4 a b) and
+// m2 = scale span (c0 + c1) / 4 (0 where a >= pi/2), span = b1^2 - a1^2, c0 = b^2 - a1^2,
+// c1 = b^2 - b1^2.
 // Relative width of the band below b1 where neither the sampler nor the pdf puts density: 2^-12
-// in float, 2^-26 in double (sqrt(eps), like sampling_min_cosine). The proposal ends with a jump
-// there, and a drawn alpha within the float acos_poly error (2.2e-8) of the jump read back on the
-// other side (pdf 0 for a valid sample at xi1 = 1 - 2^-24); such draws are now invalid (weight 0).
+// in float, 2^-26 in double (sqrt(eps), like sampling_min_cosine). The proposal falls to 0 at b,
+// so there the float acos_poly error (2.2e-8) of the pdf's alpha is large relative to b - alpha;
+// draws in the band are invalid (weight 0) and the pdf is 0 there too.
 // The band holds a proposal mass below 2^-12 b1 la b1 / Z (float), 2^-26 ... (double: < 1e-8), and
 // a lobe below (2^-12 b)^2 / (b (b - a)), i.e. it loses no energy at double precision.
 template <class T>
@@ -220,7 +224,7 @@ inline constexpr T kuijk_blake_end_band = T(std::numeric_limits<T>::digits <= 24
 
 template <class T>
 struct kuijk_blake_proposal {
-  T a, b, a1, b1, la, m1, m2, span;
+  T a, b, a1, b1, la, m1, m2, span, c0, c1, scale;
 };
 
 template <class T>
@@ -233,8 +237,13 @@ SBRDF_FUNC kuijk_blake_proposal<T> kuijk_blake_proposal_of(T n) {
   T m1 = T(0.5) * y1 - T(0.25) * y1 * y1 / (br.a * br.b);
   T la = (br.b - br.a) / br.b;
   T span = (b1 - a1) * (b1 + a1);  // 0 where the outer piece is beyond the horizon
-  T m2 = T(0.5) * la * span;
-  return {br.a, br.b, a1, b1, la, m1, m2, span};
+  // Outer piece: q(alpha) / alpha = la (b^2 - alpha^2) / (b^2 - a^2), la at a, 0 at b; in
+  // s = alpha^2 its density is linear, c(s) = b^2 - s runs from c0 (at a1) to c1 (at b1).
+  T c0 = (br.b - a1) * (br.b + a1);
+  T c1 = (br.b - b1) * (br.b + b1);
+  T scale = la / floor_denominator((br.b - br.a) * (br.b + br.a));
+  T m2 = T(0.25) * scale * span * (c0 + c1);
+  return {br.a, br.b, a1, b1, la, m1, m2, span, c0, c1, scale};
 }
 
 }  // namespace detail
@@ -268,8 +277,11 @@ SBRDF_FUNC lobe_sample<T> kuijk_blake_sample_lobe(T xi, T n) {
   } else {
     T v = (t - p.m1) / p.m2;  // m2 > 0 here: t > m1
     v = v < T(1) ? v : T(1);
-    alpha = std::sqrt(p.a1 * p.a1 + v * p.span);
-    level = p.la;
+    // c^2 = (1 - v) c0^2 + v c1^2, s = b^2 - c = a1^2 + v span (c0 + c1) / (c0 + c): the second
+    // form has no cancellation where alpha is small (large n: a -> 0 while b -> 0.2).
+    T c = std::sqrt((T(1) - v) * p.c0 * p.c0 + v * p.c1 * p.c1);
+    alpha = std::sqrt(p.a1 * p.a1 + v * p.span * (p.c0 + p.c1) / floor_denominator(p.c0 + c));
+    level = p.scale * (p.b - alpha) * (p.b + alpha);
   }
   T s = std::sin(alpha);
   T r = s > T(0) ? alpha / s : T(1);  // alpha / sin(alpha) -> 1 at alpha = 0
@@ -297,7 +309,8 @@ SBRDF_FUNC T kuijk_blake_lobe_pdf(T u, T n) {
   T r = s > T(0) ? alpha / s : T(1);
   T inner = T(1) - alpha * alpha / (p.a * p.b);
   T end = p.b1 - p.b1 * detail::kuijk_blake_end_band<T>;
-  T q = alpha < p.a1 ? inner : alpha < end ? p.la : T(0);
+  T outer = p.scale * (p.b - alpha) * (p.b + alpha);
+  T q = alpha < p.a1 ? inner : alpha < end ? outer : T(0);
   T density = r * q / Z;
   return uc > T(0) ? density : T(0);
 }

@@ -180,8 +180,11 @@ struct sbrdf_kuijk_blake_proposal {
   float b1;    // min(b, pi/2)
   float la;    // lobe(a) = (b - a) / b
   float m1;    // integral_0^{a1} alpha (1 - alpha^2 / (a b)) d alpha
-  float m2;    // la (b1^2 - a1^2) / 2
+  float m2;    // scale span (c0 + c1) / 4
   float span;  // b1^2 - a1^2
+  float c0;    // b^2 - a1^2
+  float c1;    // b^2 - b1^2
+  float scale; // la / (b^2 - a^2): q(alpha) / alpha = scale (b^2 - alpha^2) on the outer piece
 };
 
 sbrdf_kuijk_blake_proposal sbrdf_kuijk_blake_proposal_of(float n) {
@@ -193,15 +196,19 @@ sbrdf_kuijk_blake_proposal sbrdf_kuijk_blake_proposal_of(float n) {
   SBRDF_PRECISE float m1 = 0.5 * y1 - 0.25 * y1 * y1 / (br.a * br.b);
   SBRDF_PRECISE float la = (br.b - br.a) / br.b;
   SBRDF_PRECISE float span = (b1 - a1) * (b1 + a1);  // 0 where the outer piece is beyond the horizon
-  SBRDF_PRECISE float m2 = 0.5 * la * span;
-  return sbrdf_kuijk_blake_proposal(br.a, br.b, a1, b1, la, m1, m2, span);
+  SBRDF_PRECISE float c0 = (br.b - a1) * (br.b + a1);
+  SBRDF_PRECISE float c1 = (br.b - b1) * (br.b + b1);
+  SBRDF_PRECISE float scale = la / sbrdf_floor_denominator((br.b - br.a) * (br.b + br.a));
+  SBRDF_PRECISE float m2 = 0.25 * scale * span * (c0 + c1);
+  return sbrdf_kuijk_blake_proposal(br.a, br.b, a1, b1, la, m1, m2, span, c0, c1, scale);
 }
 
 // ---- end of detail ----
 
 // Importance sampling of the lobe cosine (C++: the same functions in the lobe's header, where
 // the method is derived): q(alpha) = alpha lobe(alpha) below a (alpha^2 from one sqrt),
-// alpha lobe(a) from a to b (alpha^2 uniform); p = (alpha / sin alpha) q / (alpha Z).
+// alpha lobe(a) (b^2 - alpha^2) / (b^2 - a^2) from a to b (linear in alpha^2, one sqrt);
+// p = (alpha / sin alpha) q / (alpha Z).
 sbrdf_lobe_sample sbrdf_kuijk_blake_sample_lobe(float xi, float n) {
   sbrdf_kuijk_blake_proposal p = sbrdf_kuijk_blake_proposal_of(n);
   float x = sbrdf_saturate(xi);
@@ -218,9 +225,13 @@ sbrdf_lobe_sample sbrdf_kuijk_blake_sample_lobe(float xi, float n) {
   } else {
     SBRDF_PRECISE float vq = (t - p.m1) / p.m2;  // m2 > 0 here: t > m1
     float v = vq < 1.0 ? vq : 1.0;
-    SBRDF_PRECISE float root = sqrt(p.a1 * p.a1 + v * p.span);
+    // s = alpha^2 = a1^2 + v span (c0 + c1) / (c0 + c), c^2 = (1 - v) c0^2 + v c1^2 (no
+    // cancellation where alpha is small).
+    SBRDF_PRECISE float c = sqrt((1.0 - v) * p.c0 * p.c0 + v * p.c1 * p.c1);
+    SBRDF_PRECISE float root = sqrt(p.a1 * p.a1 + v * p.span * (p.c0 + p.c1) / sbrdf_floor_denominator(p.c0 + c));
     alpha = root;
-    level = p.la;
+    SBRDF_PRECISE float lv = p.scale * (p.b - alpha) * (p.b + alpha);
+    level = lv;
   }
   SBRDF_PRECISE float s = sin(alpha);
   SBRDF_PRECISE float rq = alpha / s;
@@ -250,7 +261,8 @@ float sbrdf_kuijk_blake_lobe_pdf(float u, float n) {
   float r = s > 0.0 ? rq : 1.0;
   SBRDF_PRECISE float inner = 1.0 - alpha * alpha / (p.a * p.b);
   SBRDF_PRECISE float end = p.b1 - p.b1 * sbrdf_kuijk_blake_end_band;
-  float q = alpha < p.a1 ? inner : alpha < end ? p.la : 0.0;
+  SBRDF_PRECISE float outer = p.scale * (p.b - alpha) * (p.b + alpha);
+  float q = alpha < p.a1 ? inner : alpha < end ? outer : 0.0;
   SBRDF_PRECISE float density = r * q / Z;
   return uc > 0.0 ? density : 0.0;
 }
