@@ -61,9 +61,12 @@ constexpr double pdf_integral_tol = 1e-6;
 constexpr double consistency_rel_tol = 1e-5;
 constexpr double consistency_conditioning_eps = 8 * std::numeric_limits<double>::epsilon();
 constexpr std::size_t consistency_samples = 5000;
-// White furnace: the Monte Carlo mean of the weights against directional_albedo within this many
-// standard errors (the issue's bound), plus the quadrature's own 1e-10.
-constexpr double furnace_sigmas = 3;
+// White furnace: the Monte Carlo mean of the weights against directional_albedo within
+// furnace_sigmas() standard errors, plus the quadrature's own 1e-10. A fixed 3 sigma per case
+// fails by chance in 1 - 0.9973^180 = 38% of runs over the 180 cases of 12 models; like the
+// chi-square family, the whole furnace family is tested at this significance (Sidak-corrected per
+// case: 4.0 sigma for 180 cases).
+constexpr double furnace_family_significance = 0.01;
 constexpr std::size_t furnace_samples = 200000;
 
 const double specularities[] = {0.5, 2, 10, 100, 1000};
@@ -319,6 +322,43 @@ TEST_CASE("sampling: the chi-square test rejects samples from a different pdf an
   std::filesystem::remove(path);
 }
 
+// Integral over the sphere of L of a half model's pdf, computed over the half-vector h that L
+// mirrors V about: L = 2 (V.h) h - V maps the whole sphere of h twice onto the sphere of L
+// (h and -h give the same L) with dL = 4 |V.h| dh, so the integral of pdf(L(h)) 4 |V.h| over the
+// sphere of h, in polar coordinates about N, is twice the integral over L. This checks the
+// Jacobian and the |N.h| reading of pdf() exactly as the sampler maps h, without the point
+// L = -V where pdf() is singular (the whole great circle V.h = 0 maps onto it): on the cells of
+// the L sphere the rule cannot resolve that point where the lobe's density is compact or kinked
+// along the circle (kuijk_blake_half, n = 10 at 45 deg: 1.8e-4 of the sphere went unseen there
+// while every cell reported convergence; a polar rule about -V found 1 - 8e-8).
+template <sb::model M>
+double half_pdf_integral(const geometry& g, double n, bool& converged) {
+  std::vector<double> pts = {0.0};
+  for (double s = 1 / n; s < 1; s *= 4) {
+    pts.push_back(1 - s);
+    pts.push_back(s - 1);
+  }
+  std::sort(pts.begin(), pts.end());
+  glm::dvec3 t1(0), t2(0);
+  sb::orthonormal_basis(g.N, t1, t2);
+  converged = true;
+  auto ring = [&](double z) {
+    const double s = std::sqrt(std::max(0.0, 1 - z * z));
+    auto f = [&](double phi) {
+      const glm::dvec3 h = z * g.N + s * (std::cos(phi) * t1 + std::sin(phi) * t2);
+      const double vh = glm::dot(g.V, h);
+      return sb::pdf<M>(g.N, g.V, 2 * vh * h - g.V, n) * 4 * std::fabs(vh);
+    };
+    auto r = sb::integrate(f, -sb::pi_v<double>, sb::pi_v<double>, cell_abs_tol, cell_rel_tol, cell_max_intervals);
+    converged = converged && r.converged;
+    return r.value;
+  };
+  auto r = sb::integrate(ring, -1.0, 1.0, pts.data(), static_cast<int>(pts.size()), cell_abs_tol, cell_rel_tol,
+                         cell_max_intervals);
+  converged = converged && r.converged;
+  return r.value / 2;
+}
+
 TEST_CASE("sampling: the pdf integrates to 1 over the sphere", "[sampling]") {
   double worst = 0;
   std::string worst_case;
@@ -326,11 +366,17 @@ TEST_CASE("sampling: the pdf integrates to 1 over the sphere", "[sampling]") {
     constexpr sb::model M = decltype(tag)::value;
     for (double n : specularities) {
       for (double ti : incidences_deg) {
-        const cell_table& t = cell_integrals<M>(n, ti);
         double total = 0;
-        for (double c : t.integrals) total += c;
+        bool converged = true;
+        if constexpr (sb::info(M).param == sb::parametrization::half) {
+          total = half_pdf_integral<M>(geometry(deg(ti)), n, converged);
+        } else {
+          const cell_table& t = cell_integrals<M>(n, ti);
+          for (double c : t.integrals) total += c;
+          converged = t.unconverged == 0;
+        }
         INFO("model " << sb::info(M).name << ", n = " << n << ", theta_i = " << ti << " deg: integral - 1 = "
-                      << total - 1 << " (" << t.unconverged << " cells not converged)");
+                      << total - 1 << (converged ? "" : " (not converged)"));
         CHECK(std::fabs(total - 1) <= pdf_integral_tol);
         if (std::fabs(total - 1) > worst) {
           worst = std::fabs(total - 1);
@@ -457,7 +503,20 @@ TEMPLATE_TEST_CASE("sampling: xi at the ends of [0, 1] gives a consistent sample
   CHECK(valid_count > checked / 4);
 }
 
+// The two-sided normal quantile of the Sidak-corrected per-case significance for `cases` cases
+// (bisection on erfc, whose root is simple and bracketed by [0, 40]).
+double furnace_sigmas(int cases) {
+  const double per_case = 1 - std::pow(1 - furnace_family_significance, 1.0 / cases);
+  double lo = 0, hi = 40;
+  for (int k = 0; k < 100; ++k) {
+    const double mid = 0.5 * (lo + hi);
+    (std::erfc(mid / std::sqrt(2.0)) > per_case ? lo : hi) = mid;
+  }
+  return 0.5 * (lo + hi);
+}
+
 TEST_CASE("sampling: the white furnace estimate agrees with the quadrature albedo", "[sampling]") {
+  const double sigmas = furnace_sigmas(static_cast<int>(chi2_case_count));  // the same model x n x incidence grid
   double worst_sigmas = 0;
   std::uint64_t seed = 5000;
   sb::for_each_model([&](auto tag) {
@@ -471,12 +530,12 @@ TEST_CASE("sampling: the white furnace estimate agrees with the quadrature albed
         INFO("model " << sb::info(M).name << ", n = " << n << ", theta_i = " << ti << " deg: MC " << e.mean << " +- "
                       << e.standard_error << ", quadrature " << a.value << " (" << sig << " sigma)");
         REQUIRE(a.converged);
-        CHECK(std::fabs(e.mean - a.value) <= furnace_sigmas * e.standard_error + 1e-10 * a.value);
+        CHECK(std::fabs(e.mean - a.value) <= sigmas * e.standard_error + 1e-10 * a.value);
         worst_sigmas = std::max(worst_sigmas, sig);
       }
     }
   });
-  WARN("white furnace: largest deviation " << worst_sigmas << " standard errors");
+  WARN("white furnace: largest deviation " << worst_sigmas << " standard errors (bound " << sigmas << ")");
 }
 
 TEST_CASE("sampling: results are finite for hostile input and invalid samples weigh 0", "[sampling][bad_input]") {

@@ -225,6 +225,7 @@ inline constexpr T kuijk_blake_end_band = T(std::numeric_limits<T>::digits <= 24
 template <class T>
 struct kuijk_blake_proposal {
   T a, b, a1, b1, la, m1, m2, span, c0, c1, scale;
+  T end;  // where the proposal's support ends: b1 less the end band where b < pi/2, else b1
 };
 
 template <class T>
@@ -243,7 +244,11 @@ SBRDF_FUNC kuijk_blake_proposal<T> kuijk_blake_proposal_of(T n) {
   T c1 = (br.b - b1) * (br.b + b1);
   T scale = la / floor_denominator((br.b - br.a) * (br.b + br.a));
   T m2 = T(0.25) * scale * span * (c0 + c1);
-  return {br.a, br.b, a1, b1, la, m1, m2, span, c0, c1, scale};
+  // The band only where the outer piece reaches b: where the horizon cuts it first (b >= pi/2,
+  // n <= 2.22), q(b1) > 0 and rounding moves p by r' 2.2e-8 at most, so no band is needed there
+  // (one cost 1.5e-8 of the pdf's integral at n = 2).
+  T end = br.b < half_pi ? b1 - b1 * kuijk_blake_end_band<T> : b1;
+  return {br.a, br.b, a1, b1, la, m1, m2, span, c0, c1, scale, end};
 }
 
 }  // namespace detail
@@ -289,8 +294,7 @@ SBRDF_FUNC lobe_sample<T> kuijk_blake_sample_lobe(T xi, T n) {
   T e = alpha - p.b;
   T outer = e * e / (p.b * floor_denominator(p.b - p.a));
   T lobe = t <= p.m1 ? inner : outer;
-  T end = p.b1 - p.b1 * detail::kuijk_blake_end_band<T>;
-  T q = t <= p.m1 ? inner : alpha < end ? level : T(0);  // q(alpha) / alpha
+  T q = t <= p.m1 ? inner : alpha < p.end ? level : T(0);  // q(alpha) / alpha
   T density = r * q / Z;
   T ratio = Z * lobe / (floor_denominator(q) * r);
   T u = saturate(std::cos(alpha));  // cos(float(pi/2)) = -4.4e-8: held at 0
@@ -308,9 +312,8 @@ SBRDF_FUNC T kuijk_blake_lobe_pdf(T u, T n) {
   T Z = p.m1 + p.m2;
   T r = s > T(0) ? alpha / s : T(1);
   T inner = T(1) - alpha * alpha / (p.a * p.b);
-  T end = p.b1 - p.b1 * detail::kuijk_blake_end_band<T>;
   T outer = p.scale * (p.b - alpha) * (p.b + alpha);
-  T q = alpha < p.a1 ? inner : alpha < end ? outer : T(0);
+  T q = alpha < p.a1 ? inner : alpha < p.end ? outer : T(0);
   T density = r * q / Z;
   return uc > T(0) ? density : T(0);
 }

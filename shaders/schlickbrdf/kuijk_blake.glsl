@@ -185,6 +185,7 @@ struct sbrdf_kuijk_blake_proposal {
   float c0;    // b^2 - a1^2
   float c1;    // b^2 - b1^2
   float scale; // la / (b^2 - a^2): q(alpha) / alpha = scale (b^2 - alpha^2) on the outer piece
+  float end;   // where the support ends: b1 less the end band where b < pi/2, else b1
 };
 
 sbrdf_kuijk_blake_proposal sbrdf_kuijk_blake_proposal_of(float n) {
@@ -200,7 +201,10 @@ sbrdf_kuijk_blake_proposal sbrdf_kuijk_blake_proposal_of(float n) {
   SBRDF_PRECISE float c1 = (br.b - b1) * (br.b + b1);
   SBRDF_PRECISE float scale = la / sbrdf_floor_denominator((br.b - br.a) * (br.b + br.a));
   SBRDF_PRECISE float m2 = 0.25 * scale * span * (c0 + c1);
-  return sbrdf_kuijk_blake_proposal(br.a, br.b, a1, b1, la, m1, m2, span, c0, c1, scale);
+  // The band only where the outer piece reaches b (C++: kuijk_blake_proposal_of says why).
+  SBRDF_PRECISE float banded = b1 - b1 * sbrdf_kuijk_blake_end_band;
+  float end = br.b < half_pi ? banded : b1;
+  return sbrdf_kuijk_blake_proposal(br.a, br.b, a1, b1, la, m1, m2, span, c0, c1, scale, end);
 }
 
 // ---- end of detail ----
@@ -240,8 +244,7 @@ sbrdf_lobe_sample sbrdf_kuijk_blake_sample_lobe(float xi, float n) {
   SBRDF_PRECISE float e = alpha - p.b;
   SBRDF_PRECISE float outer = e * e / (p.b * sbrdf_floor_denominator(p.b - p.a));
   float lobe = t <= p.m1 ? inner : outer;
-  SBRDF_PRECISE float end = p.b1 - p.b1 * sbrdf_kuijk_blake_end_band;
-  float q = t <= p.m1 ? inner : alpha < end ? level : 0.0;  // q(alpha) / alpha
+  float q = t <= p.m1 ? inner : alpha < p.end ? level : 0.0;  // q(alpha) / alpha
   SBRDF_PRECISE float density = r * q / Z;
   SBRDF_PRECISE float ratio = Z * lobe / (sbrdf_floor_denominator(q) * r);
   SBRDF_PRECISE float cu = cos(alpha);
@@ -260,9 +263,8 @@ float sbrdf_kuijk_blake_lobe_pdf(float u, float n) {
   SBRDF_PRECISE float rq = alpha / s;
   float r = s > 0.0 ? rq : 1.0;
   SBRDF_PRECISE float inner = 1.0 - alpha * alpha / (p.a * p.b);
-  SBRDF_PRECISE float end = p.b1 - p.b1 * sbrdf_kuijk_blake_end_band;
   SBRDF_PRECISE float outer = p.scale * (p.b - alpha) * (p.b + alpha);
-  float q = alpha < p.a1 ? inner : alpha < end ? outer : 0.0;
+  float q = alpha < p.a1 ? inner : alpha < p.end ? outer : 0.0;
   SBRDF_PRECISE float density = r * q / Z;
   return uc > 0.0 ? density : 0.0;
 }
