@@ -1,4 +1,4 @@
-// The `schlickbrdf` command line (CLI11): models, coef, albedo, report, --version.
+// The `schlickbrdf` command line (CLI11): models, coef, albedo, fidelity, convert, report, --version.
 #include "cli.hpp"
 
 #include <CLI/CLI.hpp>
@@ -12,6 +12,8 @@
 
 #include <schlickbrdf/schlickbrdf.hpp>
 
+#include "conversions.hpp"
+#include "fidelity.hpp"
 #include "report.hpp"
 
 namespace schlickbrdf_cli {
@@ -81,6 +83,35 @@ long double coefficient(sb::model m, sb::norm_method method, double n) {
   return sb::normalization<double>(m, method, n);
 }
 
+sb::conversion_family require_family(const std::string& name) {
+  auto f = find_conversion_family(name);
+  if (!f) throw bad_input{"unknown model '" + name + "' (known: ggx, " + sb::model_names() + ")"};
+  return *f;
+}
+
+double require_parameter(sb::conversion_family family, const std::string& text) {
+  double x = 0;
+  std::string why = parse_number(text, "--param", x);
+  if (!why.empty()) throw bad_input{why};
+  why = check_conversion_parameter(family, x);
+  if (!why.empty()) throw bad_input{why};
+  return x;
+}
+
+// `convert`: the converted parameter, 17 significant digits; no equivalent in the search range
+// is bad input too (the parameter is outside what the target family can match).
+int run_convert(const std::string& from_name, const std::string& param_text, const std::string& to_name,
+                std::ostream& out) {
+  const sb::conversion_family from = require_family(from_name), to = require_family(to_name);
+  const double x = require_parameter(from, param_text);
+  const auto r = sb::convert_parameter(from, x, to);
+  if (!r.converged)
+    throw bad_input{"no " + to_name + " parameter matches " + from_name + " at " + format17(x) +
+                    " inside the search range (stopped at " + format17(r.value) + ")"};
+  out << format17(r.value) << "\n";
+  return 0;
+}
+
 bool is_command(const CLI::App& app, const std::string& name) {
   for (const CLI::App* sub : app.get_subcommands([](const CLI::App*) { return true; }))
     if (sub->check_name(name)) return true;
@@ -131,6 +162,16 @@ int run(const std::vector<std::string>& args, std::ostream& out, std::ostream& e
   albedo_cmd->add_option("--method", method_name, "Normalization method (default: the accurate one)");
   albedo_cmd->add_flag("--json", json, "Print {\"albedo\", \"error_estimate\", \"evaluations\"} as JSON");
 
+  bool fidelity_json_flag = false;
+  CLI::App* fidelity_cmd = app.add_subcommand("fidelity", "Measure how faithfully every lobe reproduces Phong's cos^n");
+  fidelity_cmd->add_flag("--json", fidelity_json_flag, "Print the metrics and the claims' verdicts as one JSON document");
+
+  std::string from_name, param_text, to_name;
+  CLI::App* convert_cmd = app.add_subcommand("convert", "Convert a parameter between models (and ggx) by least squares");
+  convert_cmd->add_option("--from", from_name, "Model name, or ggx")->required();
+  convert_cmd->add_option("--param", param_text, "Its parameter: n, or GGX alpha")->required();
+  convert_cmd->add_option("--to", to_name, "Model name, or ggx")->required();
+
   report_options ropt;
   bool no_plots = false;
   CLI::App* report_cmd = app.add_subcommand("report", "Reproduce the paper and measure every model (the main job)");
@@ -139,7 +180,7 @@ int run(const std::vector<std::string>& args, std::ostream& out, std::ostream& e
 
   // CLI11 would report an unknown command as "A subcommand is required"; name it instead.
   if (args.size() > 1 && !args[1].empty() && args[1][0] != '-' && !is_command(app, args[1])) {
-    err << app.get_name() << ": unknown command '" << args[1] << "' (known: models, coef, albedo, report)\n";
+    err << app.get_name() << ": unknown command '" << args[1] << "' (known: models, coef, albedo, fidelity, convert, report)\n";
     return exit_bad_input;
   }
   std::vector<std::string> rev(args.rbegin(), args.rend() - (args.empty() ? 0 : 1));
@@ -194,6 +235,15 @@ int run(const std::vector<std::string>& args, std::ostream& out, std::ostream& e
       }
       return 0;
     }
+    if (fidelity_cmd->parsed()) {
+      const fidelity_section f = measure_fidelity();
+      if (fidelity_json_flag)
+        out << fidelity_json(f) << "\n";
+      else
+        print_fidelity_text(out, f);
+      return 0;
+    }
+    if (convert_cmd->parsed()) return run_convert(from_name, param_text, to_name, out);
     if (report_cmd->parsed()) {
       if (ropt.out_dir.empty()) throw bad_input{"--out needs a directory"};
       ropt.plots = !no_plots;

@@ -1,7 +1,8 @@
 // `schlickbrdf report`: the paper's table and error curve next to the exact normalization,
-// then energy, albedo, maximum albedo, reciprocity and sampling efficiency of every model.
+// then energy, albedo, maximum albedo, reciprocity and sampling efficiency of every model, the
+// fidelity of every lobe to Phong (fidelity.cpp) and the parameter conversions (conversions.cpp).
 // Markdown + gnuplot PNGs. Each section is measured into its own struct (measure_*), then
-// printed from it (print_*); write_report runs the seven in order.
+// printed from it (print_*); write_report runs the nine in order.
 #include "report.hpp"
 
 #include <algorithm>
@@ -21,6 +22,8 @@
 #include <schlickbrdf/schlickbrdf.hpp>
 
 #include "cli.hpp"
+#include "conversions.hpp"
+#include "fidelity.hpp"
 
 namespace schlickbrdf_cli {
 namespace sb = schlickbrdf;
@@ -131,14 +134,14 @@ std::string table_rule(std::size_t columns) {
   return s;
 }
 
-// "[k/7] what" on the progress stream, one line per section.
+// "[k/9] what" on the progress stream, one line per section.
 class stage_counter {
  public:
   explicit stage_counter(std::ostream& progress) : progress_(progress) {}
   void next(const std::string& what) { progress_ << "[" << ++step_ << "/" << steps << "] " << what << "\n" << std::flush; }
 
  private:
-  static constexpr int steps = 7;
+  static constexpr int steps = 9;
   std::ostream& progress_;
   int step_ = 0;
 };
@@ -534,6 +537,8 @@ struct report_data {
   max_albedo_section max_albedo;
   reciprocity_section reciprocity;
   efficiency_section efficiency;
+  fidelity_section fidelity;
+  conversion_section conversions;
 };
 
 report_data measure_all(std::ostream& progress) {
@@ -553,6 +558,10 @@ report_data measure_all(std::ostream& progress) {
   r.reciprocity = measure_reciprocity();
   stage.next("sampling efficiency");
   r.efficiency = measure_efficiency();
+  stage.next("fidelity of every lobe to Phong");
+  r.fidelity = measure_fidelity();
+  stage.next("parameter conversions");
+  r.conversions = measure_conversions();
   return r;
 }
 
@@ -569,12 +578,17 @@ std::string markdown(const report_data& r) {
   print_max_albedo(md, r.max_albedo);
   print_reciprocity(md, r.reciprocity);
   print_efficiency(md, r.efficiency);
+  print_fidelity_markdown(md, r.fidelity);
+  print_conversions_markdown(md, r.conversions);
   return md.str();
 }
 
-// report.md and the .dat files; empty, or the reason it failed.
+// report.md, the .dat files (and the gnuplot scripts of sections 8 and 9, written with their
+// data); empty, or the reason it failed.
 std::string write_files(const fs::path& dir, const report_data& r) {
   write_error_curve_dat(dir / "coef_error.dat", r.curve);
+  write_fidelity_plot_files(dir.string(), r.fidelity);
+  write_conversion_plot_files(dir.string(), r.conversions);
   for (const albedo_model& a : r.albedo) write_albedo_dat(dir / ("albedo_" + a.name + ".dat"), a);
   std::ofstream report(dir / "report.md");
   report << markdown(r);
@@ -605,12 +619,18 @@ fs::path write_albedo_script(const fs::path& dir, const std::string& name) {
 }
 
 // The gnuplot scripts and PNGs, stopping at the first failure; empty, or the reason.
-std::string write_plots(const fs::path& dir) {
+std::string write_plots(const fs::path& dir, const report_data& r) {
   write_coef_error_script(dir);
   std::string why = run_gnuplot(dir / "coef_error.gp");
   for (const sb::model_info& mi : sb::model_table) {
     if (!why.empty()) break;
     why = run_gnuplot(write_albedo_script(dir, mi.name));
+  }
+  std::vector<std::string> scripts = write_fidelity_plot_files(dir.string(), r.fidelity);
+  scripts.push_back(write_conversion_plot_files(dir.string(), r.conversions));
+  for (const std::string& script : scripts) {
+    if (!why.empty()) break;
+    why = run_gnuplot(script);
   }
   return why;
 }
@@ -625,6 +645,8 @@ void print_summary(std::ostream& out, const fs::path& dir, const report_data& r)
       << "reciprocity: max relative residual " << e3(r.reciprocity.worst) << "\n"
       << "sampling efficiency: max relative std per sample " << fmt("%.3f", r.efficiency.worst) << " ("
       << fmt("%.2f", r.efficiency.seconds) << " s)\n";
+  for (const fidelity_claim& c : r.fidelity.claims) out << "claim: " << c.claim << ": " << c.verdict << " (" << c.number << ")\n";
+  out << "conversions: largest round-trip error " << e3(r.conversions.worst_round_trip) << "\n";
 }
 
 // The output folder exists and, with plots, gnuplot is there; empty, or the reason.
@@ -643,7 +665,7 @@ std::string run_report(const report_options& options, std::ostream& out, std::os
   const report_data r = measure_all(progress);
   if (std::string why = write_files(dir, r); !why.empty()) return why;
   if (options.plots)
-    if (std::string why = write_plots(dir); !why.empty()) return why;
+    if (std::string why = write_plots(dir, r); !why.empty()) return why;
   print_summary(out, dir, r);
   return {};
 }

@@ -18,5 +18,6 @@
 #include "schlickbrdf/fast_norm.glsl"
 #include "schlickbrdf/models.glsl"
 #include "schlickbrdf/sampling.glsl"
+#include "schlickbrdf/conversion.glsl"
 
 #endif  // SBRDF_SCHLICKBRDF_GLSL

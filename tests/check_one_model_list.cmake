@@ -12,9 +12,12 @@ include("${SOURCE_DIR}/cmake/SchlickbrdfGlslTemplates.cmake")
 schlickbrdf_read_model_list("${SOURCE_DIR}/include/schlickbrdf/model_list.inc")
 
 # The list itself, and per-model data: the reference values tools/make_references.py generates for
-# every row of the list (docs/adding-a-model.md).
+# every row of the list and the conversion fits tools/fit_conversions.py generates for every model
+# (docs/adding-a-model.md; their GLSL copy names the models by their SBRDF_MODEL_ ids, which this
+# scan does not read).
 set(ALLOWED
   include/schlickbrdf/model_list.inc
+  include/schlickbrdf/conversion_fits.inc
   tests/reference_values.hpp)
 set(FOLDERS include shaders cli vk examples bench fuzz tests cmake scripts tools)
 set(PATTERNS *.hpp *.cpp *.h *.inc *.glsl *.in *.comp *.vert *.frag *.cmake CMakeLists.txt *.sh *.py)

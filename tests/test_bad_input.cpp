@@ -86,6 +86,19 @@ TEST_CASE("bad input: the CLI rejects missing values", "[bad_input][cli]") {
   check_rejected({"albedo", "--model", "phong", "--n", "3"}, "--theta-deg");
 }
 
+TEST_CASE("bad input: the CLI rejects bad conversions and fidelity options", "[bad_input][cli]") {
+  check_rejected({"convert", "--from", "cook_torrance", "--param", "10", "--to", "phong"}, "unknown model 'cook_torrance'");
+  check_rejected({"convert", "--from", "phong", "--param", "10", "--to", "beckmann"}, "unknown model 'beckmann'");
+  check_rejected({"convert", "--from", "phong", "--param", "0", "--to", "ggx"}, "must be > 0");
+  check_rejected({"convert", "--from", "phong", "--param", "nan", "--to", "ggx"}, "NaN");
+  check_rejected({"convert", "--from", "phong", "--param", "x", "--to", "ggx"}, "not a number");
+  check_rejected({"convert", "--from", "ggx", "--param", "1.5", "--to", "phong"}, "GGX alpha = 1.5 is outside");
+  check_rejected({"convert", "--from", "ggx", "--param", "0", "--to", "phong"}, "GGX alpha = 0 is outside");
+  check_rejected({"convert", "--from", "phong", "--param", "10"}, "--to");
+  check_rejected({"convert", "--from", "phong", "--to", "ggx"}, "--param");
+  check_rejected({"fidelity", "--bogus"}, "--bogus");
+}
+
 TEST_CASE("bad input: valid invocations print on stdout only", "[bad_input][cli]") {
   cli_result r = run_cli({"coef", "--model", "modified_schlick", "--n", "1.25"});
   CHECK(r.status == 0);

@@ -8,6 +8,8 @@
 #include "lobes.hpp"
 #include "models.hpp"
 #include "energy.hpp"
+#include "ggx.hpp"
+#include "conversion.hpp"
 #include "fast_norm.hpp"
 #include "validate.hpp"
 #include "vector.hpp"

@@ -75,6 +75,16 @@ T helpers() {
   acc += sb::integrate(square, T(0), T(1), T(0), T(1e-6), 50).value;
   acc += sb::integrate(square, T(0), T(1), points, 2, T(0), T(1e-6), 50).value;
   acc += sb::gauss_kronrod15(square, T(0), T(1)).value;
+  acc += sb::ggx_brdf(u, u, u, T(0.3)) + sb::ggx_distribution(u, T(0.3)) + sb::ggx_visibility(u, u, T(0.3));
+  acc += sb::phong_exponent_equivalent(sb::model::schlick, n).value + sb::ggx_alpha_equivalent(sb::model::schlick, n).value;
+  acc += sb::specularity_from_phong_exponent(sb::model::schlick, n).value;
+  acc += sb::specularity_from_ggx_alpha(sb::model::schlick, T(0.3)).value;
+  acc += sb::convert_parameter(sb::conversion_family{true, sb::model::phong}, T(0.3),
+                               sb::conversion_family{false, sb::model::gaussian}).value;
+  acc += sb::phong_exponent_fast(sb::model::phong, n) + sb::ggx_alpha_fast(sb::model::phong, n);
+  acc += sb::specularity_from_phong_exponent_fast(sb::model::phong, n);
+  acc += sb::specularity_from_ggx_alpha_fast(sb::model::phong, T(0.3));
+  acc += sb::conversion_fast(sb::model::phong, sb::conversion_kind::ggx_alpha, n) + sb::conversion_fit_eval(sb::conversion_fits[0], n);
   glm::vec<3, T> b1(T(0)), b2(T(0));
   sb::orthonormal_basis(glm::vec<3, T>(T(0), T(0), T(1)), b1, b2);
   acc += b1.x + sb::mirror(glm::vec<3, T>(T(0), T(0), T(1)), glm::vec<3, T>(T(0), T(0.6), T(0.8))).z;

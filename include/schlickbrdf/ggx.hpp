@@ -1,0 +1,60 @@
+#pragma once
+// GGX specular term: the modern default a user swaps the library's lobes for, and the reference
+// of the parameter conversions (conversion.hpp: ggx_alpha_equivalent) and of the benchmark
+// (bench/ggx.hpp adds its alpha-from-n rule).
+//
+//     D(h)  = alpha^2 / (pi ((N.H)^2 (alpha^2 - 1) + 1)^2)                  (Walter et al. 2007)
+//     V     = 0.5 / (N.L sqrt((N.V)^2 (1 - alpha^2) + alpha^2)
+//                  + N.V sqrt((N.L)^2 (1 - alpha^2) + alpha^2))     (height-correlated Smith)
+//     BRDF  = D V                                                   (no Fresnel, like every model here)
+//
+// Citations: Walter, Marschner, Li, Torrance 2007, "Microfacet Models for Refraction through Rough
+// Surfaces"; Heitz 2014, "Understanding the Masking-Shadowing Function in Microfacet-Based BRDFs";
+// the code is Filament's D_GGX and V_SmithGGXCorrelated ("Physically Based Rendering in Filament",
+// section 4.4), written with selects like the library's lobes.
+// GLSL twin: bench/shaders/ggx.glsl (the benchmark's shaders only; the library's GLSL has no GGX).
+//
+// Parameters: alpha = roughness in (0, 1]. D is normalized (integral of D (N.H) over the
+// hemisphere = 1); D V is not: at normal incidence its albedo is 1 minus what the masking term
+// removes (a few percent at alpha = 0.5). Edges: the BRDF is 0 unless N.L > 0 and N.V > 0 (as in
+// the library); N.H is clamped to [0, 1].
+
+#include <cmath>
+
+#include "common.hpp"
+
+#include "detail/fp_push.hpp"
+
+namespace schlickbrdf {
+
+// Filament's D_GGX: a = N.H alpha, k = alpha / (1 - (N.H)^2 + a^2), D = k^2 / pi.
+template <class T>
+SBRDF_FUNC T ggx_distribution(T NoH, T alpha) {
+  check_floating<T>();
+  T h = saturate(NoH);
+  T a = h * alpha;
+  T k = alpha / (T(1) - h * h + a * a);
+  return k * k * (T(1) / pi_v<T>);
+}
+
+// Filament's V_SmithGGXCorrelated (the visibility V = G / (4 N.L N.V)).
+template <class T>
+SBRDF_FUNC T ggx_visibility(T NoL, T NoV, T alpha) {
+  check_floating<T>();
+  T a2 = alpha * alpha;
+  T ggxv = NoL * std::sqrt(NoV * NoV * (T(1) - a2) + a2);
+  T ggxl = NoV * std::sqrt(NoL * NoL * (T(1) - a2) + a2);
+  return T(0.5) / floor_denominator(ggxv + ggxl);
+}
+
+// D V from the three cosines; 0 below the horizon.
+template <class T>
+SBRDF_FUNC T ggx_brdf(T NoL, T NoV, T LoV, T alpha) {
+  check_floating<T>();
+  T f = ggx_distribution(half_cosine(NoL, NoV, LoV), alpha) * ggx_visibility(NoL, NoV, alpha);
+  return above_horizon(NoL, NoV) ? f : T(0);
+}
+
+}  // namespace schlickbrdf
+
+#include "detail/fp_pop.hpp"

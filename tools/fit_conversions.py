@@ -1,0 +1,163 @@
+#!/usr/bin/env python3
+"""Fit the cheap conversions of include/schlickbrdf/conversion.hpp (and their GLSL twin).
+
+    python3 tools/fit_conversions.py build/bin/schlickbrdf     # writes the two generated files
+
+Pure Python (no packages): the exact values come from the program itself, `schlickbrdf convert`
+(the least-squares relation of conversion.hpp, solved in double to ~1e-12), for every model that
+`schlickbrdf models` lists, so a new row of model_list.inc gets its fits by running this again.
+
+Form, per model and direction (x the given parameter, y the converted one):
+    ln y = slope ln x + sum_{k<16} c_k T_k(t),   t = 2 (ln x - lo) / (hi - lo) - 1 in [-1, 1],
+slope the asymptote's power (1 for n <-> Phong exponent, -1/2 for n -> alpha, -2 for alpha -> n),
+[lo, hi] ln of the range that the model's n in [2, 1e4] maps to.  Why: every equivalent is a smooth,
+slowly varying factor times that power of x on a log scale, and a Chebyshev series in ln x is
+near-minimax there without any optimizer.  The c_k are the discrete Chebyshev transform on 48
+Chebyshev nodes (least squares on those nodes, the interpolant's leading terms), rounded to 17
+digits; the maximum relative error of y is then measured on 121 points (the nodes, the range
+ends and 79 points evenly spaced in t) and written beside each fit.  Deterministic.
+Why degree 15 and n >= 2: the half-vector models' Phong equivalents and every model's n for a
+given alpha vanish at a finite parameter just below the range (n ~ 0.6, alpha ~ 0.6), so ln y has
+a logarithmic singularity near the lower end of n and the series converges slowly; degree 7 on
+[1, 1e4] left errors up to 2e-2.
+"""
+
+import math
+import subprocess
+import sys
+
+N_NODES = 48  # Chebyshev nodes of the transform
+N_CHECK = 79  # extra check points, evenly spaced in t
+TERMS = 16  # degree 15: the errors printed (the lower range end lies near where an equivalent vanishes)
+N_LO, N_HI = 2.0, 1e4  # the fitted range of the model's n (half-vector equivalents vanish below ~0.6)
+
+# Directions: (kind, from, to, slope); "model" stands for the model's own name.
+KINDS = [
+    ("phong_exponent", "model", "phong", 1.0),
+    ("specularity_from_phong_exponent", "phong", "model", 1.0),
+    ("ggx_alpha", "model", "ggx", -0.5),
+    ("specularity_from_ggx_alpha", "ggx", "model", -2.0),
+]
+
+INC = "include/schlickbrdf/conversion_fits.inc"
+GLSL = "shaders/schlickbrdf/conversion_fits.glsl"
+KIND_IDS = {k[0]: i for i, k in enumerate(KINDS)}
+
+
+def convert(program, src, x, dst):
+    out = subprocess.run([program, "convert", "--from", src, "--param", repr(x), "--to", dst],
+                         check=True, capture_output=True, text=True).stdout
+    return float(out)
+
+
+def models(program):
+    out = subprocess.run([program, "models"], check=True, capture_output=True, text=True).stdout
+    return [line.split()[0] for line in out.splitlines() if line.strip()]
+
+
+def chebyshev_values(t):
+    v = [1.0, t]
+    while len(v) < TERMS:
+        v.append(2 * t * v[-1] - v[-2])
+    return v[:TERMS]
+
+
+def evaluate(fit, x):
+    slope, lo, hi, c = fit
+    lx = math.log(x)
+    t = min(1.0, max(-1.0, 2 * (lx - lo) / (hi - lo) - 1))
+    b1 = b2 = 0.0
+    for k in range(TERMS - 1, 0, -1):
+        b1, b2 = c[k] + 2 * t * b1 - b2, b1
+    return math.exp(slope * lx + (c[0] + t * b1 - b2))
+
+
+def x_of(t, lo, hi):
+    return math.exp(lo + (t + 1) * (hi - lo) / 2)
+
+
+def fit_direction(program, model, kind, src, dst, slope, lo, hi):
+    src = model if src == "model" else src
+    dst = model if dst == "model" else dst
+    nodes = [math.cos(math.pi * (j + 0.5) / N_NODES) for j in range(N_NODES)]
+    g = []
+    for t in nodes:
+        x = x_of(t, lo, hi)
+        g.append(math.log(convert(program, src, x, dst)) - slope * math.log(x))
+    c = []
+    for k in range(TERMS):
+        s = sum(gj * chebyshev_values(t)[k] for gj, t in zip(g, nodes)) * 2 / N_NODES
+        c.append(float("%.17g" % (s / 2 if k == 0 else s)))
+    fit = (slope, lo, hi, c)
+    checks = nodes + [-1.0, 1.0] + [-1 + 2 * (i + 1) / (N_CHECK + 1) for i in range(N_CHECK)]
+    err = 0.0
+    for t in checks:
+        x = min(math.exp(hi), max(math.exp(lo), x_of(t, lo, hi)))
+        exact = convert(program, src, x, dst)
+        err = max(err, abs(evaluate(fit, x) / exact - 1))
+    return fit, err
+
+
+def ranges(program, model):
+    """ln ranges of x per kind: n in [1, 1e4] and what it maps to."""
+    ln_n = (math.log(N_LO), math.log(N_HI))
+    r = sorted(math.log(convert(program, model, n, "phong")) for n in (N_LO, N_HI))
+    a = sorted(math.log(convert(program, model, n, "ggx")) for n in (N_LO, N_HI))
+    return {"phong_exponent": ln_n, "specularity_from_phong_exponent": tuple(r), "ggx_alpha": ln_n,
+            "specularity_from_ggx_alpha": tuple(a)}
+
+
+def row_text(model, kind, fit, err):
+    slope, lo, hi, c = fit
+    nums = ", ".join(["%.17g" % v for v in [slope, lo, hi]] + ["%.2g" % err] + ["%.17g" % v for v in c])
+    return "  X(%s, %s, %s)" % (model, kind, nums)
+
+
+def write_inc(rows):
+    with open(INC, "w") as f:
+        f.write("// Generated by tools/fit_conversions.py (do not edit): the fitted conversions of conversion.hpp,\n"
+                "// X(model, kind, slope, lo, hi, max_rel_error, c0, ..., c15), the form in conversion.hpp's comment.\n"
+                "#define SBRDF_CONVERSION_FIT_LIST(X) \\\n")
+        f.write(" \\\n".join(row_text(*r) for r in rows) + "\n")
+
+
+def glsl_float(v):
+    """A GLSL float literal of v: 9 significant digits (float's round trip) with a point or exponent."""
+    text = "%.9g" % v
+    return text if ("." in text or "e" in text) else text + ".0"
+
+
+def glsl_row(model, kind, fit, err):
+    slope, lo, hi, c = fit
+    arr = ", ".join(glsl_float(v) for v in c)
+    return ("  if (m == SBRDF_MODEL_%s && kind == %d)  // max relative error %.2g (double)\n"
+            "    return sbrdf_conversion_fit(x, %s, %s, %s, float[16](%s));\n"
+            % (model.upper(), KIND_IDS[kind], err, glsl_float(slope), glsl_float(lo), glsl_float(hi), arr))
+
+
+def write_glsl(rows):
+    with open(GLSL, "w") as f:
+        f.write("// Generated by tools/fit_conversions.py (do not edit): the fitted conversions of\n"
+                "// include/schlickbrdf/conversion_fits.inc, dispatched by model id and kind\n"
+                "// (SBRDF_CONVERSION_KIND_*); -1.0 for a model without fits. Included by conversion.glsl.\n\n"
+                "#ifndef SBRDF_CONVERSION_FITS_GLSL\n#define SBRDF_CONVERSION_FITS_GLSL\n\n"
+                "float sbrdf_conversion_fast_fit(int m, int kind, float x) {\n")
+        f.write("".join(glsl_row(*r) for r in rows))
+        f.write("  return -1.0;\n}\n\n#endif  // SBRDF_CONVERSION_FITS_GLSL\n")
+
+
+def main():
+    program = sys.argv[1] if len(sys.argv) > 1 else "build/bin/schlickbrdf"
+    rows = []
+    for model in models(program):
+        rng = ranges(program, model)
+        for kind, src, dst, slope in KINDS:
+            fit, err = fit_direction(program, model, kind, src, dst, slope, *rng[kind])
+            rows.append((model, kind, fit, err))
+            print("%-24s %-34s range e^[%.4f, %.4f]  max rel error %.3g" % (model, kind, rng[kind][0], rng[kind][1], err))
+    write_inc(rows)
+    write_glsl(rows)
+
+
+if __name__ == "__main__":
+    main()
