@@ -6,8 +6,10 @@
 //
 // alpha = roughness, computed once per material from the specularity n by the Phong-exponent
 // correspondence n = 2 / alpha^2 - 2 of Walter et al. 2007, so GGX and the lobes are timed at
-// about the same highlight width (the least-squares equivalent is conversion.hpp's
-// ggx_alpha_equivalent; the rule is kept here so that recorded runs stay comparable).
+// comparable highlight widths. That rule is for the exponent of a Phong distribution of microfacet
+// normals (a Blinn-Phong, N.H exponent): for the R.V lobes' n the least-squares alpha
+// (conversion.hpp's ggx_alpha_equivalent) is about half of it (0.45x for phong). Only timing
+// depends on alpha, so the rule is kept and recorded runs stay comparable.
 
 #include <cmath>
 
