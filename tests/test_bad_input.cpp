@@ -96,6 +96,9 @@ TEST_CASE("bad input: the CLI rejects bad conversions and fidelity options", "[b
   check_rejected({"convert", "--from", "ggx", "--param", "0", "--to", "phong"}, "GGX alpha = 0 is outside");
   check_rejected({"convert", "--from", "phong", "--param", "10"}, "--to");
   check_rejected({"convert", "--from", "phong", "--to", "ggx"}, "--param");
+  // Below n ~ 0.6 the half-vector lobes have no Phong equivalent (conversion.hpp): said, not printed.
+  check_rejected({"convert", "--from", "modified_schlick_half", "--param", "0.5", "--to", "phong"},
+                 "no phong parameter matches");
   check_rejected({"fidelity", "--bogus"}, "--bogus");
 }
 
