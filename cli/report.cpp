@@ -583,12 +583,12 @@ std::string markdown(const report_data& r) {
   return md.str();
 }
 
-// report.md, the .dat files (and the gnuplot scripts of sections 8 and 9, written with their
-// data); empty, or the reason it failed.
-std::string write_files(const fs::path& dir, const report_data& r) {
+// report.md and the .dat files; sections 8 and 9 write their gnuplot scripts with their data,
+// into `scripts`. Empty, or the reason it failed.
+std::string write_files(const fs::path& dir, const report_data& r, std::vector<std::string>& scripts) {
   write_error_curve_dat(dir / "coef_error.dat", r.curve);
-  write_fidelity_plot_files(dir.string(), r.fidelity);
-  write_conversion_plot_files(dir.string(), r.conversions);
+  scripts = write_fidelity_plot_files(dir.string(), r.fidelity);
+  scripts.push_back(write_conversion_plot_files(dir.string(), r.conversions));
   for (const albedo_model& a : r.albedo) write_albedo_dat(dir / ("albedo_" + a.name + ".dat"), a);
   std::ofstream report(dir / "report.md");
   report << markdown(r);
@@ -619,15 +619,13 @@ fs::path write_albedo_script(const fs::path& dir, const std::string& name) {
 }
 
 // The gnuplot scripts and PNGs, stopping at the first failure; empty, or the reason.
-std::string write_plots(const fs::path& dir, const report_data& r) {
+std::string write_plots(const fs::path& dir, const std::vector<std::string>& scripts) {
   write_coef_error_script(dir);
   std::string why = run_gnuplot(dir / "coef_error.gp");
   for (const sb::model_info& mi : sb::model_table) {
     if (!why.empty()) break;
     why = run_gnuplot(write_albedo_script(dir, mi.name));
   }
-  std::vector<std::string> scripts = write_fidelity_plot_files(dir.string(), r.fidelity);
-  scripts.push_back(write_conversion_plot_files(dir.string(), r.conversions));
   for (const std::string& script : scripts) {
     if (!why.empty()) break;
     why = run_gnuplot(script);
@@ -663,9 +661,10 @@ std::string run_report(const report_options& options, std::ostream& out, std::os
   const fs::path dir(options.out_dir);
   if (std::string why = check_output(dir, options.plots); !why.empty()) return why;
   const report_data r = measure_all(progress);
-  if (std::string why = write_files(dir, r); !why.empty()) return why;
+  std::vector<std::string> scripts;
+  if (std::string why = write_files(dir, r, scripts); !why.empty()) return why;
   if (options.plots)
-    if (std::string why = write_plots(dir, r); !why.empty()) return why;
+    if (std::string why = write_plots(dir, scripts); !why.empty()) return why;
   print_summary(out, dir, r);
   return {};
 }
