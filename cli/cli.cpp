@@ -1,4 +1,4 @@
-// The `schlickbrdf` command line (CLI11): models, coef, albedo, report, --version.
+// The `schlickbrdf` command line (CLI11): models, coef, albedo, threshold, report, --version.
 #include "cli.hpp"
 
 #include <CLI/CLI.hpp>
@@ -81,6 +81,61 @@ long double coefficient(sb::model m, sb::norm_method method, double n) {
   return sb::normalization<double>(m, method, n);
 }
 
+double require_number(const std::string& text, const std::string& what) {
+  double x = 0;
+  std::string why = parse_number(text, what, x);
+  if (!why.empty()) throw bad_input{why};
+  return x;
+}
+
+// The search range of `threshold`: each end a valid specularity, n_min < n_max.
+void require_range(double n_min, double n_max) {
+  for (double n : {n_min, n_max}) {
+    std::string why = sb::check_specularity(n);
+    if (!why.empty()) throw bad_input{why};
+  }
+  if (!(n_min < n_max)) throw bad_input{"--n-min must be below --n-max"};
+}
+
+const char* outcome_name(sb::threshold_outcome o) {
+  switch (o) {
+    case sb::threshold_outcome::found: return "found";
+    case sb::threshold_outcome::never_gains: return "never_gains";
+    case sb::threshold_outcome::gains_everywhere: return "gains_everywhere";
+  }
+  return "unknown";
+}
+
+// `threshold`'s output: one line of text, or one JSON document.
+void print_threshold(std::ostream& out, const sb::energy_threshold_result<double>& t, bool json) {
+  const bool found = t.outcome == sb::threshold_outcome::found;
+  if (json) {
+    nlohmann::json j;
+    j["outcome"] = outcome_name(t.outcome);
+    j["n_min"] = t.n_lo;
+    j["n_max"] = t.n_hi;
+    if (found) {
+      j["n"] = t.n;
+      j["theta_deg"] = t.theta_deg;
+      j["gains"] = t.gains_below ? "below" : "above";
+      j["crossings"] = t.crossings;
+    }
+    out << j.dump() << "\n";
+    return;
+  }
+  char range[96];
+  std::snprintf(range, sizeof range, "[%g, %g]", t.n_lo, t.n_hi);
+  if (!found) {
+    out << "none in " << range << (t.outcome == sb::threshold_outcome::never_gains ? ": never gains" : ": gains everywhere")
+        << "\n";
+    return;
+  }
+  char line[160];
+  std::snprintf(line, sizeof line, "%.7g %s, maximum at %.2f deg", t.n, t.gains_below ? "gains-below" : "gains-above",
+                t.theta_deg);
+  out << line << "\n";
+}
+
 bool is_command(const CLI::App& app, const std::string& name) {
   for (const CLI::App* sub : app.get_subcommands([](const CLI::App*) { return true; }))
     if (sub->check_name(name)) return true;
@@ -131,6 +186,15 @@ int run(const std::vector<std::string>& args, std::ostream& out, std::ostream& e
   albedo_cmd->add_option("--method", method_name, "Normalization method (default: the accurate one)");
   albedo_cmd->add_flag("--json", json, "Print {\"albedo\", \"error_estimate\", \"evaluations\"} as JSON");
 
+  std::string n_min_text = "1e-3", n_max_text = "1e4";
+  CLI::App* threshold_cmd =
+      app.add_subcommand("threshold", "Find the specularity n* where the maximum albedo over incidence crosses 1");
+  threshold_cmd->add_option("--model", model_name, "Model name (see `models`)")->required();
+  threshold_cmd->add_option("--method", method_name, "Normalization method (default: the accurate one)");
+  threshold_cmd->add_option("--n-min", n_min_text, "Lower end of the search (default 1e-3)");
+  threshold_cmd->add_option("--n-max", n_max_text, "Upper end of the search (default 1e4)");
+  threshold_cmd->add_flag("--json", json, "Print {\"outcome\", \"n\", \"theta_deg\", \"gains\", ...} as JSON");
+
   report_options ropt;
   bool no_plots = false;
   CLI::App* report_cmd = app.add_subcommand("report", "Reproduce the paper and measure every model (the main job)");
@@ -139,7 +203,7 @@ int run(const std::vector<std::string>& args, std::ostream& out, std::ostream& e
 
   // CLI11 would report an unknown command as "A subcommand is required"; name it instead.
   if (args.size() > 1 && !args[1].empty() && args[1][0] != '-' && !is_command(app, args[1])) {
-    err << app.get_name() << ": unknown command '" << args[1] << "' (known: models, coef, albedo, report)\n";
+    err << app.get_name() << ": unknown command '" << args[1] << "' (known: models, coef, albedo, threshold, report)\n";
     return exit_bad_input;
   }
   std::vector<std::string> rev(args.rbegin(), args.rend() - (args.empty() ? 0 : 1));
@@ -192,6 +256,14 @@ int run(const std::vector<std::string>& args, std::ostream& out, std::ostream& e
       } else {
         out << format17(static_cast<double>(r.value)) << "\n";
       }
+      return 0;
+    }
+    if (threshold_cmd->parsed()) {
+      sb::model m = require_model(model_name);
+      sb::norm_method method = require_method(m, method_name);
+      const double n_min = require_number(n_min_text, "--n-min"), n_max = require_number(n_max_text, "--n-max");
+      require_range(n_min, n_max);
+      print_threshold(out, sb::energy_threshold(m, method, n_min, n_max), json);
       return 0;
     }
     if (report_cmd->parsed()) {

@@ -1,7 +1,8 @@
 // `schlickbrdf report`: the paper's table and error curve next to the exact normalization,
-// then energy, albedo, maximum albedo, reciprocity and sampling efficiency of every model.
+// then energy, albedo, maximum albedo, reciprocity, sampling efficiency and energy thresholds of
+// every model.
 // Markdown + gnuplot PNGs. Each section is measured into its own struct (measure_*), then
-// printed from it (print_*); write_report runs the seven in order.
+// printed from it (print_*); write_report runs the eight in order.
 #include "report.hpp"
 
 #include <algorithm>
@@ -131,14 +132,14 @@ std::string table_rule(std::size_t columns) {
   return s;
 }
 
-// "[k/7] what" on the progress stream, one line per section.
+// "[k/8] what" on the progress stream, one line per section.
 class stage_counter {
  public:
   explicit stage_counter(std::ostream& progress) : progress_(progress) {}
   void next(const std::string& what) { progress_ << "[" << ++step_ << "/" << steps << "] " << what << "\n" << std::flush; }
 
  private:
-  static constexpr int steps = 7;
+  static constexpr int steps = 8;
   std::ostream& progress_;
   int step_ = 0;
 };
@@ -421,7 +422,7 @@ void print_violations(std::ostream& md, const std::vector<violation>& violations
 
 void print_max_albedo(std::ostream& md, const max_albedo_section& s) {
   md << "## 5. Maximum albedo over incidence, n in [0.01, 1e4] (" << s.sweep_size << " values, 4 per decade)\n\n"
-     << "Maximum over theta_i in [0, 90) degrees (1-degree grid, then golden-section to 1e-6 degree) of rho with the "
+     << "Maximum over theta_i in [0, 90] degrees (90: the grazing limit; 1-degree grid, then golden section to 1e-6 degree) of rho with the "
         "model's accurate normalization; other methods scale it by coef_method / coef.\n\n"
      << "| model | max rho (accurate coef) | at n | at theta_i (deg) | incidence of max != 0 for n in |\n|---|---|---|---|---|\n";
   for (const max_albedo_row& r : s.rows)
@@ -524,6 +525,122 @@ void print_efficiency(std::ostream& md, const efficiency_section& s) {
   md << "\nLargest relative standard deviation with the library's sampling: " << fmt("%.3f", s.worst) << ".\n\n";
 }
 
+// ---- 8. Energy thresholds ---------------------------------------------------------------------
+
+// The search range: section 5's sweep widened down to 1e-3 (the small-n gains) and up to 1e4.
+constexpr double threshold_n_lo = 1e-3, threshold_n_hi = 1e4;
+// The maximum albedo is also shown at n* (1 -+ this) on the gaining side: the size of the gain just
+// past the threshold (10^4 times the search's width, so clearly on that side).
+constexpr double threshold_past_step = 1e-3;
+
+// The plot of a found threshold: rho(theta_i) at n* times these, 0.5-degree steps over [0, 90].
+const std::vector<double> threshold_curve_factors = {0.9, 1.0, 1.1};
+constexpr int threshold_curve_points = 181;
+constexpr double threshold_curve_step_deg = 0.5;
+
+struct threshold_row {
+  const char* model;
+  const char* method;
+  sb::energy_threshold_result<double> t;
+  sb::max_albedo_result<double> past;      // found: the maximum at n* (1 -+ threshold_past_step)
+  std::vector<std::vector<double>> curve;  // found: [curve point][threshold_curve_factors]
+};
+
+// rho over incidence at n* times each factor, 90 degrees as the grazing limit (what the plot shows:
+// the curve at n* touches 1 where the gain starts).
+std::vector<std::vector<double>> threshold_curve(const sb::model_info& mi, sb::norm_method meth, double n_star) {
+  std::vector<std::vector<double>> curve;
+  for (int i = 0; i < threshold_curve_points; ++i) {
+    std::vector<double> point;
+    const double theta_deg = threshold_curve_step_deg * static_cast<double>(i);
+    for (double f : threshold_curve_factors) {
+      const double n = n_star * f, coef = sb::normalization(mi.id, meth, n);
+      point.push_back(sb::detail::albedo_at_deg(mi.id, n, coef, theta_deg, albedo_curve_rel_tol).value);
+    }
+    curve.push_back(point);
+  }
+  return curve;
+}
+struct threshold_section {
+  std::vector<threshold_row> rows;
+  double seconds = 0;  // time of the searches (printed in the summary only)
+};
+
+// The threshold of one (model, method), and the maximum albedo just past it.
+threshold_row measure_threshold(const sb::model_info& mi, sb::norm_method meth) {
+  threshold_row row{mi.name, sb::norm_method_name(meth),
+                    sb::energy_threshold(mi.id, meth, threshold_n_lo, threshold_n_hi), {}, {}};
+  if (row.t.outcome == sb::threshold_outcome::found) {
+    const double n = row.t.n * (row.t.gains_below ? 1 - threshold_past_step : 1 + threshold_past_step);
+    row.past = sb::max_albedo(mi.id, n, sb::normalization(mi.id, meth, n), albedo_rel_tol);
+    row.curve = threshold_curve(mi, meth, row.t.n);
+  }
+  return row;
+}
+
+// The accurate method of every model: the other methods' normal-incidence errors change sign many times
+// (the fast fits are minimax), so their crossings say nothing new (section 5 lists their violations).
+threshold_section measure_thresholds(std::ostream& progress) {
+  const auto start = std::chrono::steady_clock::now();
+  threshold_section s;
+  for (const sb::model_info& mi : sb::model_table) {
+    s.rows.push_back(measure_threshold(mi, mi.default_method));
+    progress << "  " << mi.name << " (" << s.rows.size() << "/" << sb::model_count << ")\n" << std::flush;
+  }
+  s.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  return s;
+}
+
+std::string threshold_cell(const sb::energy_threshold_result<double>& t) {
+  const std::string range = "[" + fmt("%g", t.n_lo) + ", " + fmt("%g", t.n_hi) + "]";
+  switch (t.outcome) {
+    case sb::threshold_outcome::found: return fmt("%.4g", t.n);
+    case sb::threshold_outcome::never_gains: return "none in " + range;
+    case sb::threshold_outcome::gains_everywhere: return "gains everywhere in " + range;
+  }
+  return "?";
+}
+
+void print_threshold_row(std::ostream& md, const threshold_row& r) {
+  const bool found = r.t.outcome == sb::threshold_outcome::found;
+  md << "| " << r.model << " | " << r.method << " | " << threshold_cell(r.t) << " | "
+     << (found ? (r.t.gains_below ? "below n*" : "above n*") : "") << " | " << (found ? fmt("%.1f", r.t.theta_deg) : "")
+     << " | " << (found ? "1 + " + fmt("%.2e", r.past.albedo - 1) + " at " + fmt("%.1f", r.past.theta_deg) + " deg"
+                        : "")
+     << " |\n";
+}
+
+void print_thresholds(std::ostream& md, const threshold_section& s) {
+  md << "## 8. Energy thresholds\n\n"
+     << "n* is where the maximum albedo over incidence crosses 1, found by bisection on log n (to 1e-7 relative) "
+        "inside the bracket of a scan of " << fmt("%g", threshold_n_lo) << " .. " << fmt("%g", threshold_n_hi)
+     << " at 2 points per decade; the maximum over incidence by a 1-degree scan of [0, 90] (90 as the grazing "
+        "limit) and golden section. The sign tested is that of (rho - 1) / (1 - cos theta_i), whose limit at normal "
+        "incidence is the albedo's curvature there (energy_threshold.hpp). theta_i is where the albedo first exceeds 1 "
+        "as n crosses n* (0: the gain grows out of normal incidence); the last column is the maximum albedo at n* (1 "
+        "-+ " << fmt("%g", threshold_past_step) << ") on the gaining side. Each model with its accurate normalization; "
+        "`schlickbrdf threshold --model M --method X` searches any other.\n\n"
+     << "| model | method | n* | gains | theta_i of the first gain (deg) | max albedo just past n* |\n"
+     << table_rule(6) << "\n";
+  for (const threshold_row& r : s.rows) print_threshold_row(md, r);
+  md << "\n";
+  for (const threshold_row& r : s.rows)
+    if (!r.curve.empty()) md << "![threshold " << r.model << "](threshold_" << r.model << ".png)\n\n";
+}
+
+// threshold_<model>.dat: theta_deg, then rho at n* times each factor (the data of threshold_<model>.png).
+void write_threshold_dat(const fs::path& file, const threshold_row& r) {
+  std::ofstream dat(file);
+  dat << "theta_deg";
+  for (double f : threshold_curve_factors) dat << " n=" << fmt("%.4g", r.t.n * f);
+  dat << "\n";
+  for (std::size_t i = 0; i < r.curve.size(); ++i) {
+    dat << threshold_curve_step_deg * static_cast<double>(i);
+    for (double rho : r.curve[i]) dat << " " << g17(rho);
+    dat << "\n";
+  }
+}
+
 // ---- The whole report --------------------------------------------------------------------------
 
 struct report_data {
@@ -534,6 +651,7 @@ struct report_data {
   max_albedo_section max_albedo;
   reciprocity_section reciprocity;
   efficiency_section efficiency;
+  threshold_section thresholds;
 };
 
 report_data measure_all(std::ostream& progress) {
@@ -553,6 +671,8 @@ report_data measure_all(std::ostream& progress) {
   r.reciprocity = measure_reciprocity();
   stage.next("sampling efficiency");
   r.efficiency = measure_efficiency();
+  stage.next("energy thresholds");
+  r.thresholds = measure_thresholds(progress);
   return r;
 }
 
@@ -569,6 +689,7 @@ std::string markdown(const report_data& r) {
   print_max_albedo(md, r.max_albedo);
   print_reciprocity(md, r.reciprocity);
   print_efficiency(md, r.efficiency);
+  print_thresholds(md, r.thresholds);
   return md.str();
 }
 
@@ -576,6 +697,8 @@ std::string markdown(const report_data& r) {
 std::string write_files(const fs::path& dir, const report_data& r) {
   write_error_curve_dat(dir / "coef_error.dat", r.curve);
   for (const albedo_model& a : r.albedo) write_albedo_dat(dir / ("albedo_" + a.name + ".dat"), a);
+  for (const threshold_row& t : r.thresholds.rows)
+    if (!t.curve.empty()) write_threshold_dat(dir / ("threshold_" + std::string(t.model) + ".dat"), t);
   std::ofstream report(dir / "report.md");
   report << markdown(r);
   report.close();
@@ -604,15 +727,39 @@ fs::path write_albedo_script(const fs::path& dir, const std::string& name) {
   return gpfile;
 }
 
+// rho over incidence around n*, with the line rho = 1 the curve at n* touches.
+fs::path write_threshold_script(const fs::path& dir, const std::string& name) {
+  const fs::path gpfile = dir / ("threshold_" + name + ".gp");
+  std::ofstream gp(gpfile);
+  gp << "set terminal pngcairo size 720,480\nset output '" << (dir / ("threshold_" + name + ".png")).string() << "'\n"
+     << "set xlabel 'theta_i (degrees)'\nset ylabel 'directional albedo'\nset xrange [0:90]\n"
+     << "set title '" << name << " around its energy threshold n*' noenhanced\nset grid\nset key bottom left\n"
+     << "plot for [k=2:" << threshold_curve_factors.size() + 1 << "] '"
+     << (dir / ("threshold_" + name + ".dat")).string() << "' using 1:k with lines lw 2 title columnhead(k), 1 with lines dt 2 lc rgb 'black' title 'albedo 1'\n";
+  return gpfile;
+}
+
 // The gnuplot scripts and PNGs, stopping at the first failure; empty, or the reason.
-std::string write_plots(const fs::path& dir) {
+std::string write_plots(const fs::path& dir, const report_data& r) {
   write_coef_error_script(dir);
   std::string why = run_gnuplot(dir / "coef_error.gp");
   for (const sb::model_info& mi : sb::model_table) {
     if (!why.empty()) break;
     why = run_gnuplot(write_albedo_script(dir, mi.name));
   }
+  for (const threshold_row& t : r.thresholds.rows)
+    if (why.empty() && !t.curve.empty()) why = run_gnuplot(write_threshold_script(dir, t.model));
   return why;
+}
+
+// "modified_schlick n* = 0.08984, ...": the thresholds found.
+std::string threshold_summary(const threshold_section& s) {
+  std::string text;
+  for (const threshold_row& r : s.rows) {
+    if (r.t.outcome != sb::threshold_outcome::found) continue;
+    text += (text.empty() ? "" : ", ") + std::string(r.model) + " n* = " + fmt("%.4g", r.t.n);
+  }
+  return text.empty() ? "none" : text;
 }
 
 void print_summary(std::ostream& out, const fs::path& dir, const report_data& r) {
@@ -624,7 +771,8 @@ void print_summary(std::ostream& out, const fs::path& dir, const report_data& r)
       << "energy violations (max albedo > 1 + " << e3(violation_tol) << "): " << r.max_albedo.violations.size() << "\n"
       << "reciprocity: max relative residual " << e3(r.reciprocity.worst) << "\n"
       << "sampling efficiency: max relative std per sample " << fmt("%.3f", r.efficiency.worst) << " ("
-      << fmt("%.2f", r.efficiency.seconds) << " s)\n";
+      << fmt("%.2f", r.efficiency.seconds) << " s)\n"
+      << "energy thresholds: " << threshold_summary(r.thresholds) << " (" << fmt("%.2f", r.thresholds.seconds) << " s)\n";
 }
 
 // The output folder exists and, with plots, gnuplot is there; empty, or the reason.
@@ -643,7 +791,7 @@ std::string run_report(const report_options& options, std::ostream& out, std::os
   const report_data r = measure_all(progress);
   if (std::string why = write_files(dir, r); !why.empty()) return why;
   if (options.plots)
-    if (std::string why = write_plots(dir); !why.empty()) return why;
+    if (std::string why = write_plots(dir, r); !why.empty()) return why;
   print_summary(out, dir, r);
   return {};
 }

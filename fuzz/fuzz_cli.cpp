@@ -1,7 +1,8 @@
 // libFuzzer target on the `schlickbrdf` command line (issue: hardening). The input is split on
 // newlines into arguments and handed to schlickbrdf_cli::run. Checked: no crash, no sanitizer
 // report, an exit status of 0 or 2 (1 only for `report`, which is skipped: it writes files and
-// takes seconds; its parsing is covered by tests/test_bad_input.cpp), and on status 2 nothing on
+// takes seconds; so is `threshold`, a search of about a second; their parsing is covered by
+// tests/test_bad_input.cpp), and on status 2 nothing on
 // stdout and exactly one line on stderr.
 #include <cstddef>
 #include <cstdint>
@@ -25,7 +26,7 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
     }
   }
   if (!current.empty()) args.push_back(current);
-  if (args.size() > 1 && args[1] == "report") return 0;
+  if (args.size() > 1 && (args[1] == "report" || args[1] == "threshold")) return 0;
   if (args.size() > 16) return 0;  // long argument lists add nothing but time
   std::ostringstream out, err;
   int rc = schlickbrdf_cli::run(args, out, err);

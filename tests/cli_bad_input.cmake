@@ -1,5 +1,6 @@
 # Runs the real binary on bad input: exit status 2, empty stdout, one line on stderr.
-foreach(args "coef;--model;nope;--n;1" "coef;--model;phong;--n;-1" "albedo;--model;phong;--n;1;--theta-deg;90" "bogus")
+foreach(args "coef;--model;nope;--n;1" "coef;--model;phong;--n;-1" "albedo;--model;phong;--n;1;--theta-deg;90"
+             "threshold;--model;phong;--n-min;3;--n-max;2" "bogus")
   execute_process(COMMAND "${PROGRAM}" ${args} RESULT_VARIABLE rc OUTPUT_VARIABLE out ERROR_VARIABLE err)
   string(REGEX MATCHALL "\n" lines "${err}")
   list(LENGTH lines nlines)

@@ -86,6 +86,35 @@ TEST_CASE("bad input: the CLI rejects missing values", "[bad_input][cli]") {
   check_rejected({"albedo", "--model", "phong", "--n", "3"}, "--theta-deg");
 }
 
+TEST_CASE("bad input: the CLI rejects bad threshold searches", "[bad_input][cli]") {
+  check_rejected({"threshold"}, "--model");
+  check_rejected({"threshold", "--model", "nope"}, "unknown model 'nope'");
+  check_rejected({"threshold", "--model", "phong", "--method", "paper"}, "not available for model 'phong'");
+  check_rejected({"threshold", "--model", "phong", "--n-min", "0"}, "must be > 0");
+  check_rejected({"threshold", "--model", "phong", "--n-max", "nan"}, "NaN");
+  check_rejected({"threshold", "--model", "phong", "--n-max", "1e20"}, "outside the supported range");
+  check_rejected({"threshold", "--model", "phong", "--n-min", "x"}, "not a number");
+  check_rejected({"threshold", "--model", "phong", "--n-min", "2", "--n-max", "1"}, "--n-min must be below --n-max");
+  check_rejected({"threshold", "--model", "phong", "--n-min", "2", "--n-max", "2"}, "--n-min must be below --n-max");
+}
+
+TEST_CASE("threshold: the CLI prints the threshold, or says there is none", "[cli][threshold]") {
+  // Narrow ranges keep each search near 0.1 s.
+  cli_result r = run_cli({"threshold", "--model", "modified_schlick", "--n-min", "0.05", "--n-max", "0.2"});
+  CAPTURE(r.out, r.err);
+  CHECK(r.status == 0);
+  CHECK(r.err.empty());
+  CHECK(r.out.rfind("0.0898", 0) == 0);
+  CHECK(r.out.find("gains-below, maximum at 18.") != std::string::npos);
+  r = run_cli({"threshold", "--model", "modified_schlick", "--n-min", "1", "--n-max", "10", "--json"});
+  CAPTURE(r.out);
+  CHECK(r.status == 0);
+  CHECK(r.out.find("\"outcome\":\"never_gains\"") != std::string::npos);
+  r = run_cli({"threshold", "--model", "modified_schlick", "--n-min", "0.01", "--n-max", "0.05"});
+  CAPTURE(r.out);
+  CHECK(r.out == "none in [0.01, 0.05]: gains everywhere\n");
+}
+
 TEST_CASE("bad input: valid invocations print on stdout only", "[bad_input][cli]") {
   cli_result r = run_cli({"coef", "--model", "modified_schlick", "--n", "1.25"});
   CHECK(r.status == 0);

@@ -149,15 +149,16 @@ TEST_CASE("energy: reflect models with n >= 1 conserve energy, their maximum is 
   }
 }
 
-TEST_CASE("energy: measured violations - modified Schlick below n ~ 0.06 gains energy off normal incidence",
+TEST_CASE("energy: measured violations - modified Schlick at small n gains energy off normal incidence",
           "[energy]") {
   // For n < c/2 the lobe's maximum leaves u = 1 (it peaks at u = n/(c-n)), so normalizing at
-  // normal incidence is not enough: measured 1.344 at 59.8 degrees for n = 0.01 (report section 5).
+  // normal incidence is not enough: measured 1.344 at 59.8 degrees for n = 0.01 (report section 5;
+  // the thresholds themselves: test_energy_threshold.cpp).
   auto r = sb::max_albedo(sb::model::modified_schlick, 0.01, sb::modified_schlick_norm(0.01), albedo_rel_tol);
   CHECK(r.albedo > 1.3);
   CHECK(r.theta_deg > 50);
   CHECK(r.theta_deg < 70);
-  // The half-vector variant gains energy toward grazing incidence for small n.
+  // The half-vector variant gains energy at grazing incidence for small n (90 degrees: the limit).
   auto h = sb::max_albedo(sb::model::modified_schlick_half, 0.1, sb::modified_schlick_half_norm(0.1), albedo_rel_tol);
   CHECK(h.albedo > 1.5);
   CHECK(h.theta_deg > 85);

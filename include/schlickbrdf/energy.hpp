@@ -105,23 +105,41 @@ int albedo_breakpoints(parametrization param, T n, T theta_i, T* pts) {
 
 }  // namespace detail
 
+namespace detail {
+
+// Directional albedo from the cosine and sine of the incidence (theta_i only places the
+// breakpoints): max_albedo passes cos = 0, sin = 1 exactly at 90 degrees, the grazing limit.
+template <class T>
+albedo_result<T> albedo_from_incidence(model m, T n, T coef, T theta_i, T cos_i, T sin_i, T rel_tol) {
+  const model_info& mi = info(m);
+  auto integrand = [&](T u) {
+    T az = mi.param == parametrization::reflect ? reflect_azimuthal(u, cos_i, sin_i)
+                                                : half_azimuthal(u, cos_i, sin_i);
+    return lobe(mi.lobe, u, n) * az;
+  };
+  T pts[40];
+  int np = albedo_breakpoints(mi.param, n, theta_i, pts);
+  integration_result<T> r = integrate(integrand, T(0), T(1), pts, np, T(0), rel_tol, albedo_max_intervals);
+  return {coef * r.value, coef * r.error, r.evaluations, r.converged};
+}
+
+// Albedo at theta_deg in [0, 90] degrees; at 90 the limit theta_i -> pi/2 (cos 0, sin 1), which
+// exists and is not 0: half the reflect lobe stays above the horizon (integrand lobe * 2 sin(alpha)),
+// the half-vector lobe keeps L.H > 0 (integrand lobe * 4 pi u (1 - u^2)).
+template <class T>
+albedo_result<T> albedo_at_deg(model m, T n, T coef, T theta_deg, T rel_tol) {
+  const T theta_i = theta_deg * pi_v<T> / T(180);
+  if (!(theta_deg < T(90))) return albedo_from_incidence(m, n, coef, T(0.5) * pi_v<T>, T(0), T(1), rel_tol);
+  return albedo_from_incidence(m, n, coef, theta_i, std::cos(theta_i), std::sin(theta_i), rel_tol);
+}
+
+}  // namespace detail
+
 // Directional albedo of model m with specularity n and coefficient coef at incidence theta_i
 // (radians, [0, pi/2)), to relative tolerance rel_tol.
 template <class T>
 albedo_result<T> directional_albedo(model m, T n, T coef, T theta_i, T rel_tol) {
-  const model_info& mi = info(m);
-  const T cos_i = std::cos(theta_i);
-  const T sin_i = std::sin(theta_i);
-  auto integrand = [&](T u) {
-    T az = mi.param == parametrization::reflect ? detail::reflect_azimuthal(u, cos_i, sin_i)
-                                                : detail::half_azimuthal(u, cos_i, sin_i);
-    return lobe(mi.lobe, u, n) * az;
-  };
-  T pts[40];
-  int np = detail::albedo_breakpoints(mi.param, n, theta_i, pts);
-  integration_result<T> r =
-      integrate(integrand, T(0), T(1), pts, np, T(0), rel_tol, detail::albedo_max_intervals);
-  return {coef * r.value, coef * r.error, r.evaluations, r.converged};
+  return detail::albedo_from_incidence(m, n, coef, theta_i, std::cos(theta_i), std::sin(theta_i), rel_tol);
 }
 
 // Normal-incidence energy E(n) of the un-normalized lobe by quadrature (method `numeric`).
@@ -149,65 +167,91 @@ T energy_error(model m, norm_method method, T n) {
 
 template <class T>
 struct max_albedo_result {
-  T theta_deg;  // incidence of the maximum, degrees
+  T theta_deg;  // incidence of the maximum, degrees in [0, 90]; 90 is the grazing limit
   T albedo;     // rho there
   int evaluations;
   bool converged;  // every albedo integral met its tolerance
 };
 
-// Maximum of rho(theta_i) over theta_i in [0, 90) degrees: albedo on a 1-degree grid (0..89
-// and 89.9), then golden-section refinement around the best grid point to 1e-6 degrees.
+namespace detail {
+
+template <class T>
+struct incidence_max {
+  T theta_deg;
+  T value;
+};
+
+// Grid of the scan that brackets a maximum over incidence: 0, 1, ..., 90 degrees. The albedo of
+// every model varies on a scale of tens of degrees where it can exceed 1 (n < 1, broad lobes)
+// and is monotone in each 1-degree cell elsewhere, so its global maximum lies in the two cells
+// beside the best grid point (docs/edges.md; tests/test_energy_threshold.cpp checks it against a
+// 0.1-degree scan).
+inline constexpr int incidence_grid_points = 91;
+// Golden-section stopping width, degrees: 1e-6, far below any angle the report prints; never
+// below 4 ulps of 90 degrees (4e-5 in float), which a bracket of representable angles can reach.
+template <class T>
+inline constexpr T incidence_golden_tol_deg =
+    T(1e-6) > T(360) * epsilon_v<T> ? T(1e-6) : T(360) * epsilon_v<T>;
+// At most this many golden-section steps: a 2-degree bracket reaches 1e-6 degrees in 31.
+inline constexpr int incidence_golden_max_steps = 64;
+
+// Maximum of f on [lo, hi] (a bracket, unimodal inside) by golden section; the two ends (with
+// their known values) are candidates too, so a maximum at 0 or 90 degrees is found as such.
+template <class T, class F>
+incidence_max<T> golden_section_max(F& f, incidence_max<T> lo, incidence_max<T> hi) {
+  const T g = T(0.618033988749894848205);  // 1 / golden ratio
+  T a = lo.theta_deg, b = hi.theta_deg;
+  T x1 = b - g * (b - a), x2 = a + g * (b - a);
+  T f1 = f(x1), f2 = f(x2);
+  for (int k = 0; k < incidence_golden_max_steps && b - a > incidence_golden_tol_deg<T>; ++k) {
+    if (f1 < f2) {
+      a = x1, x1 = x2, f1 = f2;
+      x2 = a + g * (b - a), f2 = f(x2);
+    } else {
+      b = x2, x2 = x1, f2 = f1;
+      x1 = b - g * (b - a), f1 = f(x1);
+    }
+  }
+  incidence_max<T> best = f1 > f2 ? incidence_max<T>{x1, f1} : incidence_max<T>{x2, f2};
+  if (lo.value > best.value) best = lo;
+  if (hi.value > best.value) best = hi;
+  return best;
+}
+
+// Maximum of f(theta_deg) over [0, 90] degrees, the ends included (f evaluates them as limits):
+// the best point of the 1-degree grid, then golden section on the two cells beside it. Never below
+// the grid's best value. Deterministic; no heap.
+template <class T, class F>
+incidence_max<T> maximize_over_incidence(F& f) {
+  incidence_max<T> grid[incidence_grid_points];
+  int best = 0;
+  for (int k = 0; k < incidence_grid_points; ++k) {
+    grid[k] = {T(k), f(T(k))};
+    if (grid[k].value > grid[best].value) best = k;
+  }
+  const int lo = best > 0 ? best - 1 : 0;
+  const int hi = best < incidence_grid_points - 1 ? best + 1 : incidence_grid_points - 1;
+  incidence_max<T> refined = golden_section_max(f, grid[lo], grid[hi]);
+  return refined.value > grid[best].value ? refined : grid[best];
+}
+
+}  // namespace detail
+
+// Maximum of rho(theta_i) over theta_i in [0, 90] degrees, 90 as the grazing limit: a 1-degree
+// scan brackets it, golden section refines it to 1e-6 degrees (detail::maximize_over_incidence).
 // Deterministic. Do not assume normal incidence is the maximum: half-vector lobes peak elsewhere.
 template <class T>
 max_albedo_result<T> max_albedo(model m, T n, T coef, T rel_tol) {
-  const T deg = pi_v<T> / T(180);
   int evals = 0;
   bool ok = true;
   auto rho = [&](T theta_deg) {
-    albedo_result<T> r = directional_albedo(m, n, coef, theta_deg * deg, rel_tol);
+    albedo_result<T> r = detail::albedo_at_deg(m, n, coef, theta_deg, rel_tol);
     evals += r.evaluations;
     ok = ok && r.converged;
     return r.value;
   };
-  // Grid: 0..89 in 1-degree steps, then 89.9 (the range is open at 90).
-  constexpr int grid = 91;
-  T best_theta = T(0);
-  T best = -detail::infinity_v<T>;
-  for (int i = 0; i < grid; ++i) {
-    T th = i < 90 ? T(i) : T(89.9);
-    T v = rho(th);
-    if (v > best) {
-      best = v;
-      best_theta = th;
-    }
-  }
-  T lo = best_theta - T(1) > T(0) ? best_theta - T(1) : T(0);
-  T hi = best_theta + T(1) < T(89.9) ? best_theta + T(1) : T(89.9);
-  const T golden = T(0.618033988749894848205);
-  T x1 = hi - golden * (hi - lo), x2 = lo + golden * (hi - lo);
-  T f1 = rho(x1), f2 = rho(x2);
-  while (hi - lo > T(1e-6)) {
-    if (f1 < f2) {
-      lo = x1;
-      x1 = x2;
-      f1 = f2;
-      x2 = lo + golden * (hi - lo);
-      f2 = rho(x2);
-    } else {
-      hi = x2;
-      x2 = x1;
-      f2 = f1;
-      x1 = hi - golden * (hi - lo);
-      f1 = rho(x1);
-    }
-  }
-  T xm = T(0.5) * (lo + hi);
-  T fm = rho(xm);
-  if (fm > best) {
-    best = fm;
-    best_theta = xm;
-  }
-  return {best_theta, best, evals, ok};
+  const detail::incidence_max<T> best = detail::maximize_over_incidence<T>(rho);
+  return {best.theta_deg, best.value, evals, ok};
 }
 
 }  // namespace schlickbrdf

@@ -8,6 +8,7 @@
 #include "lobes.hpp"
 #include "models.hpp"
 #include "energy.hpp"
+#include "energy_threshold.hpp"
 #include "fast_norm.hpp"
 #include "validate.hpp"
 #include "vector.hpp"

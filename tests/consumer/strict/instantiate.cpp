@@ -49,6 +49,7 @@ T runtime_models() {
     acc += sb::energy_error(mi.id, sb::norm_method::exact, n);
     acc += sb::directional_albedo(mi.id, n, T(1), T(0.5), T(1e-4)).value + sb::numeric_energy(mi.id, n).value;
     acc += sb::max_albedo(mi.id, n, T(1), T(1e-3)).albedo;
+    acc += sb::energy_threshold(mi.id, mi.default_method, n, n).n;  // n_lo = n_hi: one gain evaluation
     acc += sb::pdf(mi.id, T(0.8), T(0.8), T(0.28), n) + sb::pdf(mi.id, N, V, L, n);
     acc += sb::sample(mi.id, N, V, n, T(1), T(0.3), T(0.7)).weight;
     acc += sb::sampling_efficiency(mi.id, n, T(0.5), 16, 1u).mean;
