@@ -90,10 +90,8 @@ double require_number(const std::string& text, const std::string& what) {
 
 // The search range of `threshold`: each end a valid specularity, n_min < n_max.
 void require_range(double n_min, double n_max) {
-  for (double n : {n_min, n_max}) {
-    std::string why = sb::check_specularity(n);
-    if (!why.empty()) throw bad_input{why};
-  }
+  if (std::string why = sb::check_specularity(n_min); !why.empty()) throw bad_input{"--n-min: " + why};
+  if (std::string why = sb::check_specularity(n_max); !why.empty()) throw bad_input{"--n-max: " + why};
   if (!(n_min < n_max)) throw bad_input{"--n-min must be below --n-max"};
 }
 
@@ -263,7 +261,9 @@ int run(const std::vector<std::string>& args, std::ostream& out, std::ostream& e
       sb::norm_method method = require_method(m, method_name);
       const double n_min = require_number(n_min_text, "--n-min"), n_max = require_number(n_max_text, "--n-max");
       require_range(n_min, n_max);
-      print_threshold(out, sb::energy_threshold(m, method, n_min, n_max), json);
+      const sb::energy_threshold_result<double> t = sb::energy_threshold(m, method, n_min, n_max);
+      if (!t.converged) err << app.get_name() << ": warning: an albedo integral did not reach its tolerance\n";
+      print_threshold(out, t, json);
       return 0;
     }
     if (report_cmd->parsed()) {

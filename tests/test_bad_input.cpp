@@ -90,9 +90,9 @@ TEST_CASE("bad input: the CLI rejects bad threshold searches", "[bad_input][cli]
   check_rejected({"threshold"}, "--model");
   check_rejected({"threshold", "--model", "nope"}, "unknown model 'nope'");
   check_rejected({"threshold", "--model", "phong", "--method", "paper"}, "not available for model 'phong'");
-  check_rejected({"threshold", "--model", "phong", "--n-min", "0"}, "must be > 0");
+  check_rejected({"threshold", "--model", "phong", "--n-min", "0"}, "--n-min: specularity n = 0 must be > 0");
   check_rejected({"threshold", "--model", "phong", "--n-max", "nan"}, "NaN");
-  check_rejected({"threshold", "--model", "phong", "--n-max", "1e20"}, "outside the supported range");
+  check_rejected({"threshold", "--model", "phong", "--n-max", "1e20"}, "--n-max: specularity");
   check_rejected({"threshold", "--model", "phong", "--n-min", "x"}, "not a number");
   check_rejected({"threshold", "--model", "phong", "--n-min", "2", "--n-max", "1"}, "--n-min must be below --n-max");
   check_rejected({"threshold", "--model", "phong", "--n-min", "2", "--n-max", "2"}, "--n-min must be below --n-max");

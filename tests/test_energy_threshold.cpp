@@ -158,9 +158,13 @@ TEST_CASE("threshold: modified_schlick_half gains below n = 0.564, from normal i
   CHECK(std::fabs(t.n / 0.564 - 1) <= issue_n_rel_tol);
   CHECK(t.theta_deg <= near_normal_deg);
   check_four_digits(sb::model::modified_schlick_half, t.n);
-  // Far below the threshold its maximum is at grazing incidence.
-  const auto low = sb::max_albedo(sb::model::modified_schlick_half, 0.1, sb::modified_schlick_half_norm(0.1), albedo_rel_tol);
-  CHECK(low.theta_deg == 90.0);
+  // Its maximum is at grazing incidence (the limit, 90 degrees) only for n below 0.2875 (README),
+  // then moves toward normal incidence.
+  for (double n : {0.1, 0.287, 0.288}) {
+    const auto r = sb::max_albedo(sb::model::modified_schlick_half, n, sb::modified_schlick_half_norm(n), albedo_rel_tol);
+    CAPTURE(n, r.theta_deg, r.albedo);
+    CHECK((r.theta_deg >= 90.0) == (n < 0.2875));
+  }
 }
 
 TEST_CASE("threshold: a range without a crossing says which side it is on", "[energy][threshold]") {

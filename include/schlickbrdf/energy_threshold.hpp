@@ -8,7 +8,7 @@
 // touches 0: no sign to bisect on. The gain ratio
 //     q_n(theta) = (rho_n(theta) - 1) / (1 - cos theta)
 // has the sign of rho - 1 and a finite limit at theta = 0 (rho - 1 is of order theta^2 there:
-// -1 + (pi/2) coef lobe(0) for a reflect model, the rest of the lobe staying above the horizon),
+// -1 + (pi/2) coef lobe(0+) for a reflect model, the rest of the lobe staying above the horizon),
 // so G(n) = max over theta in [0, 90] degrees of q_n is continuous in n and changes sign where the
 // model starts to gain, whether the new maximum appears away from normal incidence (G crosses 0 at
 // an interior theta, modified_schlick) or grows out of it (the curvature at theta = 0 changes sign,
@@ -17,13 +17,13 @@
 //
 // How it is evaluated.
 //  * q_n near 0 cancels: rho is accurate to about 1e-13, so q_n(theta) carries 1e-13 / (1 - cos
-//    theta) of noise (3e-10 at 1 degree). The limit q_n(0) is the cubic extrapolation from 0.5,
-//    1, 1.5 and 2 degrees (truncation 24 q''''/24 h^4 with h = 0.5 degree, about 1e-7 q''''/24;
-//    rounding 15 x 3e-9; it needs q_n smooth on the stencil: at small n the rational lobes have a
-//    feature of width ~n at u = 0 and it is off by up to 1.5e-2 at n = 0.05, where q_n(0) is near
-//    -1 and its sign not in doubt), and q_n on (0, 1) degree is the straight line from q_n(0) to q_n(1):
-//    structure of the albedo finer than 1 degree next to normal incidence is not resolved (it
-//    would change G by less than the curvature of q_n times (1 degree)^2 / 4, about 8e-5 q'').
+//    theta) of noise (7e-10 at 1 degree, 3e-9 at 0.5). The limit q_n(0) is the cubic through q_n at
+//    h = 0.5, 1, 1.5, 2 degrees, extrapolated: truncation q h^4 = 6e-9 q (h in radians),
+//    rounding 15 x 3e-9. It needs q_n smooth on that stencil: at small n the rational lobes have
+//    a feature of width ~n at u = 0 and it is off by up to 1.5e-2 at n = 0.05, where q_n(0) is
+//    near -1 and its sign is not in doubt. On (0, 1) degree q_n is the straight line from q_n(0)
+//    to q_n(1): structure finer than 1 degree next to normal incidence is not resolved (it would
+//    change G by less than q'' (1 degree)^2 / 4 = 8e-5 q'').
 //  * G(n): detail::maximize_over_incidence (energy.hpp), a 1-degree scan of [0, 90] and golden
 //    section on the two cells beside the best grid point, with theta = 90 the grazing limit.
 //  * n*: the gain's sign on a log grid of threshold_scan_per_decade points per decade from n_hi
@@ -61,16 +61,19 @@ struct energy_threshold_result {
 namespace detail {
 
 // Albedo tolerance of the threshold search: 1e-13 (the numeric normalization's, met at every n)
-// keeps the noise of q_n at 1 degree near 3e-10; never below 200 eps, which the integrator can
+// keeps the noise of q_n at 1 degree near 7e-10; never below 200 eps, which the integrator can
 // meet in every type (its floor is 50 eps).
 template <class T>
 inline constexpr T threshold_albedo_rel_tol =
     T(1e-13) > T(200) * epsilon_v<T> ? T(1e-13) : T(200) * epsilon_v<T>;
-// Points per decade of the bracketing scan on n: the gain of every model changes sign at most
-// once per decade in [1e-3, 1e4] (tests/test_energy_threshold.cpp checks the crossing count).
+// Points per decade of the bracketing scan on n: with its accurate method every model's gain
+// changes sign at most once in [1e-2, 1e2] (tests/test_energy_threshold.cpp checks the crossing
+// count; the report searches [1e-3, 1e4]). Two crossings inside one cell of the scan (a fitted
+// normalization whose error changes sign twice within half a decade) would be missed; `crossings`
+// counts the ones seen.
 inline constexpr int threshold_scan_per_decade = 2;
-// The bisection stops when n_hi / n_lo - 1 is below this: 1e-7, so n* is good to 7 digits of
-// the search (4 are claimed: the albedo's accuracy moves it by about 1e-6, see the file comment);
+// The bisection stops when n_hi / n_lo - 1 is below this: 1e-7, 7 digits of the search (4 are
+// claimed and tested: the gain shows at n* (1 - 1e-4) and is gone at n* (1 + 1e-4));
 // never below 4 eps, where the geometric mean of two neighbouring values is one of them (float).
 template <class T>
 inline constexpr T threshold_rel_width = T(1e-7) > T(4) * epsilon_v<T> ? T(1e-7) : T(4) * epsilon_v<T>;
