@@ -74,7 +74,7 @@ conversion_section measure_conversions() {
 }
 
 void print_conversions_markdown(std::ostream& md, const conversion_section& s) {
-  md << "## 9. Parameter conversions\n\n"
+  md << "## 10. Parameter conversions\n\n"
      << "The Phong exponent and the GGX alpha equivalent to each model's n (include/schlickbrdf/conversion.hpp): the "
         "reference parameter whose least-squares best fit (normalized BRDFs at normal incidence, integral over the "
         "hemisphere of (f_model - f_ref)^2 cos(theta_v), the model's n free) is n. Round trip: n back through the "

@@ -1,5 +1,5 @@
 #pragma once
-// Parameter conversions in the CLI (`schlickbrdf convert`) and the report's section 9: every
+// Parameter conversions in the CLI (`schlickbrdf convert`) and the report's section 10: every
 // model's Phong exponent and GGX alpha over n, with the round trips measured
 // (include/schlickbrdf/conversion.hpp has the criterion).
 

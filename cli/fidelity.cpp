@@ -304,7 +304,7 @@ std::string fidelity_json(const fidelity_section& s) {
 }
 
 void print_fidelity_markdown(std::ostream& md, const fidelity_section& s) {
-  md << "## 8. Fidelity to Phong\n\n"
+  md << "## 9. Fidelity to Phong\n\n"
      << "Every approximating lobe against cos^n at normal incidence (L = N; theta = angle between V and R = N): maximum "
         "relative error of the lobe over the highlight core (cos^n >= 0.5) and over cos^n >= 0.01 (a "
      << error_grid_steps << "-step grid in theta), the ratio of half widths at half maximum (angles), and the fraction of "

@@ -1,5 +1,5 @@
 #pragma once
-// Fidelity to Phong (`schlickbrdf fidelity`, the report's section 8): how faithfully every
+// Fidelity to Phong (`schlickbrdf fidelity`, the report's section 9): how faithfully every
 // approximating lobe reproduces cos^n, measured at normal incidence (L = N, so the angle theta
 // between V and the mirror direction R = N is the lobe angle of the reflect models and twice it
 // for the half-vector ones), and the paper's three qualitative claims tested against the numbers.

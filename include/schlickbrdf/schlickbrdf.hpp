@@ -10,6 +10,7 @@
 #include "energy.hpp"
 #include "ggx.hpp"
 #include "conversion.hpp"
+#include "energy_threshold.hpp"
 #include "fast_norm.hpp"
 #include "validate.hpp"
 #include "vector.hpp"
