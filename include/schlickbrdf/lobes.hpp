@@ -5,5 +5,6 @@
 
 #include "cosine_power.hpp"
 #include "gaussian.hpp"
+#include "lyon.hpp"
 #include "modified_schlick.hpp"
 #include "schlick.hpp"

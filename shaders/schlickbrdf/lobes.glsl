@@ -7,6 +7,7 @@
 
 #include "cosine_power.glsl"
 #include "gaussian.glsl"
+#include "lyon.glsl"
 #include "modified_schlick.glsl"
 #include "schlick.glsl"
 
