@@ -208,11 +208,13 @@ void check_scalar(generator<T>& g, stats& s) {
   if (!(cl >= sb::specularity_min<T> && cl <= sb::specularity_max<T>)) fail(s, "clamp outside the domain", "clamp_specularity", n, T(0), T(0), T(0), cl);
   // The cheap energy functions (moments of the closed forms, the Gaussian energies): finite and
   // > 0 for every n, NaN and infinities included (they clamp n).
-  const T moments[6] = {sb::modified_schlick_moment(n), sb::modified_schlick_half_moment(n), sb::schlick_moment(n),
-                        sb::schlick_half_moment(n), sb::gaussian_energy(n), sb::gaussian_half_energy(n)};
-  const char* moment_names[6] = {"modified_schlick_moment", "modified_schlick_half_moment", "schlick_moment",
-                                 "schlick_half_moment", "gaussian_energy", "gaussian_half_energy"};
-  for (int k = 0; k < 6; ++k) {
+  const T moments[8] = {sb::modified_schlick_moment(n), sb::modified_schlick_half_moment(n), sb::schlick_moment(n),
+                        sb::schlick_half_moment(n), sb::gaussian_energy(n), sb::gaussian_half_energy(n),
+                        sb::lyon_moment(n), sb::lyon_half_moment(n)};
+  const char* moment_names[8] = {"modified_schlick_moment", "modified_schlick_half_moment", "schlick_moment",
+                                 "schlick_half_moment", "gaussian_energy", "gaussian_half_energy",
+                                 "lyon_moment", "lyon_half_moment"};
+  for (int k = 0; k < 8; ++k) {
     ++s.inputs;
     if (!sbrdf_test::is_finite(moments[k]) || !(moments[k] > 0)) fail(s, "energy not finite and > 0", moment_names[k], n, T(0), T(0), T(0), moments[k]);
   }

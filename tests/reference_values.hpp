@@ -8,8 +8,9 @@
 // Definitions (c = 1.25):
 //   modified_schlick: 2u / (c (n(1-u) + c u)^2)   schlick: u / (n(1-u) + u)
 //   cosine_power: u^n                            gaussian: exp(-n acos(u)^2)
-//   reflect models (modified_schlick, schlick, phong, gaussian): u = R.V, R = mirror of L about N
-//   half models (modified_schlick_half, schlick_half, blinn_phong, gaussian_half): u = N.H
+//   lyon: max(0, 1 - n (1-u) / 8)^8
+//   reflect models (modified_schlick, schlick, phong, gaussian, lyon): u = R.V, R = mirror of L about N
+//   half models (modified_schlick_half, schlick_half, blinn_phong, gaussian_half, lyon_half): u = N.H
 //   E(n) = Int_{upper hemisphere} lobe(u) cos(theta_v) dV with L = N;  coef(n) = 1 / E(n)
 //   albedo(theta_i) = coef(n) * Int_{upper hemisphere} lobe(u(L,V)) cos(theta_v) dV, lobe = 0 for u <= 0
 //
@@ -19,21 +20,37 @@
 // coef_refs: mp.dps = 40, tanh-sinh quadrature in t = 1 - u with geometric breakpoints at the peak scale;
 //   lobes evaluated from t without cancellation (u^n as exp(n log1p(-t))); gaussian with
 //   n >= 1e5 integrated in alpha = acos(u) with breakpoints k/sqrt(n).  Max relative quadrature error
-//   estimate 1.1e-43 (sum over pieces of |I_d - I_(d-1)|).  Checked (|difference| / coef < 1.0e-30 asserted)
+//   estimate 1.2e-44 (sum over pieces of |I_d - I_(d-1)|).  Checked (|difference| / coef < 1.0e-30 asserted)
 //   against closed forms evaluated at 120 digits, max relative differences:
-//     closed form (this script): 2.0e-41
-//     the paper's Int(n): 2.0e-41
-//     Schlick's Int_s(n): 1.8e-41
-//     Giesen 2009: 1.5e-41
-//     the same quadrature in alpha = acos(u): 0.0  (identical to 40 digits)
+//     closed form (this script): 2.4e-41
 // albedo_refs: genuine 2-D integral over V = (theta_v, phi_v) at mp.dps = 20 (Gauss-Legendre on graded
 //   pieces, terminator phi_0(theta_v) as exact inner limit), checked against an independent 1-D reduction
 //   (azimuth integrated analytically; around R for reflect, in half-vector space for half) at mp.dps = 30.
 //   error_bound = 2 * max(|2D - 1D| + err(1D), err(2D), 1e-19), rounded up to one digit, where err() is
 //   the sum over pieces of |I_d - I_(d-1)| of the accepted degree d (inner errors integrated over theta_v)
 //   and 1e-19 allows for the 20-digit working precision; for theta = 0 also |albedo - 1| (exact value 1).
-//   Max |2D - 1D| 2.2e-21, max err(2D) 2.6e-21, largest error_bound 2.0e-19 (target was 1e-12).
-//   All 120 (model, n, theta) combinations of n in {1, 10, 100}, theta in {0, 30, 60, 80, 89} are present.
+//   Max |2D - 1D| 1.9e-21, max err(2D) 2.2e-21, largest error_bound 2.0e-19 (target was 1e-12).
+//   All 150 (model, n, theta) combinations of n in {1, 10, 100}, theta in {0, 30, 60, 80, 89} are present.
+// The statistics above are those of the models computed in this run (lyon, lyon_half). The rows of modified_schlick, modified_schlick_half, schlick, schlick_half, phong, blinn_phong, gaussian, gaussian_half
+// were kept verbatim (--keep) from the previous file, which stated for the models it computed:
+//   > coef_refs: mp.dps = 40, tanh-sinh quadrature in t = 1 - u with geometric breakpoints at the peak scale;
+//   >   lobes evaluated from t without cancellation (u^n as exp(n log1p(-t))); gaussian with
+//   >   n >= 1e5 integrated in alpha = acos(u) with breakpoints k/sqrt(n).  Max relative quadrature error
+//   >   estimate 1.1e-43 (sum over pieces of |I_d - I_(d-1)|).  Checked (|difference| / coef < 1.0e-30 asserted)
+//   >   against closed forms evaluated at 120 digits, max relative differences:
+//   >     closed form (this script): 2.0e-41
+//   >     the paper's Int(n): 2.0e-41
+//   >     Schlick's Int_s(n): 1.8e-41
+//   >     Giesen 2009: 1.5e-41
+//   >     the same quadrature in alpha = acos(u): 0.0  (identical to 40 digits)
+//   > albedo_refs: genuine 2-D integral over V = (theta_v, phi_v) at mp.dps = 20 (Gauss-Legendre on graded
+//   >   pieces, terminator phi_0(theta_v) as exact inner limit), checked against an independent 1-D reduction
+//   >   (azimuth integrated analytically; around R for reflect, in half-vector space for half) at mp.dps = 30.
+//   >   error_bound = 2 * max(|2D - 1D| + err(1D), err(2D), 1e-19), rounded up to one digit, where err() is
+//   >   the sum over pieces of |I_d - I_(d-1)| of the accepted degree d (inner errors integrated over theta_v)
+//   >   and 1e-19 allows for the 20-digit working precision; for theta = 0 also |albedo - 1| (exact value 1).
+//   >   Max |2D - 1D| 2.2e-21, max err(2D) 2.6e-21, largest error_bound 2.0e-19 (target was 1e-12).
+//   >   All 120 (model, n, theta) combinations of n in {1, 10, 100}, theta in {0, 30, 60, 80, 89} are present.
 // paper_refs: the coef values of modified_schlick printed (rounded to 3 decimals) in the paper's Fig. 2;
 //   the script asserts that its exact coef rounds to each of them.
 
@@ -286,6 +303,66 @@ inline constexpr coef_ref coef_refs[] = {
     {"gaussian_half", 100000.0, 7.95795936344910157360e+3L},
     {"gaussian_half", 1000000.0, 7.95776837527648108613e+4L},
     {"gaussian_half", 100000000.0, 7.95774736680135984117e+6L},
+    {"lyon", 0.001, 3.18416001636651748382e-1L},
+    {"lyon", 0.01, 3.19372134700473366368e-1L},
+    {"lyon", 0.1, 3.29041574178860594436e-1L},
+    {"lyon", 0.5, 3.74365929604484025829e-1L},
+    {"lyon", 0.999999, 4.36215604147816462910e-1L},
+    {"lyon", 1.0, 4.36215733355261685799e-1L},
+    {"lyon", 1.000001, 4.36215862562728223077e-1L},
+    {"lyon", 1.2, 4.62477539358026809000e-1L},
+    {"lyon", 1.2499, 4.69158375784897734671e-1L},
+    {"lyon", 1.249999999, 4.69171814590142914334e-1L},
+    {"lyon", 1.25, 4.69171814724533327322e-1L},
+    {"lyon", 1.250000001, 4.69171814858923740329e-1L},
+    {"lyon", 1.2501, 4.69185253865271596351e-1L},
+    {"lyon", 1.3, 4.75916364677748232108e-1L},
+    {"lyon", 2.0, 5.75235353565012807206e-1L},
+    {"lyon", 3.0, 7.30059960670812284347e-1L},
+    {"lyon", 5.0, 1.06575854440081198407L},
+    {"lyon", 7.0, 1.41506713498168116296L},
+    {"lyon", 9.0, 1.76865782795719054536L},
+    {"lyon", 10.0, 1.94618816280850274717L},
+    {"lyon", 30.0, 5.51864314659397354336L},
+    {"lyon", 40.0, 7.30813514197478582612L},
+    {"lyon", 50.0, 9.09803409442999251728L},
+    {"lyon", 70.0, 1.26783471646542346593e+1L},
+    {"lyon", 100.0, 1.80493257034659528972e+1L},
+    {"lyon", 1000.0, 1.79192665110470629243e+2L},
+    {"lyon", 10000.0, 1.79063636069267794164e+3L},
+    {"lyon", 100000.0, 1.79050743384329327375e+4L},
+    {"lyon", 1000000.0, 1.79049454217945627096e+5L},
+    {"lyon", 100000000.0, 1.79049312410776752026e+7L},
+    {"lyon_half", 0.001, 3.18338389444505290481e-1L},
+    {"lyon_half", 0.01, 3.18594992822210365128e-1L},
+    {"lyon_half", 0.1, 3.21168348487536637519e-1L},
+    {"lyon_half", 0.5, 3.32765719660621097625e-1L},
+    {"lyon_half", 0.999999, 3.47626158341942699333e-1L},
+    {"lyon_half", 1.0, 3.47626188462534501949e-1L},
+    {"lyon_half", 1.000001, 3.47626218583127889121e-1L},
+    {"lyon_half", 1.2, 3.53681975095153481971e-1L},
+    {"lyon_half", 1.2499, 3.55202730819138221917e-1L},
+    {"lyon_half", 1.249999999, 3.55205782325032047249e-1L},
+    {"lyon_half", 1.25, 3.55205782355547492402e-1L},
+    {"lyon_half", 1.250000001, 3.55205782386062937557e-1L},
+    {"lyon_half", 1.2501, 3.55208833907663952955e-1L},
+    {"lyon_half", 1.3, 3.56733516404567276693e-1L},
+    {"lyon_half", 2.0, 3.78528924759480884436e-1L},
+    {"lyon_half", 3.0, 4.10943329498245341628e-1L},
+    {"lyon_half", 5.0, 4.79936043785478537324e-1L},
+    {"lyon_half", 7.0, 5.53763965120048010827e-1L},
+    {"lyon_half", 9.0, 6.31509915321888450991e-1L},
+    {"lyon_half", 10.0, 6.71571346300695236900e-1L},
+    {"lyon_half", 30.0, 1.53602171901996230342L},
+    {"lyon_half", 40.0, 1.97999680388672669710L},
+    {"lyon_half", 50.0, 2.42547067915554185927L},
+    {"lyon_half", 70.0, 3.31829682175427475981L},
+    {"lyon_half", 100.0, 4.65937642690999134106L},
+    {"lyon_half", 1000.0, 4.49417813036478895239e+1L},
+    {"lyon_half", 10000.0, 4.47802367130144919386e+2L},
+    {"lyon_half", 100000.0, 4.47641182780734009890e+3L},
+    {"lyon_half", 1000000.0, 4.47625067943102169504e+4L},
+    {"lyon_half", 100000000.0, 4.47623295350887133363e+6L},
 };
 
 inline constexpr albedo_ref albedo_refs[] = {
@@ -409,6 +486,36 @@ inline constexpr albedo_ref albedo_refs[] = {
     {"gaussian_half", 100.0, 60.0, 2.57550857339327635307e-1L, 2.0e-19L},
     {"gaussian_half", 100.0, 80.0, 4.01306156415399556805e-2L, 2.0e-19L},
     {"gaussian_half", 100.0, 89.0, 6.66949623379554895836e-3L, 2.0e-19L},
+    {"lyon", 1.0, 0.0, 1.00000000000000000000L, 2.0e-19L},
+    {"lyon", 1.0, 30.0, 9.03539087619269872840e-1L, 2.0e-19L},
+    {"lyon", 1.0, 60.0, 6.66602101104879407770e-1L, 2.0e-19L},
+    {"lyon", 1.0, 80.0, 4.80658529353491176133e-1L, 2.0e-19L},
+    {"lyon", 1.0, 89.0, 3.99499488686613122638e-1L, 2.0e-19L},
+    {"lyon", 10.0, 0.0, 1.00000000000000000000L, 2.0e-19L},
+    {"lyon", 10.0, 30.0, 8.66025980009266704676e-1L, 2.0e-19L},
+    {"lyon", 10.0, 60.0, 5.04000609592496724128e-1L, 2.0e-19L},
+    {"lyon", 10.0, 80.0, 2.25854330312617392360e-1L, 2.0e-19L},
+    {"lyon", 10.0, 89.0, 1.29478321307759618685e-1L, 2.0e-19L},
+    {"lyon", 100.0, 0.0, 1.00000000000000000000L, 2.0e-19L},
+    {"lyon", 100.0, 30.0, 8.66025403784438646763e-1L, 2.0e-19L},
+    {"lyon", 100.0, 60.0, 5.00000000000000000002e-1L, 2.0e-19L},
+    {"lyon", 100.0, 80.0, 1.74342702425933445917e-1L, 2.0e-19L},
+    {"lyon", 100.0, 89.0, 4.56910457561302730348e-2L, 2.0e-19L},
+    {"lyon_half", 1.0, 0.0, 9.99999999999999999999e-1L, 2.0e-19L},
+    {"lyon_half", 1.0, 30.0, 9.61777969115721750321e-1L, 2.0e-19L},
+    {"lyon_half", 1.0, 60.0, 8.53907458167775830998e-1L, 2.0e-19L},
+    {"lyon_half", 1.0, 80.0, 7.50923518423502190529e-1L, 2.0e-19L},
+    {"lyon_half", 1.0, 89.0, 6.97652689256199970436e-1L, 2.0e-19L},
+    {"lyon_half", 10.0, 0.0, 1.00000000000000000000L, 2.0e-19L},
+    {"lyon_half", 10.0, 30.0, 8.02343734401090883655e-1L, 2.0e-19L},
+    {"lyon_half", 10.0, 60.0, 3.95140975975486112449e-1L, 2.0e-19L},
+    {"lyon_half", 10.0, 80.0, 1.71406327788794260261e-1L, 2.0e-19L},
+    {"lyon_half", 10.0, 89.0, 1.02030677325332896063e-1L, 2.0e-19L},
+    {"lyon_half", 100.0, 0.0, 1.00000000000000000000L, 2.0e-19L},
+    {"lyon_half", 100.0, 30.0, 7.54073420898357065685e-1L, 2.0e-19L},
+    {"lyon_half", 100.0, 60.0, 2.62225818900782064376e-1L, 2.0e-19L},
+    {"lyon_half", 100.0, 80.0, 4.61554205748640762342e-2L, 2.0e-19L},
+    {"lyon_half", 100.0, 89.0, 1.02054133440949398754e-2L, 2.0e-19L},
 };
 
 inline constexpr paper_ref paper_refs[] = {

@@ -3,6 +3,7 @@
 #include <catch2/catch.hpp>
 
 #include <cmath>
+#include <limits>
 #include <vector>
 
 #include <schlickbrdf/schlickbrdf.hpp>
@@ -110,8 +111,13 @@ TEST_CASE("energy: normalized albedo is 1 at normal incidence for every model an
       auto r = sb::directional_albedo(mi.id, n, sb::norm(mi.id, n), 0.0, albedo_rel_tol);
       REQUIRE(r.converged);
       CHECK(std::fabs(r.value - 1) <= albedo_cmp_rel_tol);
-      // The reported error bounds the true error (which is |r.value - 1| up to 1e-15).
-      CHECK(std::fabs(r.value - 1) <= r.error + 1e-14);
+      // The reported error bounds the true error (which is |r.value - 1| up to 1e-15), plus what the
+      // estimate cannot see: the rounding of the nodes next to u = 1 (eps absolute), across which a
+      // lobe changes by n eps relative. It shows where the estimate is at its rounding floor: Lyon's
+      // lobe is a polynomial, which the Kronrod rule integrates exactly (1 + 7.6e-14 at n = 1e4
+      // against an estimate of 1.1e-14; 2e-16 in long double).
+      const double node_rounding = n * std::numeric_limits<double>::epsilon();
+      CHECK(std::fabs(r.value - 1) <= r.error + 1e-14 + node_rounding);
     }
   }
 }

@@ -172,7 +172,9 @@ TEST_CASE("lyon: the draw inverts the lobe's CDF exactly, also next to u = 1", "
       // by 8: the tolerance grows with |s| (up to 79 at xi = 0, where p is floored at DBL_MIN).
       const long double ratio = (w < 1 ? (1 - m9) / w : 1 / w) / 9;
       const double density_tol = inversion_rel_tol * (1 + double(-L) / 9);
-      CHECK(s.density == Approx(double(std::pow(y, 8) / ratio)).epsilon(density_tol));
+      // next to the support's edge (y < sqrt(eps)) the draw is returned with density 0 (invalid)
+      const double expected_density = y < sb::detail::lyon_min_base<double> ? 0.0 : double(std::pow(y, 8) / ratio);
+      CHECK(s.density == Approx(expected_density).epsilon(density_tol));
       // lobe / density is the same constant D / (9 w) for every draw
       CHECK(s.ratio == Approx(double(ratio)).epsilon(closed_form_rel_tol));
     }

@@ -479,29 +479,38 @@ TEST_CASE("sampling: the white furnace estimate agrees with the quadrature albed
   WARN("white furnace: largest deviation " << worst_sigmas << " standard errors");
 }
 
+namespace {
+
+// True for the first model of model_table on m's lobe: the tests of a lobe's own draw
+// (sample_lobe<M> is the lobe's <lobe>_sample_lobe) visit each lobe once.
+bool first_model_of_its_lobe(sb::model m) {
+  for (const sb::model_info& mi : sb::model_table)
+    if (mi.lobe == sb::info(m).lobe) return mi.id == m;
+  return false;
+}
+
+}  // namespace
+
 TEST_CASE("sampling: results are finite for hostile input and invalid samples weigh 0", "[sampling][bad_input]") {
   const double big = std::numeric_limits<double>::max();
   const double ns[] = {0, 1e-300, 1e-8, 1e-6, 0.3, 1, 1.25, 3, 1e4, 1e10, 1e15, big, -1, -big};
   // The lobe draws themselves (n = 1 and n = c have lambda = 0, where xi = 0 gave 0/0 in lobe / p).
-  for (double n : ns) {
-    for (double xi : {0.0, 1e-300, 0.5, 1.0, -1.0}) {
-      for (int l = 0; l < 4; ++l) {
-        sb::lobe_sample<double> d = l == 0   ? sb::modified_schlick_sample_lobe(xi, n)
-                                    : l == 1 ? sb::schlick_sample_lobe(xi, n)
-                                    : l == 2 ? sb::cosine_power_sample_lobe(xi, n)
-                                             : sb::gaussian_sample_lobe(xi, n);
-        sb::lobe_sample<float> f = l == 0   ? sb::modified_schlick_sample_lobe(float(xi), float(n))
-                                   : l == 1 ? sb::schlick_sample_lobe(float(xi), float(n))
-                                   : l == 2 ? sb::cosine_power_sample_lobe(float(xi), float(n))
-                                            : sb::gaussian_sample_lobe(float(xi), float(n));
-        INFO("lobe draw " << l << ", xi = " << xi << ", n = " << n << ": " << d.cos_theta << " " << d.sin_theta << " "
-                          << d.density << " " << d.ratio << " (float " << f.cos_theta << " " << f.sin_theta << " "
-                          << f.density << " " << f.ratio << ")");
+  // Every lobe through the model list: its draw once, through the first model on it.
+  sb::for_each_model([&](auto tag) {
+    constexpr sb::model M = decltype(tag)::value;
+    if (!first_model_of_its_lobe(M)) return;
+    for (double n : ns) {
+      for (double xi : {0.0, 1e-300, 0.5, 1.0, -1.0}) {
+        sb::lobe_sample<double> d = sb::sample_lobe<M>(xi, n);
+        sb::lobe_sample<float> f = sb::sample_lobe<M>(float(xi), float(n));
+        INFO("lobe draw of " << sb::info(M).name << ", xi = " << xi << ", n = " << n << ": " << d.cos_theta << " "
+                             << d.sin_theta << " " << d.density << " " << d.ratio << " (float " << f.cos_theta << " "
+                             << f.sin_theta << " " << f.density << " " << f.ratio << ")");
         REQUIRE(std::isfinite(d.cos_theta + d.sin_theta + d.density + d.ratio));
         REQUIRE(std::isfinite(f.cos_theta + f.sin_theta + f.density + f.ratio));
       }
     }
-  }
+  });
   const double xis[] = {0, 1e-300, 1e-16, 0.5, 1 - 1e-16, std::nextafter(1.0, 0.0), 1, -1, 2, big, -big,
                         std::numeric_limits<double>::quiet_NaN()};
   const glm::dvec3 N(0, 0, 1);
@@ -624,17 +633,16 @@ TEST_CASE("sampling: sample_lobe cosines stay in the unit interval", "[sampling]
     for (int i = 0; i <= 4096; ++i) {
       const T xi = i == 4096 ? T(1) : T(i) / T(4096);
       for (T n : {T(1e-6), T(0.1), T(1), T(1.25), T(10), T(1e4), T(4.4e8), T(1.5e9), T(1e10)}) {
-        for (int l = 0; l < 4; ++l) {
-          const sb::lobe_sample<T> d = l == 0   ? sb::modified_schlick_sample_lobe(xi, n)
-                                       : l == 1 ? sb::schlick_sample_lobe(xi, n)
-                                       : l == 2 ? sb::cosine_power_sample_lobe(xi, n)
-                                                : sb::gaussian_sample_lobe(xi, n);
-          INFO("lobe " << l << " xi " << xi << " n " << n << ": u " << d.cos_theta << " sin " << d.sin_theta);
+        sb::for_each_model([&](auto tag) {  // every lobe once, through the first model on it
+          constexpr sb::model M = decltype(tag)::value;
+          if (!first_model_of_its_lobe(M)) return;
+          const sb::lobe_sample<T> d = sb::sample_lobe<M>(xi, n);
+          INFO("lobe of " << sb::info(M).name << " xi " << xi << " n " << n << ": u " << d.cos_theta << " sin " << d.sin_theta);
           REQUIRE(d.cos_theta >= T(0));
           REQUIRE(d.cos_theta <= T(1));
           REQUIRE(d.sin_theta >= T(0));
           REQUIRE(d.sin_theta <= T(1));
-        }
+        });
       }
     }
   };

@@ -2,6 +2,13 @@
 """Generate tests/reference_values.hpp: high-precision reference values for schlickbrdf.
 
     python3 tools/make_references.py > tests/reference_values.hpp
+    python3 tools/make_references.py --keep tests/reference_values.hpp > new.hpp && mv new.hpp tests/reference_values.hpp
+
+--keep FILE copies the rows of every model that FILE already holds completely (all its coef and
+albedo references, at this script's n and theta values) verbatim and computes only the others: a
+model added to model_list.inc then costs its own tasks only (the output is deterministic, so a kept
+row is the row a full run would print). The statistics in the header comment then describe the
+computed models; the kept models' statistics are those of FILE's generation, which the header names.
 
 Progress and sanity-check reports go to stderr; the header goes to stdout.  The output is
 deterministic (it does not depend on timing or on the order in which the workers finish).
@@ -19,6 +26,7 @@ Definitions (c = 1.25):
     schlick           u / (n(1-u) + u)
     cosine_power      u^n
     gaussian          exp(-n acos(u)^2)
+    lyon              max(0, 1 - n (1-u) / 8)^8   (compact support t = 1 - u < 8 / n: breakpoints there)
   parametrizations: "reflect" u = R.V (R = mirror of L about N), "half" u = N.H.
   E(n)  = integral over the upper hemisphere of lobe(u) cos(theta_v) dV with L = N
           reflect: 2 pi Int_0^1 lobe(u) u du
@@ -188,7 +196,22 @@ def lobe(kind, n, u, t):
     if kind == "gaussian":
         a = 2 * mpmath.asin(mpmath.sqrt(t / 2))  # = acos(u), accurate near u = 1
         return mpmath.exp(-n * a * a)
+    if kind == "lyon":
+        x = 1 - n * t / LYON_G
+        return x ** LYON_G if x > 0 else mpf(0)
     raise ValueError(kind)
+
+
+# The Lyon lobe's g (the model's; lyon.hpp) and its support edge in t = 1 - u, where the lobe
+# stops with a jump of its g-th derivative: every quadrature gets a breakpoint there.
+LYON_G = 8
+
+
+def support_edge_t(kind, n):
+    """t = 1 - u beyond which the lobe is 0 (None if it has no compact support)."""
+    if kind == "lyon":
+        return LYON_G / n
+    return None
 
 
 def lobe_scale_t(kind, n):
@@ -250,6 +273,9 @@ def energy_t(kind, param, n):
         factor = 8 * mp.pi
     pts = [mpf(0), T]
     pts += graded_from(mpf(0), T, lobe_scale_t(kind, n) / 4, 4)
+    te = support_edge_t(kind, n)
+    if te is not None and te < T:
+        pts.append(te)
     ps = pole_scale_u(kind, n)
     if param == "reflect" and ps is not None:
         pts += [T - x for x in graded_from(mpf(0), T, ps / 4, 4)]
@@ -337,6 +363,21 @@ def energy_closed(kind, param, n):
         z = mpmath.exp(-mpf(m) ** 2 / (4 * n)) * mpmath.sqrt(pi) / (2 * sq) * (
             mpmath.erf(sq * A - j * m / (2 * sq)) - mpmath.erf(-j * m / (2 * sq)))
         return factor * z.imag
+    if kind == "lyon":
+        # (1 - w t)^g times the moment's weight in t, expanded and integrated over [0, min(T, 1/w)]
+        # (at CLOSED_DPS digits the alternating expansion's cancellation is harmless)
+        w = n / LYON_G
+        if param == "reflect":
+            T, weight, factor = mpf(1), [1, -1], 2 * pi                 # u = 1 - t
+        else:
+            T, weight, factor = 1 - 1 / mpmath.sqrt(2), [1, -5, 6, -2], 8 * pi   # s (2 s^2 - 1), s = 1 - t
+        a = min(T, 1 / w)
+        total = mpf(0)
+        for k in range(LYON_G + 1):
+            ck = mpmath.binomial(LYON_G, k) * (-w) ** k
+            for j, pj in enumerate(weight):
+                total += ck * pj * a ** (k + j + 1) / (k + j + 1)
+        return factor * total
     raise ValueError(kind)
 
 
@@ -400,6 +441,7 @@ def albedo_2d(kind, param, n, th_i):
     w = min(mpf(1), 1 / mpmath.sqrt(n))          # lobe half-width in the lobe angle
     inner_err = [mpf(0)]
     evals = [0]
+    te = support_edge_t(kind, n)
     # terminator u = 0 enters the hemisphere at theta_t (reflect only; N.H >= 0 always)
     theta_t = half_pi - th_i if (param == "reflect" and th_i > 0) else None
 
@@ -423,6 +465,12 @@ def albedo_2d(kind, param, n, th_i):
                 t = t0 + 2 * P * sp * sp
                 u = 1 - t
                 return lobe(kind, n, u, t)
+            # support edge t = te: sin(ph / 2)^2 = (te - t0) / (2 P)
+            edge = None
+            if te is not None and P > 0:
+                q = (te - t0) / (2 * P)
+                if 0 < q < 1:
+                    edge = 2 * mpmath.asin(mpmath.sqrt(q))
         else:
             phi0 = pi
             hz = ct + ci
@@ -443,9 +491,18 @@ def albedo_2d(kind, param, n, th_i):
                 u = hz / hn
                 t = hor2 / (hn * (hn + hz))
                 return lobe(kind, n, u, t)
+            # support edge u = ue: |H_xy|^2 = hz^2 (1/ue^2 - 1), |H_xy|^2 = st^2 + si^2 - 2 st si cos(ph)
+            edge = None
+            if te is not None and P > 0 and hz > 0 and te < 1:
+                ue = 1 - te
+                cpe = (st * st + si * si - hz * hz * (1 / (ue * ue) - 1)) / (2 * P)
+                if -1 < cpe < 1:
+                    edge = mpmath.acos(cpe)
         pts = [mpf(0), phi0]
         if s is not None and s < phi0:
             pts += graded_from(mpf(0), phi0, max(s, mpf("1e-5")), 2)
+        if edge is not None and edge < phi0:
+            pts.append(edge)
         pts = clean(pts)
 
         v, e, k = cquad(f, pts, "gauss-legendre", abs_tol=ALBEDO_INNER_TOL)
@@ -465,6 +522,11 @@ def albedo_2d(kind, param, n, th_i):
         pts += [half_pi - x for x in graded_from(mpf(0), half_pi, g, 2)]
     if theta_t is not None:
         pts.append(theta_t)
+    if te is not None and te < 1:
+        # theta_v where the support edge reaches phi = 0 or phi = pi (the inner edge appears or
+        # leaves): the lobe angle there is |theta -+ theta_i| (reflect), twice the half angle (half)
+        a_e = mpmath.acos(1 - te) * (1 if param == "reflect" else 2)
+        pts += [x for x in (th_i + a_e, th_i - a_e, a_e - th_i) if 0 < x < half_pi]
     pts = clean(pts)
     total = mpf(0)
     outer_err = mpf(0)
@@ -516,6 +578,9 @@ def albedo_1d(kind, param, n, th_i):
         pts = [mpf(0), half_pi] + graded_from(mpf(0), half_pi, w / 2, 2)
         if th_i > 0:
             pts.append(half_pi - th_i)
+        te = support_edge_t(kind, n)
+        if te is not None and te < 1:
+            pts.append(mpmath.acos(1 - te))
     else:
         # H at angle beta from N, azimuth psi: L.H = p = A + B cos(psi);
         # V.N > 0  <=>  p > ci / (2 cos(beta)); dV = 4 (V.H) dH; cos(theta_v) = 2 p cos(beta) - ci
@@ -555,6 +620,9 @@ def albedo_1d(kind, param, n, th_i):
                         pts.append(bisect_root(g, x0, x1))
         else:
             pts.append(pi / 4)
+        te = support_edge_t(kind, n)
+        if te is not None and te < 1 and mpmath.acos(1 - te) < half_pi:
+            pts.append(mpmath.acos(1 - te))
     pts = clean(pts)
     v, e, _ = cquad(f, pts, "tanh-sinh", rel_tol=CHECK_REL_TOL)
     return v, e
@@ -625,16 +693,49 @@ def up1(x):
     return m * mpf(10) ** e
 
 
+def read_kept(path):
+    """model -> (coef row lines, albedo row lines) for every model whose references FILE holds
+    completely at this script's n and theta values."""
+    with open(path) as f:
+        text = f.read()
+
+    def block(name):
+        start = text.index("inline constexpr %s %ss[] = {" % (name, name))
+        return text[start:text.index("};", start)].split("\n")[1:]
+    coef, albedo = {}, {}
+    for line in block("coef_ref"):
+        m = re.match(r'\s*\{"(\w+)", ([^,]+), [^}]+\},$', line)
+        if m:
+            coef.setdefault(m.group(1), []).append((float(m.group(2)), line))
+    for line in block("albedo_ref"):
+        m = re.match(r'\s*\{"(\w+)", ([^,]+), ([^,]+), [^}]+\},$', line)
+        if m:
+            albedo.setdefault(m.group(1), []).append(((float(m.group(2)), float(m.group(3))), line))
+    want_coef = sorted(float(s) for s in COEF_N)
+    want_albedo = sorted((float(s), float(th)) for s in ALBEDO_N for th in ALBEDO_THETA)
+    kept = {}
+    for model, _, _ in MODELS:
+        c, a = coef.get(model, []), albedo.get(model, [])
+        if sorted(k for k, _ in c) == want_coef and sorted(k for k, _ in a) == want_albedo:
+            kept[model] = ([l for _, l in c], [l for _, l in a])
+    return kept
+
+
 def main():
     t_start = time.time()
+    kept = {}
+    if "--keep" in sys.argv[1:]:
+        kept = read_kept(sys.argv[sys.argv.index("--keep") + 1])
+        log("--keep: rows of %s kept verbatim" % (", ".join(kept) or "no model"))
+    computed = [m for m in MODELS if m[0] not in kept]
     tasks = []
-    for model, _, _ in MODELS:
+    for model, _, _ in computed:
         for nstr in ALBEDO_N:
             for th in ALBEDO_THETA:
                 tasks.append(("albedo", model, nstr, th))
     # biggest first for load balance
     tasks.sort(key=lambda t: (-float(t[2]), -t[3]))
-    for model, _, _ in MODELS:
+    for model, _, _ in computed:
         for nstr in COEF_N:
             tasks.append(("coef", model, nstr))
     results = {}
@@ -659,7 +760,7 @@ def main():
     coef_rows = []
     max_check = {}
     max_est = mpf(0)
-    for model, _, _ in MODELS:
+    for model, _, _ in computed:
         rows = [results[("coef", model, s)] for s in COEF_N]
         rows.sort(key=lambda r: r["n"])
         for r in rows:
@@ -690,7 +791,7 @@ def main():
     worst_diff = mpf(0)
     worst_est = mpf(0)
     slowest = 0.0
-    for model, _, _ in MODELS:
+    for model, _, _ in computed:
         for nstr in ALBEDO_N:
             for th in ALBEDO_THETA:
                 r = results[("albedo", model, nstr, th)]
@@ -731,6 +832,7 @@ def main():
     w("// Definitions (c = 1.25):")
     w("//   modified_schlick: 2u / (c (n(1-u) + c u)^2)   schlick: u / (n(1-u) + u)")
     w("//   cosine_power: u^n                            gaussian: exp(-n acos(u)^2)")
+    w("//   lyon: max(0, 1 - n (1-u) / 8)^8")
     w("//   reflect models (%s): u = R.V, R = mirror of L about N" % models_with("reflect"))
     w("//   half models (%s): u = N.H" % models_with("half"))
     w("//   E(n) = Int_{upper hemisphere} lobe(u) cos(theta_v) dV with L = N;  coef(n) = 1 / E(n)")
@@ -756,7 +858,17 @@ def main():
     w("//   Max |2D - 1D| %s, max err(2D) %s, largest error_bound %s (target was 1e-12)."
       % (mp.nstr(worst_diff, 2), mp.nstr(worst_est, 2), mp.nstr(worst_bound, 2)))
     w("//   All %d (model, n, theta) combinations of n in {1, 10, 100}, theta in {0, 30, 60, 80, 89} are present."
-      % len(albedo_rows))
+      % (len(albedo_rows) + sum(len(a) for _, a in kept.values())))
+    if kept:
+        w("// The statistics above are those of the models computed in this run (%s). The rows of %s"
+          % (", ".join(m for m, _, _ in computed), ", ".join(kept)))
+        w("// were kept verbatim (--keep) from the previous file, which stated for the models it computed:")
+        with open(sys.argv[sys.argv.index("--keep") + 1]) as f:
+            old = f.read().split("\n")
+        first = next(i for i, l in enumerate(old) if l.startswith("// coef_refs:"))
+        last = next(i for i, l in enumerate(old) if l.startswith("// paper_refs:"))
+        for line in old[first:last]:
+            w("//   > " + line[3:])
     w("// paper_refs: the coef values of modified_schlick printed (rounded to 3 decimals) in the paper's Fig. 2;")
     w("//   the script asserts that its exact coef rounds to each of them.")
     w("")
@@ -769,14 +881,24 @@ def main():
     w("struct paper_ref { double n; double coef_paper_table; };")
     w("")
     w("inline constexpr coef_ref coef_refs[] = {")
-    for r in coef_rows:
-        w('    {"%s", %s, %s},' % (r["model"], dbl(r["n"]), ld(r["coef"])))
+    for model, _, _ in MODELS:
+        if model in kept:
+            o.extend(kept[model][0])
+            continue
+        for r in coef_rows:
+            if r["model"] == model:
+                w('    {"%s", %s, %s},' % (r["model"], dbl(r["n"]), ld(r["coef"])))
     w("};")
     w("")
     w("inline constexpr albedo_ref albedo_refs[] = {")
-    for r in albedo_rows:
-        w('    {"%s", %s, %s, %s, %s},' % (r["model"], dbl(r["n"]), dbl(float(r["theta_deg"])),
-                                          ld(r["albedo"]), mp.nstr(r["bound"], 3) + "L"))
+    for model, _, _ in MODELS:
+        if model in kept:
+            o.extend(kept[model][1])
+            continue
+        for r in albedo_rows:
+            if r["model"] == model:
+                w('    {"%s", %s, %s, %s, %s},' % (r["model"], dbl(r["n"]), dbl(float(r["theta_deg"])),
+                                                  ld(r["albedo"]), mp.nstr(r["bound"], 3) + "L"))
     w("};")
     w("")
     w("inline constexpr paper_ref paper_refs[] = {")

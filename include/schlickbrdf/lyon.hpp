@@ -24,6 +24,9 @@
 // Normalizations: exact only, a few multiply-adds with no transcendental (no `fast` form: it would
 // not be cheaper, docs/fast_norm.md).
 
+#include <cmath>
+#include <limits>
+
 #include "common.hpp"
 #include "detail/sampling_math.hpp"
 
@@ -123,6 +126,18 @@ SBRDF_FUNC T lyon_half_norm(T n) {
 
 namespace detail {
 
+// Below this y = 1 - w (1 - u) a draw is returned with density 0, i.e. as an invalid sample
+// (sampling.hpp): sqrt(eps) as a power of two (2^-12 float, 2^-26 double, 2^-32 long double), the
+// rule of sampling_min_cosine. The lobe y^8 is not recoverable from a direction there: u comes back
+// from L with an absolute rounding of a few eps, which moves y by w times that, i.e. by a relative
+// w eps / y, and the density by 8 times more (at xi1 = 0, y = FLT_MIN^(1/9) = 5.8e-5, pdf(N, V, L)
+// came back 0 for the sampler's 6.9e-34 at n = 20 in float). The band holds a share y^9 / D <=
+// 2^-108 (float) of the draws.
+template <class T>
+inline constexpr T lyon_min_base = std::numeric_limits<T>::digits <= 24   ? T(0x1p-12)
+                                   : std::numeric_limits<T>::digits <= 53 ? T(0x1p-26)
+                                                                          : T(0x1p-32);
+
 // D / w for the lobe's u-distribution (g = 8): D = 1 - m^9 = w sum_{j=0}^{8} m^j with m = 1 - w for
 // w < 1 (support covers [0, 1]), D = 1 for w >= 1; the sampled lobe / density is D / (9 w).
 template <class T>
@@ -175,6 +190,7 @@ SBRDF_FUNC lobe_sample<T> lyon_sample_lobe(T xi, T n) {
   T y4 = y2 * y2;
   T ratio = mass / T(9);
   T density = y4 * y4 / ratio;
+  density = y < detail::lyon_min_base<T> ? T(0) : density;  // invalid next to the support's edge
   return detail::finish_lobe_sample(u, t, density, ratio);
 }
 

@@ -33,7 +33,8 @@
   X(modified_schlick, 0)   \
   X(schlick, 1)            \
   X(cosine_power, 2)       \
-  X(gaussian, 3)
+  X(gaussian, 3)            \
+  X(lyon, 4)
 
 // Models, X(name, id, lobe, parametrization, exact, series, paper, blinn8, numeric, fast,
 //           default_method, "citation"):
@@ -51,4 +52,6 @@
   X(phong, 4, cosine_power, reflect, 1, 0, 0, 0, 1, 0, exact, "Phong 1975, \"Illumination for Computer Generated Pictures\"") \
   X(blinn_phong, 5, cosine_power, half, 1, 0, 0, 1, 1, 0, exact, "Blinn 1977, \"Models of Light Reflection for Computer Synthesized Pictures\"") \
   X(gaussian, 6, gaussian, reflect, 0, 1, 0, 0, 1, 1, series, "Ward 1992, \"Measuring and Modeling Anisotropic Reflection\"") \
-  X(gaussian_half, 7, gaussian, half, 0, 1, 0, 0, 1, 1, series, "Ward 1992, half-vector variant")
+  X(gaussian_half, 7, gaussian, half, 0, 1, 0, 0, 1, 1, series, "Ward 1992, half-vector variant") \
+  X(lyon, 8, lyon, reflect, 1, 0, 0, 0, 1, 0, exact, "Lyon 1993, \"Phong Shading Reformulation for Hardware Renderer Simplification\"") \
+  X(lyon_half, 9, lyon, half, 1, 0, 0, 0, 1, 0, exact, "Lyon 1993, half-vector variant")

@@ -93,6 +93,9 @@ float sbrdf_lyon_half_norm(float n) {
 
 // ---- detail (C++ namespace schlickbrdf::detail) ----
 
+// y below which a draw has density 0 (an invalid sample): 2^-12 = sqrt(FLT_EPSILON) (C++ lyon_min_base).
+const float sbrdf_lyon_min_base = 0.000244140625;
+
 // D / w of the lobe's u-distribution: sum_{j=0}^{8} m^j (m = 1 - w) for w < 1, 1 / w above.
 float sbrdf_lyon_mass_over_w(float w) {
   if (w < 1.0) {
@@ -139,7 +142,9 @@ sbrdf_lobe_sample sbrdf_lyon_sample_lobe(float xi, float n) {
   SBRDF_PRECISE float y2 = y * y;
   SBRDF_PRECISE float y4 = y2 * y2;
   SBRDF_PRECISE float ratio = mass / 9.0;
-  SBRDF_PRECISE float density = y4 * y4 / ratio;
+  SBRDF_PRECISE float density_y = y4 * y4 / ratio;
+  // invalid (density 0) next to the support's edge, where u cannot give y back (C++ lyon_min_base)
+  float density = y < sbrdf_lyon_min_base ? 0.0 : density_y;
   return sbrdf_finish_lobe_sample(u, t, density, ratio);
 }
 

@@ -530,6 +530,7 @@ lobe_parity parity_of(lobe_kind l) {
     case lobe_kind::schlick: return {kExact, kLogExp, kLog, {kLog, kLog}, norm_cost::moment, kLog};
     case lobe_kind::cosine_power: return {kPow, kLogExp, kPow, {kExact, kExp2}, norm_cost::plain, kAll};
     case lobe_kind::gaussian: return {kExp, kSampling, kExp, {kExpSin, kExpSin}, norm_cost::panels, kExact};
+    case lobe_kind::lyon: return {kExact, kLogExp, kExact, {kExact, kExact}, norm_cost::plain, kAll};
   }
   return {};
 }

@@ -70,6 +70,7 @@ T helpers() {
   acc += sb::above_horizon(u, u) ? T(1) : T(0);
   acc += sb::modified_schlick_moment(n) + sb::modified_schlick_half_moment(n) + sb::schlick_moment(n);
   acc += sb::schlick_half_moment(n) + sb::gaussian_energy(n) + sb::gaussian_half_energy(n);
+  acc += sb::lyon_moment(n) + sb::lyon_half_moment(n) + sb::lyon_lobe<1>(u, n) + sb::lyon_lobe<1024>(u, n);
   auto square = [](T x) { return x * x; };
   const T points[2] = {T(0.25), T(0.5)};
   acc += sb::integrate(square, T(0), T(1), T(0), T(1e-6), 50).value;
