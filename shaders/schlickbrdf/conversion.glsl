@@ -7,7 +7,7 @@
 // a Chebyshev series of degree 15 by Clenshaw's recurrence (one log, one exp, 16 multiply-adds).
 // Coefficients per model and direction: conversion_fits.glsl (generated with
 // include/schlickbrdf/conversion_fits.inc by tools/fit_conversions.py). Accuracy: each fit's
-// measured maximum relative error is written beside it (at most 2.4e-4 over the fitted range, which
+// measured maximum relative error is written beside it (at most 6.4e-4 over the fitted range, which
 // is what the model's n in [2, 1e4] maps to); the float evaluation and the driver's log and exp
 // add a few ULP. A model without fits returns -1.0 (not a parameter).
 // Same operation order and decimal constants as the C++ float instantiation, SBRDF_PRECISE
