@@ -1,6 +1,7 @@
 // The `schlickbrdf` command line (CLI11): models, coef, albedo, threshold, fidelity, convert, report,
 // --version.
 #include "cli.hpp"
+#include "format.hpp"
 
 #include <CLI/CLI.hpp>
 #include <nlohmann/json.hpp>
@@ -32,12 +33,6 @@ std::string one_line(std::string s) {
     if (ch == '\n' || ch == '\r') ch = ' ';
   while (!s.empty() && s.back() == ' ') s.pop_back();
   return s;
-}
-
-std::string format17(double x) {
-  char buf[64];
-  std::snprintf(buf, sizeof buf, "%.17g", x);
-  return buf;
 }
 
 sb::model require_model(const std::string& name) {

@@ -1,5 +1,6 @@
 // Parameter conversions in the CLI and the report (conversions.hpp).
 #include "conversions.hpp"
+#include "format.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -18,12 +19,6 @@ const std::vector<double> conversion_table_n = {1, 10, 100, 1000, 1e4};
 // The plot: 8 points per decade on the same range.
 constexpr int curve_points_per_decade = 8;
 constexpr double curve_decades = 4;
-
-std::string fmt(const char* f, double x) {
-  char buf[64];
-  std::snprintf(buf, sizeof buf, f, x);
-  return buf;
-}
 
 conversion_row measure_row(const sb::model_info& mi, double n) {
   conversion_row r;

@@ -2,6 +2,7 @@
 // usual and at the best-matching parameter, the paper's claims judged on them, and their text,
 // JSON, Markdown and plot forms.
 #include "fidelity.hpp"
+#include "format.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -143,16 +144,8 @@ fidelity_metrics best_metrics(const fidelity_lobe& row, double n) {
   return m;
 }
 
-std::string pct(double x) {
-  char buf[32];
-  std::snprintf(buf, sizeof buf, "%.3g%%", 100 * x);
-  return buf;
-}
-std::string num(double x, const char* f = "%.4g") {
-  char buf[32];
-  std::snprintf(buf, sizeof buf, f, x);
-  return buf;
-}
+std::string pct(double x) { return fmt("%.3g%%", 100 * x); }
+std::string num(double x, const char* f = "%.4g") { return fmt(f, x); }
 
 std::vector<const fidelity_row*> rows_named(const fidelity_section& s, const std::string& prefix) {
   std::vector<const fidelity_row*> v;

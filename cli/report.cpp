@@ -4,6 +4,7 @@
 // (conversions.cpp). Markdown + gnuplot PNGs. Each section is measured into its own struct
 // (measure_*), then printed from it (print_*); write_report runs the ten in order.
 #include "report.hpp"
+#include "format.hpp"
 
 #include <algorithm>
 #include <chrono>
@@ -80,12 +81,6 @@ double cosine_relative_std(sb::model m, double n, double theta_i, std::size_t sa
   return mean > 0 ? sd / mean : std::numeric_limits<double>::infinity();
 }
 
-std::string fmt(const char* f, double x) {
-  char buf[64];
-  std::snprintf(buf, sizeof buf, f, x);
-  return buf;
-}
-std::string g17(double x) { return fmt("%.17g", x); }
 std::string e3(double x) { return fmt("%.3e", x); }
 
 // Log-spaced grid from a to b with k points per decade (ends included).
@@ -173,7 +168,7 @@ void print_paper_table(std::ostream& md, const paper_table_section& s) {
      << "| n | paper table | exact coef (ours) | exact rounds to table | paper fit | fit energy error coef_fit/coef_exact - 1 |\n"
      << "|---|---|---|---|---|---|\n";
   for (const paper_table_row& r : s.rows)
-    md << "| " << r.n << " | " << fmt("%.3f", r.table) << " | " << g17(r.exact) << " | " << (r.reproduced ? "yes" : "NO")
+    md << "| " << r.n << " | " << fmt("%.3f", r.table) << " | " << format17(r.exact) << " | " << (r.reproduced ? "yes" : "NO")
        << " | " << fmt("%.6f", r.fit) << " | " << fmt("%+.4e", r.fit / r.exact - 1) << " |\n";
   md << "\n" << s.reproduced << " of " << s.rows.size() << " table values reproduced.\n\n";
 }
@@ -222,7 +217,7 @@ void write_error_curve_dat(const fs::path& file, const error_curve_section& s) {
   std::ofstream curve(file);
   curve << "# n  |fit energy error|  |exact energy error vs quadrature|\n";
   for (const error_curve_point& p : s.points)
-    curve << g17(p.n) << " " << g17(std::fabs(p.fit_error)) << " " << g17(std::max(p.exact_error, 1e-17)) << "\n";
+    curve << format17(p.n) << " " << format17(std::fabs(p.fit_error)) << " " << format17(std::max(p.exact_error, 1e-17)) << "\n";
 }
 
 void print_error_curve(std::ostream& md, const error_curve_section& s) {
@@ -329,7 +324,7 @@ void write_albedo_dat(const fs::path& file, const albedo_model& a) {
   dat << "\n";
   for (std::size_t i = 0; i < a.curve.size(); ++i) {
     dat << albedo_curve_step_deg * static_cast<double>(i);
-    for (double rho : a.curve[i]) dat << " " << g17(rho);
+    for (double rho : a.curve[i]) dat << " " << format17(rho);
     dat << "\n";
   }
 }
@@ -638,7 +633,7 @@ void write_threshold_dat(const fs::path& file, const threshold_row& r) {
   dat << "\n";
   for (std::size_t i = 0; i < r.curve.size(); ++i) {
     dat << threshold_curve_step_deg * static_cast<double>(i);
-    for (double rho : r.curve[i]) dat << " " << g17(rho);
+    for (double rho : r.curve[i]) dat << " " << format17(rho);
     dat << "\n";
   }
 }
