@@ -185,7 +185,7 @@ struct incidence_max {
 // every model varies on a scale of tens of degrees where it can exceed 1 (n < 1, broad lobes)
 // and is monotone in each 1-degree cell elsewhere, so its global maximum lies in the two cells
 // beside the best grid point (docs/edges.md; tests/test_energy_threshold.cpp checks it against a
-// 0.1-degree scan).
+// 0.25-degree scan).
 inline constexpr int incidence_grid_points = 91;
 // Golden-section stopping width, degrees: 1e-6, far below any angle the report prints; never
 // below 4 ulps of 90 degrees (4e-5 in float), which a bracket of representable angles can reach.
