@@ -1,5 +1,7 @@
-// The `schlickbrdf` command line (CLI11): models, coef, albedo, report, --version.
+// The `schlickbrdf` command line (CLI11): models, coef, albedo, threshold, fidelity, convert, report,
+// --version.
 #include "cli.hpp"
+#include "format.hpp"
 
 #include <CLI/CLI.hpp>
 #include <nlohmann/json.hpp>
@@ -12,6 +14,8 @@
 
 #include <schlickbrdf/schlickbrdf.hpp>
 
+#include "conversions.hpp"
+#include "fidelity.hpp"
 #include "report.hpp"
 
 namespace schlickbrdf_cli {
@@ -29,12 +33,6 @@ std::string one_line(std::string s) {
     if (ch == '\n' || ch == '\r') ch = ' ';
   while (!s.empty() && s.back() == ' ') s.pop_back();
   return s;
-}
-
-std::string format17(double x) {
-  char buf[64];
-  std::snprintf(buf, sizeof buf, "%.17g", x);
-  return buf;
 }
 
 sb::model require_model(const std::string& name) {
@@ -79,6 +77,86 @@ double require_theta(const std::string& text) {
 long double coefficient(sb::model m, sb::norm_method method, double n) {
   if (method == sb::norm_method::numeric) return sb::normalization<long double>(m, method, n);
   return sb::normalization<double>(m, method, n);
+}
+
+double require_number(const std::string& text, const std::string& what) {
+  double x = 0;
+  std::string why = parse_number(text, what, x);
+  if (!why.empty()) throw bad_input{why};
+  return x;
+}
+
+sb::conversion_family require_family(const std::string& name) {
+  auto f = find_conversion_family(name);
+  if (!f) throw bad_input{"unknown model '" + name + "' (known: ggx, " + sb::model_names() + ")"};
+  return *f;
+}
+
+double require_parameter(sb::conversion_family family, const std::string& text) {
+  const double x = require_number(text, "--param");
+  const std::string why = check_conversion_parameter(family, x);
+  if (!why.empty()) throw bad_input{why};
+  return x;
+}
+
+// `convert`: the converted parameter, 17 significant digits; no equivalent in the search range
+// is bad input too (the parameter is outside what the target family can match).
+int run_convert(const std::string& from_name, const std::string& param_text, const std::string& to_name,
+                std::ostream& out) {
+  const sb::conversion_family from = require_family(from_name), to = require_family(to_name);
+  const double x = require_parameter(from, param_text);
+  const auto r = sb::convert_parameter(from, x, to);
+  if (!r.converged)
+    throw bad_input{"no " + to_name + " parameter matches " + from_name + " at " + format17(x) +
+                    " inside the search range (stopped at " + format17(r.value) + ")"};
+  out << format17(r.value) << "\n";
+  return 0;
+}
+
+// The search range of `threshold`: each end a valid specularity, n_min < n_max.
+void require_range(double n_min, double n_max) {
+  if (std::string why = sb::check_specularity(n_min); !why.empty()) throw bad_input{"--n-min: " + why};
+  if (std::string why = sb::check_specularity(n_max); !why.empty()) throw bad_input{"--n-max: " + why};
+  if (!(n_min < n_max)) throw bad_input{"--n-min must be below --n-max"};
+}
+
+const char* outcome_name(sb::threshold_outcome o) {
+  switch (o) {
+    case sb::threshold_outcome::found: return "found";
+    case sb::threshold_outcome::never_gains: return "never_gains";
+    case sb::threshold_outcome::gains_everywhere: return "gains_everywhere";
+  }
+  return "unknown";
+}
+
+// `threshold`'s output: one line of text, or one JSON document.
+void print_threshold(std::ostream& out, const sb::energy_threshold_result<double>& t, bool json) {
+  const bool found = t.outcome == sb::threshold_outcome::found;
+  if (json) {
+    nlohmann::json j;
+    j["outcome"] = outcome_name(t.outcome);
+    j["n_min"] = t.n_lo;
+    j["n_max"] = t.n_hi;
+    if (found) {
+      j["n"] = t.n;
+      j["theta_deg"] = t.theta_deg;
+      j["gains"] = t.gains_below ? "below" : "above";
+      j["crossings"] = t.crossings;
+    }
+    out << j.dump() << "\n";
+    return;
+  }
+  char range[96];
+  std::snprintf(range, sizeof range, "[%g, %g]", t.n_lo, t.n_hi);
+  if (!found) {
+    out << "none in " << range << (t.outcome == sb::threshold_outcome::never_gains ? ": never gains" : ": gains everywhere")
+        << "\n";
+    return;
+  }
+  char line[160];
+  std::snprintf(line, sizeof line, "%.7g %s, maximum at %.2f deg", t.n, t.gains_below ? "gains-below" : "gains-above",
+                t.theta_deg);
+  out << line << "\n";
 }
 
 bool is_command(const CLI::App& app, const std::string& name) {
@@ -131,6 +209,25 @@ int run(const std::vector<std::string>& args, std::ostream& out, std::ostream& e
   albedo_cmd->add_option("--method", method_name, "Normalization method (default: the accurate one)");
   albedo_cmd->add_flag("--json", json, "Print {\"albedo\", \"error_estimate\", \"evaluations\"} as JSON");
 
+  std::string n_min_text = "1e-3", n_max_text = "1e4";
+  CLI::App* threshold_cmd =
+      app.add_subcommand("threshold", "Find the specularity n* where the maximum albedo over incidence crosses 1");
+  threshold_cmd->add_option("--model", model_name, "Model name (see `models`)")->required();
+  threshold_cmd->add_option("--method", method_name, "Normalization method (default: the accurate one)");
+  threshold_cmd->add_option("--n-min", n_min_text, "Lower end of the search (default 1e-3)");
+  threshold_cmd->add_option("--n-max", n_max_text, "Upper end of the search (default 1e4)");
+  threshold_cmd->add_flag("--json", json, "Print {\"outcome\", \"n\", \"theta_deg\", \"gains\", ...} as JSON");
+
+  bool fidelity_json_flag = false;
+  CLI::App* fidelity_cmd = app.add_subcommand("fidelity", "Measure how faithfully every lobe reproduces Phong's cos^n");
+  fidelity_cmd->add_flag("--json", fidelity_json_flag, "Print the metrics and the claims' verdicts as one JSON document");
+
+  std::string from_name, param_text, to_name;
+  CLI::App* convert_cmd = app.add_subcommand("convert", "Convert a parameter between models (and ggx) by least squares");
+  convert_cmd->add_option("--from", from_name, "Model name, or ggx")->required();
+  convert_cmd->add_option("--param", param_text, "Its parameter: n, or GGX alpha")->required();
+  convert_cmd->add_option("--to", to_name, "Model name, or ggx")->required();
+
   report_options ropt;
   bool no_plots = false;
   CLI::App* report_cmd = app.add_subcommand("report", "Reproduce the paper and measure every model (the main job)");
@@ -139,7 +236,8 @@ int run(const std::vector<std::string>& args, std::ostream& out, std::ostream& e
 
   // CLI11 would report an unknown command as "A subcommand is required"; name it instead.
   if (args.size() > 1 && !args[1].empty() && args[1][0] != '-' && !is_command(app, args[1])) {
-    err << app.get_name() << ": unknown command '" << args[1] << "' (known: models, coef, albedo, report)\n";
+    err << app.get_name() << ": unknown command '" << args[1]
+        << "' (known: models, coef, albedo, threshold, fidelity, convert, report)\n";
     return exit_bad_input;
   }
   std::vector<std::string> rev(args.rbegin(), args.rend() - (args.empty() ? 0 : 1));
@@ -194,6 +292,25 @@ int run(const std::vector<std::string>& args, std::ostream& out, std::ostream& e
       }
       return 0;
     }
+    if (threshold_cmd->parsed()) {
+      sb::model m = require_model(model_name);
+      sb::norm_method method = require_method(m, method_name);
+      const double n_min = require_number(n_min_text, "--n-min"), n_max = require_number(n_max_text, "--n-max");
+      require_range(n_min, n_max);
+      const sb::energy_threshold_result<double> t = sb::energy_threshold(m, method, n_min, n_max);
+      if (!t.converged) err << app.get_name() << ": warning: an albedo integral did not reach its tolerance\n";
+      print_threshold(out, t, json);
+      return 0;
+    }
+    if (fidelity_cmd->parsed()) {
+      const fidelity_section f = measure_fidelity();
+      if (fidelity_json_flag)
+        out << fidelity_json(f) << "\n";
+      else
+        print_fidelity_text(out, f);
+      return 0;
+    }
+    if (convert_cmd->parsed()) return run_convert(from_name, param_text, to_name, out);
     if (report_cmd->parsed()) {
       if (ropt.out_dir.empty()) throw bad_input{"--out needs a directory"};
       ropt.plots = !no_plots;

@@ -3,6 +3,7 @@
 #include <catch2/catch.hpp>
 
 #include <cmath>
+#include <limits>
 #include <vector>
 
 #include <schlickbrdf/schlickbrdf.hpp>
@@ -114,8 +115,13 @@ TEST_CASE("energy: normalized albedo is 1 at normal incidence for every model an
       auto r = sb::directional_albedo(mi.id, n, sb::norm(mi.id, n), 0.0, albedo_rel_tol);
       REQUIRE(r.converged);
       CHECK(std::fabs(r.value - 1) <= albedo_cmp_rel_tol);
-      // The reported error bounds the true error (which is |r.value - 1| up to 1e-15).
-      CHECK(std::fabs(r.value - 1) <= r.error + 1e-14);
+      // The reported error bounds the true error (which is |r.value - 1| up to 1e-15), plus what the
+      // estimate cannot see: the rounding of the nodes next to u = 1 (eps absolute), across which a
+      // lobe changes by n eps relative. It shows where the estimate is at its rounding floor: Lyon's
+      // lobe is a polynomial, which the Kronrod rule integrates exactly (1 + 7.6e-14 at n = 1e4
+      // against an estimate of 1.1e-14; 2e-16 in long double).
+      const double node_rounding = n * std::numeric_limits<double>::epsilon();
+      CHECK(std::fabs(r.value - 1) <= r.error + 1e-14 + node_rounding);
     }
   }
 }
@@ -153,15 +159,16 @@ TEST_CASE("energy: reflect models with n >= 1 conserve energy, their maximum is 
   }
 }
 
-TEST_CASE("energy: measured violations - modified Schlick below n ~ 0.06 gains energy off normal incidence",
+TEST_CASE("energy: measured violations - modified Schlick at small n gains energy off normal incidence",
           "[energy]") {
   // For n < c/2 the lobe's maximum leaves u = 1 (it peaks at u = n/(c-n)), so normalizing at
-  // normal incidence is not enough: measured 1.344 at 59.8 degrees for n = 0.01 (report section 5).
+  // normal incidence is not enough: measured 1.344 at 59.8 degrees for n = 0.01 (report section 5;
+  // the thresholds themselves: test_energy_threshold.cpp).
   auto r = sb::max_albedo(sb::model::modified_schlick, 0.01, sb::modified_schlick_norm(0.01), albedo_rel_tol);
   CHECK(r.albedo > 1.3);
   CHECK(r.theta_deg > 50);
   CHECK(r.theta_deg < 70);
-  // The half-vector variant gains energy toward grazing incidence for small n.
+  // The half-vector variant gains energy at grazing incidence for small n (90 degrees: the limit).
   auto h = sb::max_albedo(sb::model::modified_schlick_half, 0.1, sb::modified_schlick_half_norm(0.1), albedo_rel_tol);
   CHECK(h.albedo > 1.5);
   CHECK(h.theta_deg > 85);

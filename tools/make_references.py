@@ -2,6 +2,13 @@
 """Generate tests/reference_values.hpp: high-precision reference values for schlickbrdf.
 
     python3 tools/make_references.py > tests/reference_values.hpp
+    python3 tools/make_references.py --keep tests/reference_values.hpp > new.hpp && mv new.hpp tests/reference_values.hpp
+
+--keep FILE copies the rows of every model that FILE already holds completely (all its coef and
+albedo references, at this script's n and theta values) verbatim and computes only the others: a
+model added to model_list.inc then costs its own tasks only (the output is deterministic, so a kept
+row is the row a full run would print). The statistics in the header comment then describe the
+computed models; the kept models' statistics are those of FILE's generation, which the header names.
 
 Progress and sanity-check reports go to stderr; the header goes to stdout.  The output is
 deterministic (it does not depend on timing or on the order in which the workers finish).
@@ -19,6 +26,7 @@ Definitions (c = 1.25):
     schlick           u / (n(1-u) + u)
     cosine_power      u^n
     gaussian          exp(-n acos(u)^2)
+    lyon              max(0, 1 - n (1-u) / 8)^8   (compact support t = 1 - u < 8 / n: breakpoints there)
     kuijk_blake       with alpha = acos(u), n clamped to KB_N_MIN (the root of a(n) = b(n)),
                       a = (n + 5.6) / (n (0.09 n + 5.2)), b = (n + 65) / (5 n + 31.7):
                       1 - alpha^2 / (a b) for alpha < a, (alpha - b)^2 / (b (b - a)) for
@@ -193,6 +201,9 @@ def lobe(kind, n, u, t):
     if kind == "gaussian":
         a = 2 * mpmath.asin(mpmath.sqrt(t / 2))  # = acos(u), accurate near u = 1
         return mpmath.exp(-n * a * a)
+    if kind == "lyon":
+        x = 1 - n * t / LYON_G
+        return x ** LYON_G if x > 0 else mpf(0)
     if kind == "kuijk_blake":
         a, b = kb_ab(n)
         al = 2 * mpmath.asin(mpmath.sqrt(t / 2))  # = acos(u), accurate near u = 1
@@ -238,7 +249,15 @@ def lobe_kinks_alpha(kind, n):
     """Lobe angles where the lobe is not analytic (breakpoints for every quadrature)."""
     if kind == "kuijk_blake":
         return list(kb_ab(n))
+    if kind == "lyon" and LYON_G / n < 2:
+        return [mpmath.acos(1 - LYON_G / n)]    # the support edge
     return []
+
+
+# The Lyon lobe's g (the model's; lyon.hpp) and its support edge in t = 1 - u, where the lobe
+# stops with a jump of its g-th derivative: every quadrature gets a breakpoint there
+# (lobe_kinks_alpha gives it as a lobe angle).
+LYON_G = 8
 
 
 def lobe_scale_t(kind, n):
@@ -392,6 +411,21 @@ def energy_closed(kind, param, n):
         z = mpmath.exp(-mpf(m) ** 2 / (4 * n)) * mpmath.sqrt(pi) / (2 * sq) * (
             mpmath.erf(sq * A - j * m / (2 * sq)) - mpmath.erf(-j * m / (2 * sq)))
         return factor * z.imag
+    if kind == "lyon":
+        # (1 - w t)^g times the moment's weight in t, expanded and integrated over [0, min(T, 1/w)]
+        # (at CLOSED_DPS digits the alternating expansion's cancellation is harmless)
+        w = n / LYON_G
+        if param == "reflect":
+            T, weight, factor = mpf(1), [1, -1], 2 * pi                 # u = 1 - t
+        else:
+            T, weight, factor = 1 - 1 / mpmath.sqrt(2), [1, -5, 6, -2], 8 * pi   # s (2 s^2 - 1), s = 1 - t
+        a = min(T, 1 / w)
+        total = mpf(0)
+        for k in range(LYON_G + 1):
+            ck = mpmath.binomial(LYON_G, k) * (-w) ** k
+            for j, pj in enumerate(weight):
+                total += ck * pj * a ** (k + j + 1) / (k + j + 1)
+        return factor * total
     if kind == "kuijk_blake":
         # E = 2 pi Int_0^{pi/2} lobe(alpha) cos(alpha) sin(alpha) d alpha (reflect); the half model,
         # with beta the angle of H: E = 2 pi Int_0^{pi/4} lobe(beta) sin(4 beta) d beta, which is the
@@ -763,16 +797,49 @@ def up1(x):
     return m * mpf(10) ** e
 
 
+def read_kept(path):
+    """model -> (coef row lines, albedo row lines) for every model whose references FILE holds
+    completely at this script's n and theta values."""
+    with open(path) as f:
+        text = f.read()
+
+    def block(name):
+        start = text.index("inline constexpr %s %ss[] = {" % (name, name))
+        return text[start:text.index("};", start)].split("\n")[1:]
+    coef, albedo = {}, {}
+    for line in block("coef_ref"):
+        m = re.match(r'\s*\{"(\w+)", ([^,]+), [^}]+\},$', line)
+        if m:
+            coef.setdefault(m.group(1), []).append((float(m.group(2)), line))
+    for line in block("albedo_ref"):
+        m = re.match(r'\s*\{"(\w+)", ([^,]+), ([^,]+), [^}]+\},$', line)
+        if m:
+            albedo.setdefault(m.group(1), []).append(((float(m.group(2)), float(m.group(3))), line))
+    want_coef = sorted(float(s) for s in COEF_N)
+    want_albedo = sorted((float(s), float(th)) for s in ALBEDO_N for th in ALBEDO_THETA)
+    kept = {}
+    for model, _, _ in MODELS:
+        c, a = coef.get(model, []), albedo.get(model, [])
+        if sorted(k for k, _ in c) == want_coef and sorted(k for k, _ in a) == want_albedo:
+            kept[model] = ([l for _, l in c], [l for _, l in a])
+    return kept
+
+
 def main():
     t_start = time.time()
+    kept = {}
+    if "--keep" in sys.argv[1:]:
+        kept = read_kept(sys.argv[sys.argv.index("--keep") + 1])
+        log("--keep: rows of %s kept verbatim" % (", ".join(kept) or "no model"))
+    computed = [m for m in MODELS if m[0] not in kept]
     tasks = []
-    for model, _, _ in MODELS:
+    for model, _, _ in computed:
         for nstr in ALBEDO_N:
             for th in ALBEDO_THETA:
                 tasks.append(("albedo", model, nstr, th))
     # biggest first for load balance
     tasks.sort(key=lambda t: (-float(t[2]), -t[3]))
-    for model, _, _ in MODELS:
+    for model, _, _ in computed:
         for nstr in COEF_N:
             tasks.append(("coef", model, nstr))
     results = {}
@@ -797,7 +864,7 @@ def main():
     coef_rows = []
     max_check = {}
     max_est = mpf(0)
-    for model, _, _ in MODELS:
+    for model, _, _ in computed:
         rows = [results[("coef", model, s)] for s in COEF_N]
         rows.sort(key=lambda r: r["n"])
         for r in rows:
@@ -828,7 +895,7 @@ def main():
     worst_diff = mpf(0)
     worst_est = mpf(0)
     slowest = 0.0
-    for model, _, _ in MODELS:
+    for model, _, _ in computed:
         for nstr in ALBEDO_N:
             for th in ALBEDO_THETA:
                 r = results[("albedo", model, nstr, th)]
@@ -869,6 +936,7 @@ def main():
     w("// Definitions (c = 1.25):")
     w("//   modified_schlick: 2u / (c (n(1-u) + c u)^2)   schlick: u / (n(1-u) + u)")
     w("//   cosine_power: u^n                            gaussian: exp(-n acos(u)^2)")
+    w("//   lyon: max(0, 1 - n (1-u) / 8)^8")
     w("//   kuijk_blake: alpha = acos(u), n clamped up to %s (a = b), a = (n + 5.6) / (n (0.09 n + 5.2)),"
       % mp.nstr(kb_n_min(), 21))
     w("//     b = (n + 65) / (5 n + 31.7): 1 - alpha^2/(a b) below a, (alpha - b)^2/(b (b - a)) below b, 0 beyond")
@@ -897,7 +965,17 @@ def main():
     w("//   Max |2D - 1D| %s, max err(2D) %s, largest error_bound %s (target was 1e-12)."
       % (mp.nstr(worst_diff, 2), mp.nstr(worst_est, 2), mp.nstr(worst_bound, 2)))
     w("//   All %d (model, n, theta) combinations of n in {1, 10, 100}, theta in {0, 30, 60, 80, 89} are present."
-      % len(albedo_rows))
+      % (len(albedo_rows) + sum(len(a) for _, a in kept.values())))
+    if kept:
+        w("// The statistics above are those of the models computed in this run (%s). The rows of %s"
+          % (", ".join(m for m, _, _ in computed), ", ".join(kept)))
+        w("// were kept verbatim (--keep) from the previous file, which stated for the models it computed:")
+        with open(sys.argv[sys.argv.index("--keep") + 1]) as f:
+            old = f.read().split("\n")
+        first = next(i for i, l in enumerate(old) if l.startswith("// coef_refs:"))
+        last = next(i for i, l in enumerate(old) if l.startswith("// paper_refs:"))
+        for line in old[first:last]:
+            w("//   > " + line[3:])
     w("// paper_refs: the coef values of modified_schlick printed (rounded to 3 decimals) in the paper's Fig. 2;")
     w("//   the script asserts that its exact coef rounds to each of them.")
     w("")
@@ -910,14 +988,24 @@ def main():
     w("struct paper_ref { double n; double coef_paper_table; };")
     w("")
     w("inline constexpr coef_ref coef_refs[] = {")
-    for r in coef_rows:
-        w('    {"%s", %s, %s},' % (r["model"], dbl(r["n"]), ld(r["coef"])))
+    for model, _, _ in MODELS:
+        if model in kept:
+            o.extend(kept[model][0])
+            continue
+        for r in coef_rows:
+            if r["model"] == model:
+                w('    {"%s", %s, %s},' % (r["model"], dbl(r["n"]), ld(r["coef"])))
     w("};")
     w("")
     w("inline constexpr albedo_ref albedo_refs[] = {")
-    for r in albedo_rows:
-        w('    {"%s", %s, %s, %s, %s},' % (r["model"], dbl(r["n"]), dbl(float(r["theta_deg"])),
-                                          ld(r["albedo"]), mp.nstr(r["bound"], 3) + "L"))
+    for model, _, _ in MODELS:
+        if model in kept:
+            o.extend(kept[model][1])
+            continue
+        for r in albedo_rows:
+            if r["model"] == model:
+                w('    {"%s", %s, %s, %s, %s},' % (r["model"], dbl(r["n"]), dbl(float(r["theta_deg"])),
+                                                  ld(r["albedo"]), mp.nstr(r["bound"], 3) + "L"))
     w("};")
     w("")
     w("inline constexpr paper_ref paper_refs[] = {")

@@ -31,7 +31,7 @@
 // lobe above. The float twin takes alpha from acos_poly (2.2e-8 absolute, common.hpp), as the
 // Gaussian lobe does, because the driver's acos is worse (docs/gpu-precision.md).
 //
-// Normalization (docs/normalization.md, section 8): E(n) = pi J(a, b) (reflect), pi J(2a, 2b)
+// Normalization (docs/normalization.md, section 9): E(n) = pi J(a, b) (reflect), pi J(2a, 2b)
 // (half), J(a, b) = integral_0^{pi/2} lobe(alpha) sin(2 alpha) d alpha, in closed form per piece,
 // every term non-negative:
 //   a >= pi/2:  J = 1 - (pi^2/8 - 1/2) / (a b)
@@ -274,7 +274,11 @@ SBRDF_FUNC lobe_sample<T> kuijk_blake_sample_lobe(T xi, T n) {
   T t = x * Z;
   T ab = p.a * p.b;
   T alpha, level;
-  if (t <= p.m1) {
+  // One decision for the piece, used by every select below (a rounding can then not put the
+  // angle of one piece with the lobe of the other; the parity suite's interval model also
+  // explores each ambiguous comparison once instead of three times).
+  const bool inner_piece = t <= p.m1;
+  if (inner_piece) {
     T y = T(4) * t / (T(1) + std::sqrt(nonnegative(T(1) - T(4) * t / ab)));
     alpha = std::sqrt(y);
     alpha = alpha < p.a1 ? alpha : p.a1;
@@ -293,8 +297,8 @@ SBRDF_FUNC lobe_sample<T> kuijk_blake_sample_lobe(T xi, T n) {
   T inner = T(1) - alpha * alpha / ab;
   T e = alpha - p.b;
   T outer = e * e / (p.b * floor_denominator(p.b - p.a));
-  T lobe = t <= p.m1 ? inner : outer;
-  T q = t <= p.m1 ? inner : alpha < p.end ? level : T(0);  // q(alpha) / alpha
+  T lobe = inner_piece ? inner : outer;
+  T q = inner_piece ? inner : alpha < p.end ? level : T(0);  // q(alpha) / alpha
   T density = r * q / Z;
   T ratio = Z * lobe / (floor_denominator(q) * r);
   T u = saturate(std::cos(alpha));  // cos(float(pi/2)) = -4.4e-8: held at 0

@@ -6,5 +6,6 @@
 #include "cosine_power.hpp"
 #include "gaussian.hpp"
 #include "kuijk_blake.hpp"
+#include "lyon.hpp"
 #include "modified_schlick.hpp"
 #include "schlick.hpp"

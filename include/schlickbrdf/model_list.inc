@@ -34,7 +34,8 @@
   X(schlick, 1)            \
   X(cosine_power, 2)       \
   X(gaussian, 3)            \
-  X(kuijk_blake, 4)
+  X(lyon, 4)                \
+  X(kuijk_blake, 5)
 
 // Models, X(name, id, lobe, parametrization, exact, series, paper, blinn8, numeric, fast,
 //           default_method, "citation"):
@@ -53,5 +54,7 @@
   X(blinn_phong, 5, cosine_power, half, 1, 0, 0, 1, 1, 0, exact, "Blinn 1977, \"Models of Light Reflection for Computer Synthesized Pictures\"") \
   X(gaussian, 6, gaussian, reflect, 0, 1, 0, 0, 1, 1, series, "Ward 1992, \"Measuring and Modeling Anisotropic Reflection\"") \
   X(gaussian_half, 7, gaussian, half, 0, 1, 0, 0, 1, 1, series, "Ward 1992, half-vector variant") \
-  X(kuijk_blake, 8, kuijk_blake, reflect, 1, 0, 0, 0, 1, 0, exact, "Kuijk and Blake 1989, \"Faster Phong Shading via Angular Interpolation\"") \
-  X(kuijk_blake_half, 9, kuijk_blake, half, 1, 0, 0, 0, 1, 0, exact, "Kuijk and Blake 1989, half-vector variant")
+  X(lyon, 8, lyon, reflect, 1, 0, 0, 0, 1, 0, exact, "Lyon 1993, \"Phong Shading Reformulation for Hardware Renderer Simplification\"") \
+  X(lyon_half, 9, lyon, half, 1, 0, 0, 0, 1, 0, exact, "Lyon 1993, half-vector variant") \
+  X(kuijk_blake, 10, kuijk_blake, reflect, 1, 0, 0, 0, 1, 0, exact, "Kuijk and Blake 1989, \"Faster Phong Shading via Angular Interpolation\"") \
+  X(kuijk_blake_half, 11, kuijk_blake, half, 1, 0, 0, 0, 1, 0, exact, "Kuijk and Blake 1989, half-vector variant")

@@ -12,7 +12,7 @@
 // Citation: Kuijk and Blake 1989, "Faster Phong Shading via Angular Interpolation", Computer
 // Graphics Forum 8(4), constants as corrected by Kuijk in comp.graphics.research, 1991.
 // GLSL twin of include/schlickbrdf/kuijk_blake.hpp (derivations there and in
-// docs/normalization.md, section 8).
+// docs/normalization.md, section 9).
 //
 // Parameters: u in [0, 1]; n clamped into [specularity_min, specularity_max], then up to
 // n_min = 0.629186262923246772552 (the root of a(n) = b(n); below it the middle interval would
@@ -221,7 +221,9 @@ sbrdf_lobe_sample sbrdf_kuijk_blake_sample_lobe(float xi, float n) {
   SBRDF_PRECISE float ab = p.a * p.b;
   float alpha;
   float level;
-  if (t <= p.m1) {
+  // One decision for the piece, used by every select below (C++ says why).
+  bool inner_piece = t <= p.m1;
+  if (inner_piece) {
     SBRDF_PRECISE float y = 4.0 * t / (1.0 + sqrt(sbrdf_nonnegative(1.0 - 4.0 * t / ab)));
     SBRDF_PRECISE float root = sqrt(y);
     alpha = root < p.a1 ? root : p.a1;
@@ -243,8 +245,8 @@ sbrdf_lobe_sample sbrdf_kuijk_blake_sample_lobe(float xi, float n) {
   SBRDF_PRECISE float inner = 1.0 - alpha * alpha / ab;
   SBRDF_PRECISE float e = alpha - p.b;
   SBRDF_PRECISE float outer = e * e / (p.b * sbrdf_floor_denominator(p.b - p.a));
-  float lobe = t <= p.m1 ? inner : outer;
-  float q = t <= p.m1 ? inner : alpha < p.end ? level : 0.0;  // q(alpha) / alpha
+  float lobe = inner_piece ? inner : outer;
+  float q = inner_piece ? inner : alpha < p.end ? level : 0.0;  // q(alpha) / alpha
   SBRDF_PRECISE float density = r * q / Z;
   SBRDF_PRECISE float ratio = Z * lobe / (sbrdf_floor_denominator(q) * r);
   SBRDF_PRECISE float cu = cos(alpha);

@@ -8,6 +8,7 @@
 #include "cosine_power.glsl"
 #include "gaussian.glsl"
 #include "kuijk_blake.glsl"
+#include "lyon.glsl"
 #include "modified_schlick.glsl"
 #include "schlick.glsl"
 

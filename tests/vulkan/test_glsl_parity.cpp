@@ -53,9 +53,10 @@ constexpr std::size_t kGridSide = 1000;
 constexpr int kNeighbours = 2000;
 // Fewer in the 1000-point n axis of the grids, so the grid stays mostly stratified.
 constexpr int kGridNeighbours = 2;
-// Ambiguous comparisons: at most this many decision paths per input (2^6); more is reported
-// as "capped" and fails.
-constexpr int kMaxPaths = 64;
+// Ambiguous comparisons: at most this many decision paths per input (2^10); more is reported
+// as "capped" and fails. 2^6 was enough until the three-quadratic draw: at n <= n_min (a = b)
+// and xi ~ 0 the comparisons on b - a (its floors) and on sin(alpha) ~ 0 are all ambiguous, and
+// 364 of its inputs needed more than 64 paths (none more than 1024; the group's time grew 0.2 s).
 // Interval sampling strides (see function_case::stride): every input where an interval costs
 // at most a few microseconds; 1 in kMomentStride for the rational moments and normalizations
 // (about 5 us per interval), 1 in kGaussianStride for the Gaussian energies below their series
@@ -531,6 +532,7 @@ lobe_parity parity_of(lobe_kind l) {
     case lobe_kind::schlick: return {kExact, kLogExp, kLog, {kLog, kLog}, norm_cost::moment, kLog};
     case lobe_kind::cosine_power: return {kPow, kLogExp, kPow, {kExact, kExp2}, norm_cost::plain, kAll};
     case lobe_kind::gaussian: return {kExp, kSampling, kExp, {kExpSin, kExpSin}, norm_cost::panels, kExact};
+    case lobe_kind::lyon: return {kExact, kLogExp, kExact, {kExact, kExact}, norm_cost::plain, kAll};
     // acos_poly, + - * / sqrt and selects everywhere but the sampler's sin and cos; the
     // normalizations' series loop like a moment (no fast normalization: kExact is unused).
     case lobe_kind::kuijk_blake: return {kExact, kSinCos, kExact, {kExact, kExact}, norm_cost::moment, kExact};

@@ -49,6 +49,7 @@ T runtime_models() {
     acc += sb::energy_error(mi.id, sb::norm_method::exact, n);
     acc += sb::directional_albedo(mi.id, n, T(1), T(0.5), T(1e-4)).value + sb::numeric_energy(mi.id, n).value;
     acc += sb::max_albedo(mi.id, n, T(1), T(1e-3)).albedo;
+    acc += sb::energy_threshold(mi.id, mi.default_method, n, n).n;  // n_lo = n_hi: one gain evaluation
     acc += sb::pdf(mi.id, T(0.8), T(0.8), T(0.28), n) + sb::pdf(mi.id, N, V, L, n);
     acc += sb::sample(mi.id, N, V, n, T(1), T(0.3), T(0.7)).weight;
     acc += sb::sampling_efficiency(mi.id, n, T(0.5), 16, 1u).mean;
@@ -70,11 +71,22 @@ T helpers() {
   acc += sb::above_horizon(u, u) ? T(1) : T(0);
   acc += sb::modified_schlick_moment(n) + sb::modified_schlick_half_moment(n) + sb::schlick_moment(n);
   acc += sb::schlick_half_moment(n) + sb::gaussian_energy(n) + sb::gaussian_half_energy(n);
+  acc += sb::lyon_moment(n) + sb::lyon_half_moment(n) + sb::lyon_lobe<1>(u, n) + sb::lyon_lobe<1024>(u, n);
   auto square = [](T x) { return x * x; };
   const T points[2] = {T(0.25), T(0.5)};
   acc += sb::integrate(square, T(0), T(1), T(0), T(1e-6), 50).value;
   acc += sb::integrate(square, T(0), T(1), points, 2, T(0), T(1e-6), 50).value;
   acc += sb::gauss_kronrod15(square, T(0), T(1)).value;
+  acc += sb::ggx_brdf(u, u, u, T(0.3)) + sb::ggx_distribution(u, T(0.3)) + sb::ggx_visibility(u, u, T(0.3));
+  acc += sb::phong_exponent_equivalent(sb::model::schlick, n).value + sb::ggx_alpha_equivalent(sb::model::schlick, n).value;
+  acc += sb::specularity_from_phong_exponent(sb::model::schlick, n).value;
+  acc += sb::specularity_from_ggx_alpha(sb::model::schlick, T(0.3)).value;
+  acc += sb::convert_parameter(sb::conversion_family{true, sb::model::phong}, T(0.3),
+                               sb::conversion_family{false, sb::model::gaussian}).value;
+  acc += sb::phong_exponent_fast(sb::model::phong, n) + sb::ggx_alpha_fast(sb::model::phong, n);
+  acc += sb::specularity_from_phong_exponent_fast(sb::model::phong, n);
+  acc += sb::specularity_from_ggx_alpha_fast(sb::model::phong, T(0.3));
+  acc += sb::conversion_fast(sb::model::phong, sb::conversion_kind::ggx_alpha, n) + sb::conversion_fit_eval(sb::conversion_fits[0], n);
   glm::vec<3, T> b1(T(0)), b2(T(0));
   sb::orthonormal_basis(glm::vec<3, T>(T(0), T(0), T(1)), b1, b2);
   acc += b1.x + sb::mirror(glm::vec<3, T>(T(0), T(0), T(1)), glm::vec<3, T>(T(0), T(0.6), T(0.8))).z;
