@@ -57,6 +57,7 @@ constexpr int kGridNeighbours = 2;
 // as "capped" and fails. 2^6 was enough until the three-quadratic draw: at n <= n_min (a = b)
 // and xi ~ 0 the comparisons on b - a (its floors) and on sin(alpha) ~ 0 are all ambiguous, and
 // 364 of its inputs needed more than 64 paths (none more than 1024; the group's time grew 0.2 s).
+constexpr int kMaxPaths = 1024;
 // Interval sampling strides (see function_case::stride): every input where an interval costs
 // at most a few microseconds; 1 in kMomentStride for the rational moments and normalizations
 // (about 5 us per interval), 1 in kGaussianStride for the Gaussian energies below their series
