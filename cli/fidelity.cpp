@@ -178,18 +178,27 @@ fidelity_claim claim_lyon(const fidelity_section& s) {
 }
 
 // Claim 2: even at its best-matching n, not within 10% over the visible highlight at any n.
+// Phong exponents the lobe cannot match at all (its shape saturates as n grows: no best fit)
+// are counted apart, not as errors of a fit.
 fidelity_claim claim_three_quadratic(const fidelity_section& s) {
   const std::string claim = "three quadratic sections (Kuijk-Blake): low accuracy";
   const auto rows = rows_named(s, "kuijk_blake");
   if (rows.empty()) return not_measured(claim, "kuijk_blake");
   double least = std::numeric_limits<double>::infinity(), most = 0;
+  int unmatched = 0;
   for (const fidelity_row* r : rows) {
+    if (!r->best.found) {
+      ++unmatched;
+      continue;
+    }
     least = std::min(least, r->best.visible_error);
     most = std::max(most, r->best.visible_error);
   }
+  if (unmatched == static_cast<int>(rows.size())) return not_measured(claim, "matched kuijk_blake");
   return {claim, least > claim_accuracy ? "supported" : "not supported",
           "at its best-matching n, max relative error over cos^n >= 0.01 from " + pct(least) + " to " + pct(most) +
-              " (low: above " + pct(claim_accuracy) + " at every n)"};
+              " (low: above " + pct(claim_accuracy) + " at every n); " + std::to_string(unmatched) + " of " +
+              std::to_string(rows.size()) + " Phong exponents it cannot match at any n (its shape saturates)"};
 }
 
 // Claim 3a: Schlick's epicentre within 10% at every n (the usual n).

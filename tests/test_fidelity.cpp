@@ -70,6 +70,13 @@ TEST_CASE("fidelity: the claims' verdicts follow their stated thresholds", "[fid
   CHECK(claim_about(c, "quadratic").verdict == "supported");
   c = cli::judge_claims(synthetic({synthetic_row("kuijk_blake", 0.01, 0.05, 0.01)}, 0.01));
   CHECK(claim_about(c, "quadratic").verdict == "not supported");
+  // A Phong exponent the lobe cannot match at all (no best fit: its shape saturates) is counted
+  // apart, not judged: its 5% would otherwise make the claim "not supported".
+  cli::fidelity_row unmatched = synthetic_row("kuijk_blake", 0.01, 0.05, 0.01);
+  unmatched.best.found = false;
+  c = cli::judge_claims(synthetic({synthetic_row("kuijk_blake", 0.05, 0.3, 0.01), unmatched}, 0.01));
+  CHECK(claim_about(c, "quadratic").verdict == "supported");
+  CHECK(claim_about(c, "quadratic").number.find("1 of 2") != std::string::npos);
   // Schlick: epicentre under 10%, and a tail above twice cos^n's own energy fraction.
   c = cli::judge_claims(synthetic({synthetic_row("schlick", 0.09, 0.5, 0.05)}, 0.01));
   CHECK(claim_about(c, "epicentre").verdict == "supported");

@@ -289,7 +289,7 @@ void compare_one(const function_case& f, const std::vector<float>& gpu, std::siz
 
 // SCHLICKBRDF_PARITY_CPU_STRIDE=k (a positive integer, default 1): the CPU side (the C++ twins
 // and the intervals) checks the edge block and every k-th input after it; the GPU still
-// evaluates every input. The asan-ubsan test preset sets 8: there the sanitizers look for memory
+// evaluates every input. The asan-ubsan test preset sets 64: there the sanitizers look for memory
 // and undefined-behaviour errors in the harness and the twins, and the Release run gives the full
 // numerical coverage. 0 means the variable is set but invalid (the test cases then fail).
 std::size_t cpu_stride() {
