@@ -246,7 +246,7 @@ SBRDF_FUNC kuijk_blake_proposal<T> kuijk_blake_proposal_of(T n) {
   T m2 = T(0.25) * scale * span * (c0 + c1);
   // The band only where the outer piece reaches b: where the horizon cuts it first (b >= pi/2,
   // n <= 2.22), q(b1) > 0 and rounding moves p by r' 2.2e-8 at most, so no band is needed there
-  // (one cost 1.5e-8 of the pdf's integral at n = 2).
+  // (there it only cut a sliver of density off the horizon, below 1e-14 of the pdf's integral).
   T end = br.b < half_pi ? b1 - b1 * kuijk_blake_end_band<T> : b1;
   return {br.a, br.b, a1, b1, la, m1, m2, span, c0, c1, scale, end};
 }
