@@ -163,7 +163,7 @@ def write_glsl(rows):
                 "// include/schlickbrdf/conversion_fits.inc, dispatched by model id and kind\n"
                 "// (SBRDF_CONVERSION_KIND_*); -1.0 for a model without fits. Included by conversion.glsl.\n\n"
                 "#ifndef SBRDF_CONVERSION_FITS_GLSL\n#define SBRDF_CONVERSION_FITS_GLSL\n\n"
-                "float sbrdf_conversion_fast_fit(int m, int kind, float x) {\n")
+                "SBRDF_HIGHP float sbrdf_conversion_fast_fit(SBRDF_HIGHP int m, SBRDF_HIGHP int kind, SBRDF_HIGHP float x) {\n")
         f.write("".join(glsl_row(*r) for r in rows))
         f.write("  return -1.0;\n}\n\n#endif  // SBRDF_CONVERSION_FITS_GLSL\n")
 

@@ -26,46 +26,46 @@
 #define SBRDF_CONVERSION_KIND_SPECULARITY_FROM_GGX_ALPHA 3
 
 // The GGX roughness range (ggx_alpha_min, ggx_alpha_max in C++).
-const float sbrdf_ggx_alpha_min = 1.4142135623730951e-5;
-const float sbrdf_ggx_alpha_max = 1.0;
+const SBRDF_HIGHP float sbrdf_ggx_alpha_min = 1.4142135623730951e-5;
+const SBRDF_HIGHP float sbrdf_ggx_alpha_max = 1.0;
 
 // One fit at x > 0 (C++ conversion_fit_eval).
-float sbrdf_conversion_fit(float x, float slope, float lo, float hi, float c[16]) {
-  SBRDF_PRECISE float lx = log(x);
-  SBRDF_PRECISE float t = 2.0 * (lx - lo) / (hi - lo) - 1.0;
+SBRDF_HIGHP float sbrdf_conversion_fit(SBRDF_HIGHP float x, SBRDF_HIGHP float slope, SBRDF_HIGHP float lo, SBRDF_HIGHP float hi, SBRDF_HIGHP float c[16]) {
+  SBRDF_PRECISE SBRDF_HIGHP float lx = log(x);
+  SBRDF_PRECISE SBRDF_HIGHP float t = 2.0 * (lx - lo) / (hi - lo) - 1.0;
   t = t > -1.0 ? t : -1.0;
   t = t < 1.0 ? t : 1.0;
-  SBRDF_PRECISE float b1 = 0.0;
-  SBRDF_PRECISE float b2 = 0.0;
-  for (int k = 15; k >= 1; --k) {
-    SBRDF_PRECISE float b0 = c[k] + 2.0 * t * b1 - b2;
+  SBRDF_PRECISE SBRDF_HIGHP float b1 = 0.0;
+  SBRDF_PRECISE SBRDF_HIGHP float b2 = 0.0;
+  for (SBRDF_HIGHP int k = 15; k >= 1; --k) {
+    SBRDF_PRECISE SBRDF_HIGHP float b0 = c[k] + 2.0 * t * b1 - b2;
     b2 = b1;
     b1 = b0;
   }
-  SBRDF_PRECISE float y = exp(slope * lx + (c[0] + t * b1 - b2));
+  SBRDF_PRECISE SBRDF_HIGHP float y = exp(slope * lx + (c[0] + t * b1 - b2));
   return y;
 }
 
 #include "conversion_fits.glsl"
 
 // C++ conversion_fast: x clamped like there, then the model's fit of that kind.
-float sbrdf_conversion_fast(int m, int kind, float x) {
+SBRDF_HIGHP float sbrdf_conversion_fast(SBRDF_HIGHP int m, SBRDF_HIGHP int kind, SBRDF_HIGHP float x) {
   bool alpha_in = kind == SBRDF_CONVERSION_KIND_SPECULARITY_FROM_GGX_ALPHA;
-  float xc = alpha_in ? (x > sbrdf_ggx_alpha_min ? x : sbrdf_ggx_alpha_min) : sbrdf_clamp_specularity(x);
+  SBRDF_HIGHP float xc = alpha_in ? (x > sbrdf_ggx_alpha_min ? x : sbrdf_ggx_alpha_min) : sbrdf_clamp_specularity(x);
   xc = alpha_in && !(xc < sbrdf_ggx_alpha_max) ? sbrdf_ggx_alpha_max : xc;
   return sbrdf_conversion_fast_fit(m, kind, xc);
 }
 
-float sbrdf_phong_exponent_fast(int m, float n) {
+SBRDF_HIGHP float sbrdf_phong_exponent_fast(SBRDF_HIGHP int m, SBRDF_HIGHP float n) {
   return sbrdf_conversion_fast(m, SBRDF_CONVERSION_KIND_PHONG_EXPONENT, n);
 }
-float sbrdf_specularity_from_phong_exponent_fast(int m, float r) {
+SBRDF_HIGHP float sbrdf_specularity_from_phong_exponent_fast(SBRDF_HIGHP int m, SBRDF_HIGHP float r) {
   return sbrdf_conversion_fast(m, SBRDF_CONVERSION_KIND_SPECULARITY_FROM_PHONG_EXPONENT, r);
 }
-float sbrdf_ggx_alpha_fast(int m, float n) {
+SBRDF_HIGHP float sbrdf_ggx_alpha_fast(SBRDF_HIGHP int m, SBRDF_HIGHP float n) {
   return sbrdf_conversion_fast(m, SBRDF_CONVERSION_KIND_GGX_ALPHA, n);
 }
-float sbrdf_specularity_from_ggx_alpha_fast(int m, float alpha) {
+SBRDF_HIGHP float sbrdf_specularity_from_ggx_alpha_fast(SBRDF_HIGHP int m, SBRDF_HIGHP float alpha) {
   return sbrdf_conversion_fast(m, SBRDF_CONVERSION_KIND_SPECULARITY_FROM_GGX_ALPHA, alpha);
 }
 

@@ -5,7 +5,7 @@
 #ifndef SBRDF_CONVERSION_FITS_GLSL
 #define SBRDF_CONVERSION_FITS_GLSL
 
-float sbrdf_conversion_fast_fit(int m, int kind, float x) {
+SBRDF_HIGHP float sbrdf_conversion_fast_fit(SBRDF_HIGHP int m, SBRDF_HIGHP int kind, SBRDF_HIGHP float x) {
   if (m == SBRDF_MODEL_MODIFIED_SCHLICK && kind == 0)  // max relative error 2.4e-07 (double)
     return sbrdf_conversion_fit(x, 1.0, 0.693147181, 9.21034037, float[16](-0.270243134, -0.148535095, 0.0378081628, 0.0152005812, -0.0179015429, 0.00817059411, -0.00235375199, 0.000550497275, -0.000181428027, 9.09811257e-05, -4.31168105e-05, 1.74400475e-05, -6.61250091e-06, 2.56896576e-06, -1.0199412e-06, 3.953546e-07));
   if (m == SBRDF_MODEL_MODIFIED_SCHLICK && kind == 1)  // max relative error 2.7e-07 (double)

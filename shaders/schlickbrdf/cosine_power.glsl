@@ -27,51 +27,51 @@
 #include "common.glsl"
 #include "sampling_math.glsl"
 
-float sbrdf_cosine_power_lobe(float u, float n) {
-  float uc = sbrdf_saturate(u);
-  float value = pow(uc, sbrdf_lobe_specularity(n));
+SBRDF_HIGHP float sbrdf_cosine_power_lobe(SBRDF_HIGHP float u, SBRDF_HIGHP float n) {
+  SBRDF_HIGHP float uc = sbrdf_saturate(u);
+  SBRDF_HIGHP float value = pow(uc, sbrdf_lobe_specularity(n));
   return uc > 0.0 ? value : 0.0;
 }
 
 // Exact normalization of `phong`: E = 2 pi / (n + 2).
-float sbrdf_phong_norm(float n) {
-  SBRDF_PRECISE float coef = (sbrdf_clamp_specularity(n) + 2.0) / (2.0 * sbrdf_pi_v);
+SBRDF_HIGHP float sbrdf_phong_norm(SBRDF_HIGHP float n) {
+  SBRDF_PRECISE SBRDF_HIGHP float coef = (sbrdf_clamp_specularity(n) + 2.0) / (2.0 * sbrdf_pi_v);
   return coef;
 }
 
 // Exact normalization of `blinn_phong`: E = 8 pi (n + 2^(-n/2)) / ((n + 2)(n + 4)).
-float sbrdf_blinn_phong_norm(float n) {
-  float nc = sbrdf_clamp_specularity(n);
-  SBRDF_PRECISE float coef = (nc + 2.0) * (nc + 4.0) / (8.0 * sbrdf_pi_v * (exp2(-0.5 * nc) + nc));
+SBRDF_HIGHP float sbrdf_blinn_phong_norm(SBRDF_HIGHP float n) {
+  SBRDF_HIGHP float nc = sbrdf_clamp_specularity(n);
+  SBRDF_PRECISE SBRDF_HIGHP float coef = (nc + 2.0) * (nc + 4.0) / (8.0 * sbrdf_pi_v * (exp2(-0.5 * nc) + nc));
   return coef;
 }
 
 // The common Blinn-Phong normalization (n + 8) / (8 pi); kept for comparison only.
-float sbrdf_blinn_phong_norm_blinn8(float n) {
-  SBRDF_PRECISE float coef = (sbrdf_clamp_specularity(n) + 8.0) / (8.0 * sbrdf_pi_v);
+SBRDF_HIGHP float sbrdf_blinn_phong_norm_blinn8(SBRDF_HIGHP float n) {
+  SBRDF_PRECISE SBRDF_HIGHP float coef = (sbrdf_clamp_specularity(n) + 8.0) / (8.0 * sbrdf_pi_v);
   return coef;
 }
 
 // Importance sampling of the lobe cosine (C++: the same functions in the lobe's header).
 // u = x^(1/(n+1)) (Lafortune and Willems 1994); x floored at FLT_MIN so ln(x) is finite.
-sbrdf_lobe_sample sbrdf_cosine_power_sample_lobe(float xi, float n) {
-  float x = sbrdf_saturate(xi);
-  const float lo = sbrdf_float_min;
+sbrdf_lobe_sample sbrdf_cosine_power_sample_lobe(SBRDF_HIGHP float xi, SBRDF_HIGHP float n) {
+  SBRDF_HIGHP float x = sbrdf_saturate(xi);
+  const SBRDF_HIGHP float lo = sbrdf_float_min;
   x = x > lo ? x : lo;
-  SBRDF_PRECISE float np1 = sbrdf_clamp_specularity(n) + 1.0;
-  SBRDF_PRECISE float t = sbrdf_log_ratio(x, 1.0) / np1;
-  SBRDF_PRECISE float omu = -t * sbrdf_exprel(t);
-  SBRDF_PRECISE float u_series = 1.0 - omu;
-  SBRDF_PRECISE float u_exp = exp(t);
-  float u = t < -sbrdf_sampling_series_limit ? u_exp : u_series;
-  SBRDF_PRECISE float density = np1 * x / u;
-  SBRDF_PRECISE float ratio = 1.0 / np1;
+  SBRDF_PRECISE SBRDF_HIGHP float np1 = sbrdf_clamp_specularity(n) + 1.0;
+  SBRDF_PRECISE SBRDF_HIGHP float t = sbrdf_log_ratio(x, 1.0) / np1;
+  SBRDF_PRECISE SBRDF_HIGHP float omu = -t * sbrdf_exprel(t);
+  SBRDF_PRECISE SBRDF_HIGHP float u_series = 1.0 - omu;
+  SBRDF_PRECISE SBRDF_HIGHP float u_exp = exp(t);
+  SBRDF_HIGHP float u = t < -sbrdf_sampling_series_limit ? u_exp : u_series;
+  SBRDF_PRECISE SBRDF_HIGHP float density = np1 * x / u;
+  SBRDF_PRECISE SBRDF_HIGHP float ratio = 1.0 / np1;
   return sbrdf_finish_lobe_sample(u, omu, density, ratio);
 }
 
-float sbrdf_cosine_power_lobe_pdf(float u, float n) {
-  float nc = sbrdf_clamp_specularity(n);
-  SBRDF_PRECISE float d = (nc + 1.0) * sbrdf_cosine_power_lobe(u, nc);
+SBRDF_HIGHP float sbrdf_cosine_power_lobe_pdf(SBRDF_HIGHP float u, SBRDF_HIGHP float n) {
+  SBRDF_HIGHP float nc = sbrdf_clamp_specularity(n);
+  SBRDF_PRECISE SBRDF_HIGHP float d = (nc + 1.0) * sbrdf_cosine_power_lobe(u, nc);
   return d;
 }
 

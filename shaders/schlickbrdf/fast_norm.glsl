@@ -50,35 +50,35 @@
 
 // P(x) by Horner from the highest coefficient c[0] through c[count - 1] (C++
 // detail::fast_norm_horner, templated on the array size; here one per size used).
-float sbrdf_fast_norm_horner_4(float c[4], int count, float x) {
-  SBRDF_PRECISE float v = c[0];
-  for (int i = 1; i < count; ++i) v = v * x + c[i];
+SBRDF_HIGHP float sbrdf_fast_norm_horner_4(SBRDF_HIGHP float c[4], SBRDF_HIGHP int count, SBRDF_HIGHP float x) {
+  SBRDF_PRECISE SBRDF_HIGHP float v = c[0];
+  for (SBRDF_HIGHP int i = 1; i < count; ++i) v = v * x + c[i];
   return v;
 }
 
-float sbrdf_fast_norm_horner_7(float c[7], int count, float x) {
-  SBRDF_PRECISE float v = c[0];
-  for (int i = 1; i < count; ++i) v = v * x + c[i];
+SBRDF_HIGHP float sbrdf_fast_norm_horner_7(SBRDF_HIGHP float c[7], SBRDF_HIGHP int count, SBRDF_HIGHP float x) {
+  SBRDF_PRECISE SBRDF_HIGHP float v = c[0];
+  for (SBRDF_HIGHP int i = 1; i < count; ++i) v = v * x + c[i];
   return v;
 }
 
 // m / (P(x) + log(m) Q(x)), m = n + K with n clamped like the exact normalizations, x = 1/m:
 // the rational lobes' form. Degrees up to 3 (4 coefficients each).
-float sbrdf_fast_norm_log_form(float n, float K, float p[4], int np, float q[4], int nq) {
-  SBRDF_PRECISE float m = sbrdf_clamp_specularity(n) + K;
-  SBRDF_PRECISE float x = 1.0 / m;
-  SBRDF_PRECISE float log_m = log(m);
-  SBRDF_PRECISE float pv = sbrdf_fast_norm_horner_4(p, np, x);
-  SBRDF_PRECISE float qv = sbrdf_fast_norm_horner_4(q, nq, x);
-  SBRDF_PRECISE float coef = m / (pv + log_m * qv);
+SBRDF_HIGHP float sbrdf_fast_norm_log_form(SBRDF_HIGHP float n, SBRDF_HIGHP float K, SBRDF_HIGHP float p[4], SBRDF_HIGHP int np, SBRDF_HIGHP float q[4], SBRDF_HIGHP int nq) {
+  SBRDF_PRECISE SBRDF_HIGHP float m = sbrdf_clamp_specularity(n) + K;
+  SBRDF_PRECISE SBRDF_HIGHP float x = 1.0 / m;
+  SBRDF_PRECISE SBRDF_HIGHP float log_m = log(m);
+  SBRDF_PRECISE SBRDF_HIGHP float pv = sbrdf_fast_norm_horner_4(p, np, x);
+  SBRDF_PRECISE SBRDF_HIGHP float qv = sbrdf_fast_norm_horner_4(q, nq, x);
+  SBRDF_PRECISE SBRDF_HIGHP float coef = m / (pv + log_m * qv);
   return coef;
 }
 
 // m P(x), m = n + K, x = 1/m: the Gaussian lobes' form. Degree up to 6 (7 coefficients).
-float sbrdf_fast_norm_poly_form(float n, float K, float p[7], int np) {
-  SBRDF_PRECISE float m = sbrdf_clamp_specularity(n) + K;
-  SBRDF_PRECISE float x = 1.0 / m;
-  SBRDF_PRECISE float coef = m * sbrdf_fast_norm_horner_7(p, np, x);
+SBRDF_HIGHP float sbrdf_fast_norm_poly_form(SBRDF_HIGHP float n, SBRDF_HIGHP float K, SBRDF_HIGHP float p[7], SBRDF_HIGHP int np) {
+  SBRDF_PRECISE SBRDF_HIGHP float m = sbrdf_clamp_specularity(n) + K;
+  SBRDF_PRECISE SBRDF_HIGHP float x = 1.0 / m;
+  SBRDF_PRECISE SBRDF_HIGHP float coef = m * sbrdf_fast_norm_horner_7(p, np, x);
   return coef;
 }
 

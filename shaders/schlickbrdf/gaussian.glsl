@@ -34,10 +34,10 @@
 #include "fast_norm.glsl"
 #include "sampling_math.glsl"
 
-float sbrdf_gaussian_lobe(float u, float n) {
-  float uc = sbrdf_saturate(u);
-  float alpha = sbrdf_lobe_acos(uc);
-  SBRDF_PRECISE float value = exp(-sbrdf_lobe_specularity(n) * alpha * alpha);
+SBRDF_HIGHP float sbrdf_gaussian_lobe(SBRDF_HIGHP float u, SBRDF_HIGHP float n) {
+  SBRDF_HIGHP float uc = sbrdf_saturate(u);
+  SBRDF_HIGHP float alpha = sbrdf_lobe_acos(uc);
+  SBRDF_PRECISE SBRDF_HIGHP float value = exp(-sbrdf_lobe_specularity(n) * alpha * alpha);
   return uc > 0.0 ? value : 0.0;
 }
 
@@ -45,15 +45,15 @@ float sbrdf_gaussian_lobe(float u, float n) {
 
 // Series thresholds: the horizon truncation exp(-n pi^2/4) at n = 16 is 6e-18 and
 // exp(-n pi^2/16) at n = 64 is 7e-18, below double rounding of E.
-const float sbrdf_gaussian_series_min_n = 16.0;
-const float sbrdf_gaussian_half_series_min_n = 64.0;
+const SBRDF_HIGHP float sbrdf_gaussian_series_min_n = 16.0;
+const SBRDF_HIGHP float sbrdf_gaussian_half_series_min_n = 64.0;
 // Panels of the composite rule below the thresholds: the integrand's width is 1/sqrt(2n) >= 0.18
 // (reflect) and >= 0.09 (half); panels of 0.39 and 0.098 resolve it to double rounding.
-const int sbrdf_gaussian_panels = 4;
-const int sbrdf_gaussian_half_panels = 8;
+const SBRDF_HIGHP int sbrdf_gaussian_panels = 4;
+const SBRDF_HIGHP int sbrdf_gaussian_half_panels = 8;
 // Series terms: the ratio is at most 2/(3n) <= 1/24 (reflect) and 8/(3n) <= 1/24 (half), so
 // 14 terms reach 1e-19; 32 is a safe cap.
-const int sbrdf_gaussian_series_max_terms = 32;
+const SBRDF_HIGHP int sbrdf_gaussian_series_max_terms = 32;
 
 // Gauss-Kronrod G7/K15 tables on [-1, 1], symmetric: a node x is used as +x and -x; copied
 // digit for digit from detail::gk15_table in include/schlickbrdf/quadrature.hpp (which has no
@@ -62,7 +62,7 @@ const int sbrdf_gaussian_series_max_terms = 32;
 // weights wg (used by quadrature.hpp's error estimate only) are not needed.
 // Kronrod abscissae, QUADPACK dqk15 xgk: xgk[1], xgk[3], xgk[5] are the Gauss abscissae,
 // the others the Kronrod additions; xgk[7] = 0 is the centre.
-const float sbrdf_gk15_xgk[8] = float[8](
+const SBRDF_HIGHP float sbrdf_gk15_xgk[8] = float[8](
     0.991455371120812639207,
     0.949107912342758524526,
     0.864864423359769072790,
@@ -72,7 +72,7 @@ const float sbrdf_gk15_xgk[8] = float[8](
     0.207784955007898467601,
     0.0);
 // Kronrod weights, QUADPACK dqk15 wgk, one per entry of xgk (wgk[7] belongs to the centre).
-const float sbrdf_gk15_wgk[8] = float[8](
+const SBRDF_HIGHP float sbrdf_gk15_wgk[8] = float[8](
     0.0229353220105292249637,
     0.0630920926299785532907,
     0.104790010322250183840,
@@ -82,10 +82,10 @@ const float sbrdf_gk15_wgk[8] = float[8](
     0.204432940075298892414,
     0.209482141084727828013);
 
-float sbrdf_gaussian_dawson_series(float n, float ratio_numerator) {
-  SBRDF_PRECISE float sum = 1.0;
-  SBRDF_PRECISE float term = 1.0;
-  for (int k = 0; k < sbrdf_gaussian_series_max_terms; ++k) {
+SBRDF_HIGHP float sbrdf_gaussian_dawson_series(SBRDF_HIGHP float n, SBRDF_HIGHP float ratio_numerator) {
+  SBRDF_PRECISE SBRDF_HIGHP float sum = 1.0;
+  SBRDF_PRECISE SBRDF_HIGHP float term = 1.0;
+  for (SBRDF_HIGHP int k = 0; k < sbrdf_gaussian_series_max_terms; ++k) {
     term *= -ratio_numerator / (float(2 * k + 3) * n);
     sum += term;
     if (abs(term) < sbrdf_float_epsilon * 0.125) break;
@@ -95,8 +95,8 @@ float sbrdf_gaussian_dawson_series(float n, float ratio_numerator) {
 
 // The integrand f(a) = exp(-n a^2) sin(freq a) of gaussian_panel_integral: in C++ it is the
 // lambda `f` inside detail::gaussian_panel_integral; GLSL has no lambdas, so it is named here.
-float sbrdf_gaussian_panel_integrand(float n, float freq, float a) {
-  SBRDF_PRECISE float fa = exp(-n * a * a) * sin(freq * a);
+SBRDF_HIGHP float sbrdf_gaussian_panel_integrand(SBRDF_HIGHP float n, SBRDF_HIGHP float freq, SBRDF_HIGHP float a) {
+  SBRDF_PRECISE SBRDF_HIGHP float fa = exp(-n * a * a) * sin(freq * a);
   return fa;
 }
 
@@ -104,31 +104,31 @@ float sbrdf_gaussian_panel_integrand(float n, float freq, float a) {
 // Each panel is gauss_kronrod15(f, h i, h (i + 1)).value of quadrature.hpp, inlined with the
 // same operation order (centre, then the Gauss abscissae j = 1, 3, 5, then the Kronrod-only
 // ones j = 0, 2, 4, 6, each as the sum f(centr - absc) + f(centr + absc)).
-float sbrdf_gaussian_panel_integral(float n, float freq, float upper, int panels) {
-  SBRDF_PRECISE float h = upper / float(panels);
-  SBRDF_PRECISE float sum = 0.0;
-  for (int i = 0; i < panels; ++i) {
-    SBRDF_PRECISE float a = h * float(i);
-    SBRDF_PRECISE float b = h * float(i + 1);
+SBRDF_HIGHP float sbrdf_gaussian_panel_integral(SBRDF_HIGHP float n, SBRDF_HIGHP float freq, SBRDF_HIGHP float upper, SBRDF_HIGHP int panels) {
+  SBRDF_PRECISE SBRDF_HIGHP float h = upper / float(panels);
+  SBRDF_PRECISE SBRDF_HIGHP float sum = 0.0;
+  for (SBRDF_HIGHP int i = 0; i < panels; ++i) {
+    SBRDF_PRECISE SBRDF_HIGHP float a = h * float(i);
+    SBRDF_PRECISE SBRDF_HIGHP float b = h * float(i + 1);
     // Written as half-sums, so a = -max, b = max does not overflow.
-    SBRDF_PRECISE float centr = 0.5 * a + 0.5 * b;
-    SBRDF_PRECISE float hlgth = 0.5 * b - 0.5 * a;
-    SBRDF_PRECISE float fc = sbrdf_gaussian_panel_integrand(n, freq, centr);
-    SBRDF_PRECISE float resk = fc * sbrdf_gk15_wgk[7];
-    for (int j = 0; j < 3; ++j) {  // Gauss abscissae, shared by both rules
-      int jtw = 2 * j + 1;
-      SBRDF_PRECISE float absc = hlgth * sbrdf_gk15_xgk[jtw];
-      SBRDF_PRECISE float fval1 = sbrdf_gaussian_panel_integrand(n, freq, centr - absc);
-      SBRDF_PRECISE float fval2 = sbrdf_gaussian_panel_integrand(n, freq, centr + absc);
-      SBRDF_PRECISE float fsum = fval1 + fval2;
+    SBRDF_PRECISE SBRDF_HIGHP float centr = 0.5 * a + 0.5 * b;
+    SBRDF_PRECISE SBRDF_HIGHP float hlgth = 0.5 * b - 0.5 * a;
+    SBRDF_PRECISE SBRDF_HIGHP float fc = sbrdf_gaussian_panel_integrand(n, freq, centr);
+    SBRDF_PRECISE SBRDF_HIGHP float resk = fc * sbrdf_gk15_wgk[7];
+    for (SBRDF_HIGHP int j = 0; j < 3; ++j) {  // Gauss abscissae, shared by both rules
+      SBRDF_HIGHP int jtw = 2 * j + 1;
+      SBRDF_PRECISE SBRDF_HIGHP float absc = hlgth * sbrdf_gk15_xgk[jtw];
+      SBRDF_PRECISE SBRDF_HIGHP float fval1 = sbrdf_gaussian_panel_integrand(n, freq, centr - absc);
+      SBRDF_PRECISE SBRDF_HIGHP float fval2 = sbrdf_gaussian_panel_integrand(n, freq, centr + absc);
+      SBRDF_PRECISE SBRDF_HIGHP float fsum = fval1 + fval2;
       resk += sbrdf_gk15_wgk[jtw] * fsum;
     }
-    for (int j = 0; j < 4; ++j) {  // Kronrod-only abscissae
-      int jtwm1 = 2 * j;
-      SBRDF_PRECISE float absc = hlgth * sbrdf_gk15_xgk[jtwm1];
-      SBRDF_PRECISE float fval1 = sbrdf_gaussian_panel_integrand(n, freq, centr - absc);
-      SBRDF_PRECISE float fval2 = sbrdf_gaussian_panel_integrand(n, freq, centr + absc);
-      SBRDF_PRECISE float fsum = fval1 + fval2;
+    for (SBRDF_HIGHP int j = 0; j < 4; ++j) {  // Kronrod-only abscissae
+      SBRDF_HIGHP int jtwm1 = 2 * j;
+      SBRDF_PRECISE SBRDF_HIGHP float absc = hlgth * sbrdf_gk15_xgk[jtwm1];
+      SBRDF_PRECISE SBRDF_HIGHP float fval1 = sbrdf_gaussian_panel_integrand(n, freq, centr - absc);
+      SBRDF_PRECISE SBRDF_HIGHP float fval2 = sbrdf_gaussian_panel_integrand(n, freq, centr + absc);
+      SBRDF_PRECISE SBRDF_HIGHP float fsum = fval1 + fval2;
       resk += sbrdf_gk15_wgk[jtwm1] * fsum;
     }
     sum += resk * hlgth;  // gk15_result::value
@@ -139,85 +139,85 @@ float sbrdf_gaussian_panel_integral(float n, float freq, float upper, int panels
 // ---- end of detail ----
 
 // Normal-incidence energy of `gaussian` (coef = 1).
-float sbrdf_gaussian_energy(float n) {
-  float nc = sbrdf_clamp_specularity(n);
+SBRDF_HIGHP float sbrdf_gaussian_energy(SBRDF_HIGHP float n) {
+  SBRDF_HIGHP float nc = sbrdf_clamp_specularity(n);
   if (nc >= sbrdf_gaussian_series_min_n) {
-    SBRDF_PRECISE float series = sbrdf_pi_v / nc * sbrdf_gaussian_dawson_series(nc, 2.0);
+    SBRDF_PRECISE SBRDF_HIGHP float series = sbrdf_pi_v / nc * sbrdf_gaussian_dawson_series(nc, 2.0);
     return series;
   }
-  SBRDF_PRECISE float panel =
+  SBRDF_PRECISE SBRDF_HIGHP float panel =
       sbrdf_pi_v * sbrdf_gaussian_panel_integral(nc, 2.0, 0.5 * sbrdf_pi_v, sbrdf_gaussian_panels);
   return panel;
 }
 
 // Normal-incidence energy of `gaussian_half` (coef = 1).
-float sbrdf_gaussian_half_energy(float n) {
-  float nc = sbrdf_clamp_specularity(n);
+SBRDF_HIGHP float sbrdf_gaussian_half_energy(SBRDF_HIGHP float n) {
+  SBRDF_HIGHP float nc = sbrdf_clamp_specularity(n);
   if (nc >= sbrdf_gaussian_half_series_min_n) {
-    SBRDF_PRECISE float series = 4.0 * sbrdf_pi_v / nc * sbrdf_gaussian_dawson_series(nc, 8.0);
+    SBRDF_PRECISE SBRDF_HIGHP float series = 4.0 * sbrdf_pi_v / nc * sbrdf_gaussian_dawson_series(nc, 8.0);
     return series;
   }
-  SBRDF_PRECISE float panel = 2.0 * sbrdf_pi_v *
+  SBRDF_PRECISE SBRDF_HIGHP float panel = 2.0 * sbrdf_pi_v *
       sbrdf_gaussian_panel_integral(nc, 4.0, 0.25 * sbrdf_pi_v, sbrdf_gaussian_half_panels);
   return panel;
 }
 
 // Normalization of `gaussian`: 1 / E(n), series for n >= 16, composite Kronrod below.
-float sbrdf_gaussian_norm(float n) {
-  SBRDF_PRECISE float coef = 1.0 / sbrdf_gaussian_energy(n);
+SBRDF_HIGHP float sbrdf_gaussian_norm(SBRDF_HIGHP float n) {
+  SBRDF_PRECISE SBRDF_HIGHP float coef = 1.0 / sbrdf_gaussian_energy(n);
   return coef;
 }
 
 // Normalization of `gaussian_half`: 1 / E(n), series for n >= 64, composite Kronrod below.
-float sbrdf_gaussian_half_norm(float n) {
-  SBRDF_PRECISE float coef = 1.0 / sbrdf_gaussian_half_energy(n);
+SBRDF_HIGHP float sbrdf_gaussian_half_norm(SBRDF_HIGHP float n) {
+  SBRDF_PRECISE SBRDF_HIGHP float coef = 1.0 / sbrdf_gaussian_half_energy(n);
   return coef;
 }
 
 // pi^2 / 4: the Gaussian lobe's alpha_max^2.
-const float sbrdf_quarter_pi_squared_v = 2.46740110027233965471;
+const SBRDF_HIGHP float sbrdf_quarter_pi_squared_v = 2.46740110027233965471;
 
 // Importance sampling of the lobe cosine (C++: the same functions in the lobe's header).
 // alpha^2 = -ln(1 - x K) / n, K = 1 - exp(-n pi^2/4); alpha held at pi/2.
-sbrdf_lobe_sample sbrdf_gaussian_sample_lobe(float xi, float n) {
-  const float q = sbrdf_quarter_pi_squared_v;
-  float x = sbrdf_saturate(xi);
-  SBRDF_PRECISE float omx = 1.0 - x;
-  float nc = sbrdf_clamp_specularity(n);
-  SBRDF_PRECISE float x0 = nc * q;
-  SBRDF_PRECISE float G = q * sbrdf_exprel(-x0);
-  SBRDF_PRECISE float K = nc * G;
-  SBRDF_PRECISE float y = x * K;
-  SBRDF_PRECISE float e = omx + x * exp(-x0);
-  SBRDF_PRECISE float z = -y / (2.0 - y);
-  float az = z < 0.0 ? -z : z;
-  SBRDF_PRECISE float lne_series = 2.0 * z * sbrdf_atanh_series(z);
-  SBRDF_PRECISE float lne_direct = log(e);
-  float lne = az < sbrdf_sampling_series_limit ? lne_series : lne_direct;
-  SBRDF_PRECISE float a2 = -lne / nc;
-  SBRDF_PRECISE float alpha = sqrt(sbrdf_nonnegative(a2));
-  const float half_pi = 0.5 * sbrdf_pi_v;
+sbrdf_lobe_sample sbrdf_gaussian_sample_lobe(SBRDF_HIGHP float xi, SBRDF_HIGHP float n) {
+  const SBRDF_HIGHP float q = sbrdf_quarter_pi_squared_v;
+  SBRDF_HIGHP float x = sbrdf_saturate(xi);
+  SBRDF_PRECISE SBRDF_HIGHP float omx = 1.0 - x;
+  SBRDF_HIGHP float nc = sbrdf_clamp_specularity(n);
+  SBRDF_PRECISE SBRDF_HIGHP float x0 = nc * q;
+  SBRDF_PRECISE SBRDF_HIGHP float G = q * sbrdf_exprel(-x0);
+  SBRDF_PRECISE SBRDF_HIGHP float K = nc * G;
+  SBRDF_PRECISE SBRDF_HIGHP float y = x * K;
+  SBRDF_PRECISE SBRDF_HIGHP float e = omx + x * exp(-x0);
+  SBRDF_PRECISE SBRDF_HIGHP float z = -y / (2.0 - y);
+  SBRDF_HIGHP float az = z < 0.0 ? -z : z;
+  SBRDF_PRECISE SBRDF_HIGHP float lne_series = 2.0 * z * sbrdf_atanh_series(z);
+  SBRDF_PRECISE SBRDF_HIGHP float lne_direct = log(e);
+  SBRDF_HIGHP float lne = az < sbrdf_sampling_series_limit ? lne_series : lne_direct;
+  SBRDF_PRECISE SBRDF_HIGHP float a2 = -lne / nc;
+  SBRDF_PRECISE SBRDF_HIGHP float alpha = sqrt(sbrdf_nonnegative(a2));
+  const SBRDF_HIGHP float half_pi = 0.5 * sbrdf_pi_v;
   alpha = alpha < half_pi ? alpha : half_pi;
-  SBRDF_PRECISE float cu = cos(alpha);
-  float u = sbrdf_saturate(cu);  // cos(float(pi/2)) = -4.4e-8 (xi -> 1): held at 0
-  SBRDF_PRECISE float s = sin(alpha);
-  SBRDF_PRECISE float rq = alpha / s;
-  float r = s > 0.0 ? rq : 1.0;
-  SBRDF_PRECISE float density = 2.0 * r * e / G;
-  SBRDF_PRECISE float ratio = G / (2.0 * r);
+  SBRDF_PRECISE SBRDF_HIGHP float cu = cos(alpha);
+  SBRDF_HIGHP float u = sbrdf_saturate(cu);  // cos(float(pi/2)) = -4.4e-8 (xi -> 1): held at 0
+  SBRDF_PRECISE SBRDF_HIGHP float s = sin(alpha);
+  SBRDF_PRECISE SBRDF_HIGHP float rq = alpha / s;
+  SBRDF_HIGHP float r = s > 0.0 ? rq : 1.0;
+  SBRDF_PRECISE SBRDF_HIGHP float density = 2.0 * r * e / G;
+  SBRDF_PRECISE SBRDF_HIGHP float ratio = G / (2.0 * r);
   return sbrdf_lobe_sample(u, s, density, ratio);
 }
 
-float sbrdf_gaussian_lobe_pdf(float u, float n) {
-  const float q = sbrdf_quarter_pi_squared_v;
-  float uc = sbrdf_saturate(u);
-  float nc = sbrdf_clamp_specularity(n);
-  float alpha = sbrdf_lobe_acos(uc);
-  SBRDF_PRECISE float s = sqrt((1.0 - uc) * (1.0 + uc));
-  SBRDF_PRECISE float rq = alpha / s;
-  float r = s > 0.0 ? rq : 1.0;
-  SBRDF_PRECISE float G = q * sbrdf_exprel(-nc * q);
-  SBRDF_PRECISE float density = 2.0 * r * sbrdf_gaussian_lobe(uc, nc) / G;
+SBRDF_HIGHP float sbrdf_gaussian_lobe_pdf(SBRDF_HIGHP float u, SBRDF_HIGHP float n) {
+  const SBRDF_HIGHP float q = sbrdf_quarter_pi_squared_v;
+  SBRDF_HIGHP float uc = sbrdf_saturate(u);
+  SBRDF_HIGHP float nc = sbrdf_clamp_specularity(n);
+  SBRDF_HIGHP float alpha = sbrdf_lobe_acos(uc);
+  SBRDF_PRECISE SBRDF_HIGHP float s = sqrt((1.0 - uc) * (1.0 + uc));
+  SBRDF_PRECISE SBRDF_HIGHP float rq = alpha / s;
+  SBRDF_HIGHP float r = s > 0.0 ? rq : 1.0;
+  SBRDF_PRECISE SBRDF_HIGHP float G = q * sbrdf_exprel(-nc * q);
+  SBRDF_PRECISE SBRDF_HIGHP float density = 2.0 * r * sbrdf_gaussian_lobe(uc, nc) / G;
   return uc > 0.0 ? density : 0.0;
 }
 
@@ -226,8 +226,8 @@ float sbrdf_gaussian_lobe_pdf(float u, float n) {
 // Fast sbrdf_gaussian_norm: m P(x), m = n + 3.
 // P(0) = 1/pi: coef ~ (n + 2/3 + 8/(45 n)) / pi.
 // Relative error <= 4.5e-5 on [1, 1e4] (measured 4.25e-5, at n ~ 53).
-float sbrdf_gaussian_norm_fast(float n) {
-  const float p[7] = float[7](3.9498652889953236, -0.64763460281794583, 0.12460310448394060,
+SBRDF_HIGHP float sbrdf_gaussian_norm_fast(SBRDF_HIGHP float n) {
+  const SBRDF_HIGHP float p[7] = float[7](3.9498652889953236, -0.64763460281794583, 0.12460310448394060,
                               -0.74441767028140338, 0.31830988618379069, 0.0, 0.0);
   return sbrdf_fast_norm_poly_form(n, 3.0, p, 5);
 }
@@ -235,8 +235,8 @@ float sbrdf_gaussian_norm_fast(float n) {
 // Fast sbrdf_gaussian_half_norm: m P(x), m = n + 6.
 // P(0) = 1/(4 pi): coef ~ (n + 8/3) / (4 pi).
 // Relative error <= 3.2e-5 on [1, 1e4] (measured 2.96e-5, at n ~ 190).
-float sbrdf_gaussian_half_norm_fast(float n) {
-  const float p[7] = float[7](1604.7982533326328, -804.55266029975235, 129.90655331681123,
+SBRDF_HIGHP float sbrdf_gaussian_half_norm_fast(SBRDF_HIGHP float n) {
+  const SBRDF_HIGHP float p[7] = float[7](1604.7982533326328, -804.55266029975235, 129.90655331681123,
                               -5.1081119870798126, 0.37282294098145868, -0.26630254071623088,
                               0.079577471545947673);
   return sbrdf_fast_norm_poly_form(n, 6.0, p, 7);

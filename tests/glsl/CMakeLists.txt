@@ -4,6 +4,8 @@
 #   glsl_compile_vulkan450_{vert,frag,comp}  Vulkan GLSL 450 with #include, SPIR-V validated
 #   glsl_compile_gl330_{vert,frag}           OpenGL GLSL 3.30 core against the amalgamation
 #   glsl_compile_gl430_comp                  OpenGL GLSL 4.30 core (compute needs 4.30)
+#   glsl_compile_es300_{vert,frag}           OpenGL ES 3.00 / WebGL2 against the amalgamation
+#   glsl_compile_es310_comp                  OpenGL ES 3.10 compute, no mediump value from the library
 #   glsl_library_rules                       no #version / #extension, include guards
 # Each test shader calls every public function through call_all.glsl, expanded here from
 # call_all.glsl.in with the rows of model_list.inc (the same expander as the library's templates).
@@ -38,13 +40,21 @@ endforeach()
 # OpenGL: no #include, so compile_amalgamated.cmake pastes the amalgamation and call_all.glsl in
 # place of the marker line of each shader, and glslangValidator (no -V) validates the result as
 # OpenGL GLSL of the shader's #version.
-foreach(shader gl330.vert gl330.frag gl430.comp)
+# OpenGL ES 3.00 (WebGL2) vertex and fragment (the fragment shader declares no default float
+# precision, the vertex shader mediump) and ES 3.10 compute (mediump float and int, with the
+# SPIR-V precision count of compile_amalgamated.cmake).
+foreach(shader gl330.vert gl330.frag gl430.comp es300.vert es300.frag es310.comp)
   string(REPLACE "." "_" name "${shader}")
+  set(_check_precision OFF)
+  if(shader STREQUAL "es310.comp")
+    set(_check_precision ON)
+  endif()
   add_test(NAME glsl_compile_${name}
            COMMAND "${CMAKE_COMMAND}" "-DGLSLANG=${SBRDF_GLSLANG_VALIDATOR}"
                    "-DSHADER=${CMAKE_CURRENT_SOURCE_DIR}/${shader}"
                    "-DPARTS=${_amalgamation}|${_call_all}"
                    "-DOUTPUT=${CMAKE_CURRENT_BINARY_DIR}/${shader}"
+                   "-DCHECK_PRECISION=${_check_precision}"
                    -P "${CMAKE_CURRENT_SOURCE_DIR}/compile_amalgamated.cmake")
 endforeach()
 
