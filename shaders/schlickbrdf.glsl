@@ -18,6 +18,7 @@
 #include "schlickbrdf/fast_norm.glsl"
 #include "schlickbrdf/models.glsl"
 #include "schlickbrdf/sampling.glsl"
+#include "schlickbrdf/ggx.glsl"
 #include "schlickbrdf/conversion.glsl"
 
 #endif  // SBRDF_SCHLICKBRDF_GLSL

@@ -190,6 +190,34 @@ TEMPLATE_TEST_CASE("bad input: evaluation is 0 below the horizon and finite ever
   }
 }
 
+TEMPLATE_TEST_CASE("bad input: GGX is 0 below the horizon and finite for every alpha", "[bad_input]", float,
+                   double) {
+  // The reference BRDF of the conversions and the bench (ggx.hpp) keeps the models' contract: alpha
+  // = 0 at N.H = 1 was 0 / 0 and alpha = inf gave inf / inf before alpha was clamped.
+  using T = TestType;
+  const T inf = std::numeric_limits<T>::infinity();
+  const T nan = std::numeric_limits<T>::quiet_NaN();
+  const std::vector<T> cosines = {T(-2), T(-1), T(0), std::numeric_limits<T>::denorm_min(), T(0.5), T(1), T(1.5),
+                                  nan, inf, -inf};
+  const std::vector<T> alphas = {T(-1), T(0), std::numeric_limits<T>::denorm_min(), sb::ggx_alpha_min<T>, T(0.3),
+                                 T(1), T(2), nan, inf, -inf};
+  for (T a : alphas) {
+    for (T h : cosines) {
+      CAPTURE(a, h);
+      CHECK(std::isfinite(sb::ggx_distribution(h, a)));
+    }
+    for (T NoL : cosines)
+      for (T NoV : cosines)
+        for (T LoV : {T(-1), T(0), T(0.3), T(1), nan}) {
+          const T f = sb::ggx_brdf(NoL, NoV, LoV, a);
+          CAPTURE(a, NoL, NoV, LoV, f);
+          CHECK(std::isfinite(f));
+          CHECK(f >= 0);
+          if (!(NoL > 0 && NoV > 0)) CHECK(f == 0);
+        }
+  }
+}
+
 TEST_CASE("bad input: unnormalized and degenerate vectors give finite BRDFs", "[bad_input]") {
   std::mt19937_64 rng(11);
   std::uniform_real_distribution<double> uni(-3, 3);

@@ -35,7 +35,7 @@ layout(std430, set = 0, binding = 0) writeonly buffer Out { float result[]; };
 // BRDF of the specialized model; SBRDF_BENCH_INPUTS_ONLY measures the rest of the loop.
 float bench_brdf(float NoL, float NoV, float LoV) {
   if (SBRDF_BENCH_MODEL == SBRDF_BENCH_INPUTS_ONLY) return NoL * NoV + LoV;
-  if (SBRDF_BENCH_MODEL == SBRDF_BENCH_GGX) return sbrdf_bench_ggx_brdf(NoL, NoV, LoV, pc.n);
+  if (SBRDF_BENCH_MODEL == SBRDF_BENCH_GGX) return sbrdf_ggx_brdf(NoL, NoV, LoV, pc.n);
   return sbrdf_brdf(SBRDF_BENCH_MODEL, NoL, NoV, LoV, pc.n, pc.coef);
 }
 

@@ -54,13 +54,6 @@
 
 namespace schlickbrdf {
 
-// The GGX roughness range of the search: alpha = sqrt(2 / (n + 2)) (Walter et al.'s Phong
-// correspondence) of specularity_max, and 1, the roughest microfacet distribution.
-template <class T>
-inline constexpr T ggx_alpha_min = T(1.4142135623730951e-5);
-template <class T>
-inline constexpr T ggx_alpha_max = T(1);
-
 template <class T>
 struct conversion_result {
   T value;         // the converted parameter (the range end the search stopped at if !converged)

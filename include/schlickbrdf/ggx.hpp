@@ -12,12 +12,14 @@
 // Surfaces"; Heitz 2014, "Understanding the Masking-Shadowing Function in Microfacet-Based BRDFs";
 // the code is Filament's D_GGX and V_SmithGGXCorrelated ("Physically Based Rendering in Filament",
 // section 4.4), written with selects like the library's lobes.
-// GLSL twin: bench/shaders/ggx.glsl (the benchmark's shaders only; the library's GLSL has no GGX).
+// GLSL twin: shaders/schlickbrdf/ggx.glsl (sbrdf_ggx_*; the benchmark's shaders use it too).
 //
-// Parameters: alpha = roughness in (0, 1]. D is normalized (integral of D (N.H) over the
-// hemisphere = 1); D V is not: at normal incidence its albedo is 1 minus what the masking term
+// Parameters: alpha = roughness in [ggx_alpha_min, 1]. D is normalized (integral of D (N.H) over
+// the hemisphere = 1); D V is not: at normal incidence its albedo is 1 minus what the masking term
 // removes (a few percent at alpha = 0.5). Edges: the BRDF is 0 unless N.L > 0 and N.V > 0 (as in
-// the library); N.H is clamped to [0, 1].
+// the library); N.H is clamped to [0, 1]; alpha is clamped into [ggx_alpha_min, 1]
+// (ggx_clamp_alpha; NaN to ggx_alpha_min), so every result is finite for finite cosines (alpha = 0
+// at N.H = 1 was 0 / 0, alpha = inf inf / inf).
 
 #include <cmath>
 
@@ -27,13 +29,31 @@
 
 namespace schlickbrdf {
 
+// The GGX roughness range: alpha = sqrt(2 / (n + 2)) (Walter et al.'s Phong correspondence) of
+// specularity_max, and 1, the roughest microfacet distribution. Also the range of the parameter
+// conversions' search (conversion.hpp).
+template <class T>
+inline constexpr T ggx_alpha_min = T(1.4142135623730951e-5);
+template <class T>
+inline constexpr T ggx_alpha_max = T(1);
+
+// alpha clamped into [ggx_alpha_min, ggx_alpha_max] as selects (NaN -> ggx_alpha_min): at the
+// lower end k = alpha / (1 - h^2 + (h alpha)^2) <= 1 / alpha = 7.1e4, so D <= 1.6e9 stays finite in
+// float.
+template <class T>
+SBRDF_FUNC T ggx_clamp_alpha(T alpha) {
+  T a = alpha > ggx_alpha_min<T> ? alpha : ggx_alpha_min<T>;
+  return a < ggx_alpha_max<T> ? a : ggx_alpha_max<T>;
+}
+
 // Filament's D_GGX: a = N.H alpha, k = alpha / (1 - (N.H)^2 + a^2), D = k^2 / pi.
 template <class T>
 SBRDF_FUNC T ggx_distribution(T NoH, T alpha) {
   check_floating<T>();
   T h = saturate(NoH);
-  T a = h * alpha;
-  T k = alpha / (T(1) - h * h + a * a);
+  T r = ggx_clamp_alpha(alpha);
+  T a = h * r;
+  T k = r / (T(1) - h * h + a * a);
   return k * k * (T(1) / pi_v<T>);
 }
 
@@ -41,7 +61,8 @@ SBRDF_FUNC T ggx_distribution(T NoH, T alpha) {
 template <class T>
 SBRDF_FUNC T ggx_visibility(T NoL, T NoV, T alpha) {
   check_floating<T>();
-  T a2 = alpha * alpha;
+  T r = ggx_clamp_alpha(alpha);
+  T a2 = r * r;
   T ggxv = NoL * std::sqrt(NoV * NoV * (T(1) - a2) + a2);
   T ggxl = NoV * std::sqrt(NoL * NoL * (T(1) - a2) + a2);
   return T(0.5) / floor_denominator(ggxv + ggxl);

@@ -17,6 +17,7 @@
 #define SBRDF_CONVERSION_GLSL
 
 #include "common.glsl"
+#include "ggx.glsl"
 #include "models.glsl"
 
 // The directions, = int(conversion_kind::...) in C++.
@@ -25,9 +26,7 @@
 #define SBRDF_CONVERSION_KIND_GGX_ALPHA 2
 #define SBRDF_CONVERSION_KIND_SPECULARITY_FROM_GGX_ALPHA 3
 
-// The GGX roughness range (ggx_alpha_min, ggx_alpha_max in C++).
-const SBRDF_HIGHP float sbrdf_ggx_alpha_min = 1.4142135623730951e-5;
-const SBRDF_HIGHP float sbrdf_ggx_alpha_max = 1.0;
+// The GGX roughness range: sbrdf_ggx_alpha_min, sbrdf_ggx_alpha_max (ggx.glsl).
 
 // One fit at x > 0 (C++ conversion_fit_eval).
 SBRDF_HIGHP float sbrdf_conversion_fit(SBRDF_HIGHP float x, SBRDF_HIGHP float slope, SBRDF_HIGHP float lo, SBRDF_HIGHP float hi, SBRDF_HIGHP float c[16]) {

@@ -40,6 +40,7 @@ gk15_result<basic_vk_float<R>> gauss_kronrod15(F&& f, basic_vk_float<R> a, basic
 #include "schlickbrdf/vector.hpp"
 #include "schlickbrdf/sampling.hpp"
 #include "schlickbrdf/fast_norm.hpp"  // the forms the fast normalizations share
+#include "schlickbrdf/ggx.hpp"
 
 #include "shaders/parity_ids.h"
 
@@ -160,6 +161,9 @@ T parity_eval_brdf(int fn, const float* a) {
     SBRDF_MODEL_LIST(SBRDF_X)
 #undef SBRDF_X
     case SBRDF_PARITY_BRDF: return brdf(static_cast<model>(as_int(a[5])), NoL, NoV, LoV, n, coef);
+    case SBRDF_PARITY_GGX_DISTRIBUTION: return ggx_distribution(NoL, n);
+    case SBRDF_PARITY_GGX_VISIBILITY: return ggx_visibility(NoL, NoV, n);
+    case SBRDF_PARITY_GGX_BRDF: return ggx_brdf(NoL, NoV, LoV, n);
     default: break;
   }
   return T(std::numeric_limits<double>::quiet_NaN());

@@ -582,6 +582,21 @@ std::vector<float> brdf_inputs(bool with_model) {
   return out;
 }
 
+// (NoL, NoV, LoV, alpha, unused) for GGX: the grid triples x alphas, geometric over
+// [ggx_alpha_min, 1] (a GGX alpha a is the exponent 2 / a^2 - 2 of a specularity list) plus the
+// clamp's edges and hostile values (0, negative, above 1, NaN, +inf).
+std::vector<float> ggx_inputs() {
+  const std::vector<cosine_triple> t = cosine_triples(kGridSide, kSeed + 60);
+  std::vector<float> alphas = {0.0f, -0.5f, 1.5f, std::numeric_limits<float>::quiet_NaN(),
+                               std::numeric_limits<float>::infinity(), ggx_alpha_min<float>, 1.0f};
+  const double lo = std::log(double(ggx_alpha_min<float>));
+  for (std::size_t k = 0; k < kGridSide; ++k) alphas.push_back(float(std::exp(lo * (1 - double(k) / kGridSide))));
+  std::vector<float> out;
+  for (float a : alphas)
+    for (const cosine_triple& c : t) out.insert(out.end(), {c.NoL, c.NoV, c.LoV, a, 0.0f});
+  return out;
+}
+
 // Random unit directions (double, rounded to float) and special configurations: the mirror
 // direction (R.V = 1), L = V, L = -V, grazing L, unnormalized N or L and V (lengths in
 // [0.25, 4]), zero L. Mirror: N, L only.
@@ -814,6 +829,11 @@ TEST_CASE("GLSL parity: BRDFs from the three cosines", "[parity][vulkan]") {
     cases.push_back(make_case(SBRDF_PARITY_BRDF_OF(int(mi.id)), std::string(mi.name) + "_brdf", group::brdf, 5, in,
                               parity_of(mi.id).lobe));
   cases.push_back(make_case(SBRDF_PARITY_BRDF, "brdf(model, ...)", group::brdf, 6, share(brdf_inputs(true)), kAll));
+  // GGX (ggx.glsl): + - * / sqrt and selects only.
+  const input_set g = share(ggx_inputs());
+  cases.push_back(make_case(SBRDF_PARITY_GGX_DISTRIBUTION, "ggx_distribution", group::brdf, 5, g, kExact));
+  cases.push_back(make_case(SBRDF_PARITY_GGX_VISIBILITY, "ggx_visibility", group::brdf, 5, g, kExact));
+  cases.push_back(make_case(SBRDF_PARITY_GGX_BRDF, "ggx_brdf", group::brdf, 5, g, kExact));
   run_cases(cases);
 }
 

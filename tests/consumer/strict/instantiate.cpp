@@ -78,6 +78,7 @@ T helpers() {
   acc += sb::integrate(square, T(0), T(1), points, 2, T(0), T(1e-6), 50).value;
   acc += sb::gauss_kronrod15(square, T(0), T(1)).value;
   acc += sb::ggx_brdf(u, u, u, T(0.3)) + sb::ggx_distribution(u, T(0.3)) + sb::ggx_visibility(u, u, T(0.3));
+  acc += sb::ggx_clamp_alpha(u);
   acc += sb::phong_exponent_equivalent(sb::model::schlick, n).value + sb::ggx_alpha_equivalent(sb::model::schlick, n).value;
   acc += sb::specularity_from_phong_exponent(sb::model::schlick, n).value;
   acc += sb::specularity_from_ggx_alpha(sb::model::schlick, T(0.3)).value;

@@ -1,6 +1,7 @@
 #version 450
-// GLSL parity suite, group "brdf": every <model>_brdf(NoL, NoV, LoV, n, coef) and the runtime
-// dispatch sbrdf_brdf. Inputs NoL, NoV, LoV, n, coef (then the model id for SBRDF_PARITY_BRDF).
+// GLSL parity suite, group "brdf": every <model>_brdf(NoL, NoV, LoV, n, coef), the runtime
+// dispatch sbrdf_brdf and the GGX reference. Inputs NoL, NoV, LoV, n, coef (then the model id for
+// SBRDF_PARITY_BRDF); for GGX the fourth input is alpha (N.H is the first for the distribution).
 // C++ twin: parity_eval_brdf() in tests/vulkan/parity_functions.hpp.
 #extension GL_GOOGLE_include_directive : require
 
@@ -14,6 +15,9 @@ float parity_eval(uint fn, uint i) {
     case SBRDF_PARITY_BRDF_OF(id): return sbrdf_##name##_brdf(NoL, NoV, LoV, n, coef);
     SBRDF_MODEL_LIST(PARITY_BRDF)
     case SBRDF_PARITY_BRDF: return sbrdf_brdf(iarg(i, 5u), NoL, NoV, LoV, n, coef);
+    case SBRDF_PARITY_GGX_DISTRIBUTION: return sbrdf_ggx_distribution(NoL, n);
+    case SBRDF_PARITY_GGX_VISIBILITY: return sbrdf_ggx_visibility(NoL, NoV, n);
+    case SBRDF_PARITY_GGX_BRDF: return sbrdf_ggx_brdf(NoL, NoV, LoV, n);
     default: break;
   }
   return parity_unknown();

@@ -39,8 +39,11 @@
 #define SBRDF_PARITY_NORM 58
 #define SBRDF_PARITY_NORM_ANALYTIC 59
 
-// BRDFs from the three cosines: parity_brdf.comp
+// BRDFs from the three cosines: parity_brdf.comp (GGX: inputs NoL, NoV, LoV, alpha)
 #define SBRDF_PARITY_BRDF 78
+#define SBRDF_PARITY_GGX_DISTRIBUTION 80
+#define SBRDF_PARITY_GGX_VISIBILITY 81
+#define SBRDF_PARITY_GGX_BRDF 82
 
 // Vector wrappers (vector.hpp / models.glsl): parity_vec.comp
 #define SBRDF_PARITY_BRDF_VEC 90
