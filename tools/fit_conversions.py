@@ -23,6 +23,7 @@ a logarithmic singularity near the lower end of n and the series converges slowl
 """
 
 import math
+import struct
 import subprocess
 import sys
 
@@ -144,8 +145,10 @@ def write_inc(rows):
 
 
 def glsl_float(v):
-    """A GLSL float literal of v: 9 significant digits (float's round trip) with a point or exponent."""
-    text = "%.9g" % v
+    """A GLSL float literal of v: float(v), the value C++ T(v) gives, in 9 significant digits (float's
+    round trip) with a point or exponent; 9 digits of the double itself could round to the float
+    on the other side of a rounding boundary."""
+    text = "%.9g" % struct.unpack("f", struct.pack("f", v))[0]
     return text if ("." in text or "e" in text) else text + ".0"
 
 

@@ -41,6 +41,7 @@ gk15_result<basic_vk_float<R>> gauss_kronrod15(F&& f, basic_vk_float<R> a, basic
 #include "schlickbrdf/sampling.hpp"
 #include "schlickbrdf/fast_norm.hpp"  // the forms the fast normalizations share
 #include "schlickbrdf/ggx.hpp"
+#include "schlickbrdf/conversion.hpp"
 
 #include "shaders/parity_ids.h"
 
@@ -200,6 +201,8 @@ T parity_eval_fast_norm(int fn, const float* a) {
   SBRDF_DETAIL_IF(has_fast, case SBRDF_PARITY_NORM_FAST_OF(id) : return name##_norm_fast(n);, )
     SBRDF_MODEL_LIST(SBRDF_X)
 #undef SBRDF_X
+    case SBRDF_PARITY_CONVERSION_FAST:
+      return conversion_fast(static_cast<model>(as_int(a[1])), static_cast<conversion_kind>(as_int(a[2])), n);
     default: break;
   }
   return T(std::numeric_limits<double>::quiet_NaN());

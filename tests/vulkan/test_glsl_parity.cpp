@@ -849,6 +849,27 @@ TEST_CASE("GLSL parity: vector wrappers", "[parity][vulkan]") {
   run_cases(cases);
 }
 
+// (x, model id, kind) for every fit of conversion_fits: kConversionPoints x per fit, log-spaced over
+// its fitted range widened by e on each side (the clamp of t at the ends), then the hostile x
+// (0, negative, NaN, infinities, FLT_MIN, the clamp ends) and a model and a kind without fits
+// (-1 in both twins). 12 models x 4 kinds x 2500 = 120,000 inputs.
+constexpr int kConversionPoints = 2500;
+std::vector<float> conversion_inputs() {
+  const float hostile[] = {0.0f, -1.0f, std::numeric_limits<float>::quiet_NaN(), std::numeric_limits<float>::infinity(),
+                           -std::numeric_limits<float>::infinity(), FLT_MIN, 1e-6f, 1e10f, 1e30f, 1.0f};
+  std::vector<float> out;
+  for (const conversion_fit& f : conversion_fits) {
+    const float m = float(int(f.m)), k = float(int(f.kind));
+    for (float x : hostile) out.insert(out.end(), {x, m, k});
+    for (int j = 0; j < kConversionPoints; ++j) {
+      const double lx = (f.lo - 1) + (f.hi - f.lo + 2) * j / (kConversionPoints - 1);
+      out.insert(out.end(), {float(std::exp(lx)), m, k});
+    }
+  }
+  out.insert(out.end(), {10.0f, float(model_count), 0.0f, 10.0f, 0.0f, 7.0f});  // no such model, no such kind
+  return out;
+}
+
 TEST_CASE("GLSL parity: fast normalizations", "[parity][vulkan]") {
   const input_set n = share(specularity_list(kInputs, kNeighbours, kSeed + 14));
   std::vector<function_case> cases;
@@ -856,6 +877,9 @@ TEST_CASE("GLSL parity: fast normalizations", "[parity][vulkan]") {
     if (supports(mi.id, norm_method::fast))
       cases.push_back(make_case(SBRDF_PARITY_NORM_FAST_OF(int(mi.id)), std::string(mi.name) + "_norm_fast",
                                 group::fast_norm, 1, n, parity_of(mi.id).norm_fast));
+  // The fitted conversions (conversion.glsl): a log, 15 Clenshaw steps and an exp.
+  cases.push_back(make_case(SBRDF_PARITY_CONVERSION_FAST, "conversion_fast(model, kind, x)", group::fast_norm, 3,
+                            share(conversion_inputs()), kLogExp));
   run_cases(cases);
 }
 

@@ -49,7 +49,9 @@
 #define SBRDF_PARITY_BRDF_VEC 90
 #define SBRDF_PARITY_MIRROR 99
 
-// Fast normalizations (fast_norm.hpp / fast_norm.glsl): parity_fast_norm.comp
+// Fast normalizations (fast_norm.hpp / fast_norm.glsl) and the fitted conversions
+// (conversion.hpp / conversion.glsl; inputs x, model id, conversion kind): parity_fast_norm.comp
+#define SBRDF_PARITY_CONVERSION_FAST 120
 
 // Importance sampling (sampling.hpp / sampling.glsl): parity_sampling.comp. Multi-output ids
 // write their struct members in declaration order (sample_result: L.x, L.y, L.z, pdf, weight,
