@@ -6,6 +6,7 @@ SCHLICKBRDF_PACKAGES=(
   catch2 libboost-math-dev                   # tests (Boost.Math: quadrature oracle only)
   gnuplot-nox                                # report plots
   glslang-tools libvulkan-dev mesa-vulkan-drivers vulkan-validationlayers  # GLSL twins on lavapipe
+  libegl-dev libgles-dev libegl-mesa0 libgl1-mesa-dri   # GLSL ES twins on llvmpipe (EGL surfaceless)
   libbenchmark-dev                           # schlickbrdf_bench
   libstb-dev libglfw3-dev xvfb xauth         # examples: PNG output, the viewer under xvfb-run
   clang libclang-rt-14-dev                   # sanitizer build and libFuzzer
