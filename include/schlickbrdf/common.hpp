@@ -98,12 +98,21 @@ inline constexpr T specularity_min = T(1e-6);
 template <class T>
 inline constexpr T specularity_max = T(1e10);
 
+namespace detail {
+// x clamped into [lo, hi] with selects; NaN maps to lo (through greater_than, so also under
+// -ffast-math): the clamp of every parameter range (clamp_specularity, ggx_clamp_alpha).
+template <class T>
+SBRDF_FUNC T clamp_to(T x, T lo, T hi) {
+  T m = greater_than(x, lo) ? x : lo;
+  return m < hi ? m : hi;
+}
+}  // namespace detail
+
 // Clamps n into [specularity_min, specularity_max] with selects; NaN maps to the minimum.
 template <class T>
 SBRDF_FUNC T clamp_specularity(T n) {
   check_floating<T>();
-  T m = detail::greater_than(n, specularity_min<T>) ? n : specularity_min<T>;
-  return m < specularity_max<T> ? m : specularity_max<T>;
+  return detail::clamp_to(n, specularity_min<T>, specularity_max<T>);
 }
 
 // 1/sqrt(2): the lower end of u = N.H at normal incidence (theta_v = pi/2 gives H at pi/4).

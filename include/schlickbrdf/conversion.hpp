@@ -382,8 +382,7 @@ template <class T>
 T conversion_fast(model m, conversion_kind kind, T x) {
   check_floating<T>();
   const bool alpha_in = kind == conversion_kind::specularity_from_ggx_alpha;
-  T xc = alpha_in ? (x > ggx_alpha_min<T> ? x : ggx_alpha_min<T>) : clamp_specularity(x);
-  xc = alpha_in && !(xc < ggx_alpha_max<T>) ? ggx_alpha_max<T> : xc;
+  const T xc = alpha_in ? ggx_clamp_alpha(x) : clamp_specularity(x);
   for (const conversion_fit& f : conversion_fits)
     if (f.m == m && f.kind == kind) return conversion_fit_eval(f, xc);
   return T(-1);

@@ -42,8 +42,8 @@ inline constexpr T ggx_alpha_max = T(1);
 // float.
 template <class T>
 SBRDF_FUNC T ggx_clamp_alpha(T alpha) {
-  T a = alpha > ggx_alpha_min<T> ? alpha : ggx_alpha_min<T>;
-  return a < ggx_alpha_max<T> ? a : ggx_alpha_max<T>;
+  check_floating<T>();
+  return detail::clamp_to(alpha, ggx_alpha_min<T>, ggx_alpha_max<T>);
 }
 
 // Filament's D_GGX: a = N.H alpha, k = alpha / (1 - (N.H)^2 + a^2), D = k^2 / pi.

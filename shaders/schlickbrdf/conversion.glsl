@@ -50,8 +50,7 @@ SBRDF_HIGHP float sbrdf_conversion_fit(SBRDF_HIGHP float x, SBRDF_HIGHP float sl
 // C++ conversion_fast: x clamped like there, then the model's fit of that kind.
 SBRDF_HIGHP float sbrdf_conversion_fast(SBRDF_HIGHP int m, SBRDF_HIGHP int kind, SBRDF_HIGHP float x) {
   bool alpha_in = kind == SBRDF_CONVERSION_KIND_SPECULARITY_FROM_GGX_ALPHA;
-  SBRDF_HIGHP float xc = alpha_in ? (x > sbrdf_ggx_alpha_min ? x : sbrdf_ggx_alpha_min) : sbrdf_clamp_specularity(x);
-  xc = alpha_in && !(xc < sbrdf_ggx_alpha_max) ? sbrdf_ggx_alpha_max : xc;
+  SBRDF_HIGHP float xc = alpha_in ? sbrdf_ggx_clamp_alpha(x) : sbrdf_clamp_specularity(x);
   return sbrdf_conversion_fast_fit(m, kind, xc);
 }
 
