@@ -116,7 +116,7 @@ std::vector<float> make_inputs() {
     row[2] = float(2 * unit(gen) - 1);
     row[3] = n;
     row[4] = sb::modified_schlick_norm(n);
-    row[5] = float(std::exp(std::log(1.4142135623730951e-5) * unit(gen)));
+    row[5] = float(std::exp(std::log(sb::ggx_alpha_min<double>) * unit(gen)));
   }
   return in;
 }
