@@ -108,8 +108,9 @@ def fit_direction(program, model, kind, src, dst, slope, lo, hi):
 
 def responsive_top(program, model, ref, slope):
     """The largest n of the grid in [N_LO, N_HI] below which the model's equivalent still moves:
-    the saturated tail (steps with |d ln x / d ln n| < MIN_RESPONSE |slope|, slope the asymptote's
-    power of the inverse) is cut off; a slow start at small n is not."""
+    the saturated tail (steps with |d ln x / d ln n| < MIN_RESPONSE / |slope|, slope the asymptote's
+    power of the inverse, so 1 / |slope| is the forward map's own asymptotic log-slope) is cut
+    off; a slow start at small n is not."""
     ns = [N_LO * (N_HI / N_LO) ** (i / (RESPONSE_GRID - 1)) for i in range(RESPONSE_GRID)]
     lx = [math.log(convert(program, model, n, ref)) for n in ns]
     for i in range(RESPONSE_GRID - 1, 0, -1):
