@@ -24,6 +24,7 @@ endif()
 catch_discover_tests(schlickbrdf_tests)
 
 add_subdirectory(glsl)
+add_subdirectory(parity)
 add_subdirectory(gles)
 add_subdirectory(vulkan)
 add_subdirectory(fast_math)

@@ -88,24 +88,11 @@
 #include "common.hpp"
 #include "detail/sampling_math.hpp"
 #include "models.hpp"
+#include "vector.hpp"  // detail::dot3
 
 #include "detail/fp_push.hpp"
 
 namespace schlickbrdf {
-
-// ---------------------------------------------------------------------------------------------
-// Helpers
-
-namespace detail {
-
-// a.b summed as (a.x b.x + a.y b.y) + a.z b.z, written out so both twins round alike (glm::dot
-// does the same; GLSL's built-in dot() rounds as the driver likes).
-template <class T, glm::qualifier Q>
-SBRDF_FUNC T dot3(const glm::vec<3, T, Q>& a, const glm::vec<3, T, Q>& b) {
-  return a.x * b.x + a.y * b.y + a.z * b.z;
-}
-
-}  // namespace detail
 
 // Orthonormal basis (b1, b2) completing the unit vector n to a right-handed frame (b1 x b2 = n).
 // Duff, Burgess, Christensen, Hery, Kensler, Liani, Villemin 2017, "Building an Orthonormal Basis,

@@ -6,10 +6,6 @@
 //    131,072 GGX results differ by an ulp), so there the results are held to kEs310RelTol only.
 // Exit 0: both hold; 1: a mismatch, or no device where GLES is required
 // (SCHLICKBRDF_REQUIRE_GLES=1); 77: no EGL/GLES device (skipped).
-#include <EGL/egl.h>
-#include <EGL/eglext.h>
-#include <GLES3/gl31.h>
-
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
@@ -24,7 +20,11 @@
 #include <schlickbrdf/ggx.hpp>
 #include <schlickbrdf/models.hpp>
 
+#include "gles_context.hpp"
+
 namespace sb = schlickbrdf;
+using schlickbrdf::gles_test::build_program;
+using schlickbrdf::gles_test::make_context;
 
 namespace {
 
@@ -48,21 +48,6 @@ int no_device(const std::string& why) {
   return gles_required() ? 1 : kSkip;
 }
 
-// An ES 3.1 context on EGL's surfaceless platform (Mesa), current on this thread; "" or the reason.
-std::string make_context() {
-  auto get_display = reinterpret_cast<PFNEGLGETPLATFORMDISPLAYEXTPROC>(eglGetProcAddress("eglGetPlatformDisplayEXT"));
-  if (get_display == nullptr) return "eglGetPlatformDisplayEXT missing";
-  EGLDisplay d = get_display(EGL_PLATFORM_SURFACELESS_MESA, EGL_DEFAULT_DISPLAY, nullptr);
-  EGLint major = 0, minor = 0;
-  if (d == EGL_NO_DISPLAY || !eglInitialize(d, &major, &minor)) return "eglInitialize failed (surfaceless platform)";
-  if (!eglBindAPI(EGL_OPENGL_ES_API)) return "eglBindAPI(EGL_OPENGL_ES_API) failed";
-  const EGLint attribs[] = {EGL_CONTEXT_MAJOR_VERSION, 3, EGL_CONTEXT_MINOR_VERSION, 1, EGL_NONE};
-  EGLContext c = eglCreateContext(d, EGL_NO_CONFIG_KHR, EGL_NO_CONTEXT, attribs);
-  if (c == EGL_NO_CONTEXT) return "no ES 3.1 context (EGL_KHR_no_config_context)";
-  if (!eglMakeCurrent(d, EGL_NO_SURFACE, EGL_NO_SURFACE, c)) return "eglMakeCurrent without a surface failed";
-  return "";
-}
-
 // The compute shader: the amalgamation after the user's usual mediump defaults, two outputs per row.
 std::string shader_source(const std::string& version, const std::string& library) {
   return "#version " + version + " es\nprecision mediump float;\nprecision mediump int;\n" + library +
@@ -75,30 +60,6 @@ std::string shader_source(const std::string& version, const std::string& library
          "  r[2u * i] = sbrdf_modified_schlick_brdf(a[k], a[k + 1u], a[k + 2u], a[k + 3u], a[k + 4u]);\n"
          "  r[2u * i + 1u] = sbrdf_ggx_brdf(a[k], a[k + 1u], a[k + 2u], a[k + 5u]);\n"
          "}\n";
-}
-
-// "" or the compile / link log.
-std::string build_program(const std::string& src, GLuint& program) {
-  GLuint sh = glCreateShader(GL_COMPUTE_SHADER);
-  const char* p = src.c_str();
-  glShaderSource(sh, 1, &p, nullptr);
-  glCompileShader(sh);
-  GLint ok = 0;
-  glGetShaderiv(sh, GL_COMPILE_STATUS, &ok);
-  std::vector<char> log(8192);
-  if (!ok) {
-    glGetShaderInfoLog(sh, GLsizei(log.size()), nullptr, log.data());
-    return std::string("compile: ") + log.data();
-  }
-  program = glCreateProgram();
-  glAttachShader(program, sh);
-  glLinkProgram(program);
-  glGetProgramiv(program, GL_LINK_STATUS, &ok);
-  if (!ok) {
-    glGetProgramInfoLog(program, GLsizei(log.size()), nullptr, log.data());
-    return std::string("link: ") + log.data();
-  }
-  return "";
 }
 
 // Seeded rows: cosines over [-0.2, 1] (some below the horizon), n log-uniform on [1e-3, 1e4] with
@@ -161,9 +122,9 @@ int count_mismatches(const char* version, double rel_tol, const std::vector<floa
     }
   }
   std::printf("gles_compute_device: GLSL ES %s, %d inputs; %s the C++ float twin: modified_schlick_brdf %d, "
-              "ggx_brdf %d (%s, %s)\n",
-              version, kInputs, rel_tol > 0 ? "beyond 2^-20 relative of" : "not bit-identical to", bad[0], bad[1], reinterpret_cast<const char*>(glGetString(GL_VERSION)),
-              reinterpret_cast<const char*>(glGetString(GL_RENDERER)));
+              "ggx_brdf %d (%s)\n",
+              version, kInputs, rel_tol > 0 ? "beyond 2^-20 relative of" : "not bit-identical to", bad[0], bad[1],
+              schlickbrdf::gles_test::describe_context().c_str());
   return bad[0] + bad[1];
 }
 
@@ -181,7 +142,7 @@ int main(int argc, char** argv) {
     std::fprintf(stderr, "gles_compute_device: cannot read %s\n", argv[1]);
     return 1;
   }
-  const std::string context = make_context();
+  const std::string context = make_context(3, 1);
   if (!context.empty()) return no_device(context);
   const std::vector<float> in = make_inputs();
   int failures = 0;

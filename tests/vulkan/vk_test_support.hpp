@@ -18,6 +18,7 @@
 #include <cstring>
 #include <string>
 
+#include "parity_suite.hpp"
 #include "vk_compute.hpp"
 
 // Workgroup size of every test shader; CMake defines it once for both the GLSL (glslang -D) and
@@ -37,19 +38,8 @@ void note_skipped();
 
 inline uint32_t groups_for(std::size_t items) { return dispatch_groups(items, SBRDF_LOCAL_SIZE); }
 
-// Distance in units in the last place between two floats: 0 for bit-identical values and for
-// +0 vs -0; UINT32_MAX when either is NaN (NaN never matches, not even itself).
-inline uint32_t ulp_distance(float a, float b) {
-  if (a != a || b != b) return UINT32_MAX;
-  int32_t ia, ib;
-  std::memcpy(&ia, &a, sizeof ia);
-  std::memcpy(&ib, &b, sizeof ib);
-  // Map the sign-magnitude bit patterns onto a monotonic integer line.
-  const int64_t la = ia < 0 ? int64_t(INT32_MIN) - ia : ia;
-  const int64_t lb = ib < 0 ? int64_t(INT32_MIN) - ib : ib;
-  const int64_t d = la > lb ? la - lb : lb - la;
-  return d > int64_t(UINT32_MAX) ? UINT32_MAX : static_cast<uint32_t>(d);
-}
+// ulp_distance(a, b): the parity suite's (tests/parity/parity_suite.hpp).
+using schlickbrdf::parity::ulp_distance;
 
 }  // namespace schlickbrdf::gpu::test
 

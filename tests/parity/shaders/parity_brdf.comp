@@ -2,7 +2,7 @@
 // GLSL parity suite, group "brdf": every <model>_brdf(NoL, NoV, LoV, n, coef), the runtime
 // dispatch sbrdf_brdf and the GGX reference. Inputs NoL, NoV, LoV, n, coef (then the model id for
 // SBRDF_PARITY_BRDF); for GGX the fourth input is alpha (N.H is the first for the distribution).
-// C++ twin: parity_eval_brdf() in tests/vulkan/parity_functions.hpp.
+// C++ twin: parity_eval_brdf() in tests/parity/parity_functions.hpp.
 #extension GL_GOOGLE_include_directive : require
 
 #include "schlickbrdf.glsl"
@@ -10,7 +10,7 @@
 
 float parity_eval(uint fn, uint i) {
   float NoL = arg(i, 0u), NoV = arg(i, 1u), LoV = arg(i, 2u), n = arg(i, 3u), coef = arg(i, 4u);
-  switch (fn) {
+  switch (int(fn)) {  // int: the ids are int literals (GLSL ES wants case labels of the switch type)
 #define PARITY_BRDF(name, id, lobe, param, has_exact, has_series, has_paper, has_blinn8, has_numeric, has_fast, default_method, citation) \
     case SBRDF_PARITY_BRDF_OF(id): return sbrdf_##name##_brdf(NoL, NoV, LoV, n, coef);
     SBRDF_MODEL_LIST(PARITY_BRDF)

@@ -2,7 +2,7 @@
 // GLSL parity suite, group "sampling": sampling.glsl (the helpers with their own twin, the lobe
 // draws and densities, and the model dispatchers sbrdf_sample / sbrdf_pdf / sbrdf_pdf_vec, which
 // run every per-model path). Inputs per id: see parity_ids.h and sampling_cases() in
-// test_glsl_parity.cpp. C++ twin: parity_eval_sampling() in tests/vulkan/parity_functions.hpp.
+// test_glsl_parity.cpp. C++ twin: parity_eval_sampling() in tests/parity/parity_functions.hpp.
 #extension GL_GOOGLE_include_directive : require
 
 #include "schlickbrdf.glsl"
@@ -28,7 +28,7 @@ void main() {
   uint i;
   if (!parity_begin(i)) return;
   uint fn = parity_job.fn;
-  switch (fn) {
+  switch (int(fn)) {  // int: the ids are int literals (GLSL ES wants case labels of the switch type)
     case SBRDF_PARITY_EXPREL: parity_store(i, 0u, sbrdf_exprel(arg(i, 0u))); return;
     case SBRDF_PARITY_LOG_RATIO: parity_store(i, 0u, sbrdf_log_ratio(arg(i, 0u), arg(i, 1u))); return;
     case SBRDF_PARITY_ORTHONORMAL_BASIS: {

@@ -2,9 +2,9 @@
 // GLSL parity suite, group "constants": every named constant of the GLSL twins, the sizes of the
 // lists they were expanded from (model_list.inc), and per model id (one past the end included)
 // the lobe and parametrization the GLSL dispatch picks, sbrdf_supports over all (model, method)
-// pairs and sbrdf_method_bit, written to the results in the order test_glsl_parity.cpp's
-// "constants" case expects, which compares them bit for bit with the C++ expansion of the same
-// list.
+// pairs and sbrdf_method_bit, written to the results in the order check_constants()
+// (tests/parity/parity_suite.cpp) expects, which compares them bit for bit with the C++ expansion
+// of the same list.
 #extension GL_GOOGLE_include_directive : require
 
 #include "schlickbrdf.glsl"

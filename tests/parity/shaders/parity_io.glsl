@@ -1,17 +1,25 @@
 // Buffers shared by the parity shaders (parity_*.comp). One dispatch evaluates every function of
-// a group: workgroup row gl_WorkGroupID.y runs job y of the job table. C++ side: parity_job and
-// run_group() in tests/vulkan/test_glsl_parity.cpp.
+// a group: workgroup row gl_WorkGroupID.y runs job y of the job table. C++ side: parity_job
+// (tests/parity/parity_suite.hpp) and run_group() in parity_suite.cpp.
 //   binding 0: the inputs of all jobs; job y reads `arity` floats per input from arg_offset
 //              (integers such as a model id are stored as exact float values, read with int())
 //   binding 1: the results; job y writes `out_arity` floats per input from out_offset
 //   binding 2: the job table
 // Every parity shader defines `float parity_eval(uint fn, uint i)` (or stores results itself).
 // An id the shader does not know yields NaN.
+// SBRDF_PARITY_GLES (the GLSL ES 3.20 build of tests/parity/es_shader.cmake): OpenGL bindings
+// (no descriptor set) and no subgroup extension.
 
 #ifndef SBRDF_PARITY_IO_GLSL
 #define SBRDF_PARITY_IO_GLSL
 
 #include "parity_ids.h"
+
+#ifdef SBRDF_PARITY_GLES
+#define SBRDF_PARITY_SET
+#else
+#define SBRDF_PARITY_SET set = 0,
+#endif
 
 // The one model list (staged with the GLSL twins) and a 0/1-column test for its X-macros: the
 // parity shaders are Vulkan GLSL 450, whose preprocessor pastes (##), unlike GLSL ES. A row has 12
@@ -21,9 +29,11 @@
 #define SBRDF_PARITY_IF_1(yes) yes
 #define SBRDF_PARITY_IF(flag, yes) SBRDF_PARITY_IF_##flag(yes)
 
+#ifndef SBRDF_PARITY_GLES
 #extension GL_KHR_shader_subgroup_ballot : require
+#endif
 
-// SBRDF_LOCAL_SIZE comes from tests/vulkan/CMakeLists.txt (glslang -D), as for the C++ side.
+// SBRDF_LOCAL_SIZE comes from tests/parity/CMakeLists.txt (glslang -D), as for the runners.
 layout(local_size_x = SBRDF_LOCAL_SIZE) in;
 
 struct ParityJob {
@@ -37,9 +47,9 @@ struct ParityJob {
   uint pad1;
 };
 
-layout(std430, set = 0, binding = 0) restrict readonly buffer ParityArgs { float parity_args[]; };
-layout(std430, set = 0, binding = 1) writeonly buffer ParityResults { float parity_results[]; };
-layout(std430, set = 0, binding = 2) restrict readonly buffer ParityJobs { ParityJob parity_jobs[]; };
+layout(std430, SBRDF_PARITY_SET binding = 0) restrict readonly buffer ParityArgs { float parity_args[]; };
+layout(std430, SBRDF_PARITY_SET binding = 1) writeonly buffer ParityResults { float parity_results[]; };
+layout(std430, SBRDF_PARITY_SET binding = 2) restrict readonly buffer ParityJobs { ParityJob parity_jobs[]; };
 
 ParityJob parity_job;  // this invocation's job (private)
 
@@ -50,9 +60,13 @@ vec3 varg(uint i, uint k) { return vec3(arg(i, k), arg(i, k + 1u), arg(i, k + 2u
 // Loads the job of this workgroup row; false when this invocation has no input.
 // subgroupBroadcastFirst makes the job provably uniform (a subgroup never spans two workgroups
 // here), so the driver branches on the function id instead of running every case under a mask:
-// on lavapipe that is 14x faster for the norms group.
+// on lavapipe that is 14x faster for the norms group. GLSL ES has no subgroup built-ins.
 bool parity_begin(out uint i) {
+#ifdef SBRDF_PARITY_GLES
+  uint row = gl_WorkGroupID.y;
+#else
   uint row = subgroupBroadcastFirst(gl_WorkGroupID.y);
+#endif
   parity_job = parity_jobs[row];
   i = gl_GlobalInvocationID.x;
   return i < parity_job.count;

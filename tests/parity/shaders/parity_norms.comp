@@ -1,7 +1,7 @@
 #version 450
 // GLSL parity suite, group "norms": every normalization, moment and energy, the Gaussian
 // helpers, and the norm / norm_analytic dispatch of models.glsl. C++ twin: parity_eval_norms()
-// in tests/vulkan/parity_functions.hpp.
+// in tests/parity/parity_functions.hpp.
 #extension GL_GOOGLE_include_directive : require
 
 #include "schlickbrdf.glsl"
@@ -9,7 +9,7 @@
 
 float parity_eval(uint fn, uint i) {
   float n = arg(i, 0u);
-  switch (fn) {
+  switch (int(fn)) {  // int: the ids are int literals (GLSL ES wants case labels of the switch type)
     case SBRDF_PARITY_MODIFIED_SCHLICK_MOMENT: return sbrdf_modified_schlick_moment(n);
     case SBRDF_PARITY_MODIFIED_SCHLICK_HALF_MOMENT: return sbrdf_modified_schlick_half_moment(n);
     case SBRDF_PARITY_SCHLICK_MOMENT: return sbrdf_schlick_moment(n);

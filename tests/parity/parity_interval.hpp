@@ -25,7 +25,7 @@
 //                     inputs likewise (input())
 //
 //  lvp_float = basic_vk_float<rules::lavapipe>: lavapipe 22.3.6 as measured (check 1; the probe
-//  test case in test_glsl_parity.cpp re-measures every constant below on each run).
+//  test case of each parity runner, check_driver_model, re-measures every constant below).
 //   + - * / sqrt      correctly rounded to nearest (docs/gpu-precision.md; the 0-ULP results confirm it), so a
 //                     computation without transcendental functions is a point equal to C++ float
 //   exp2              within lavapipe_model::exp2_ulp of the exact result; results below

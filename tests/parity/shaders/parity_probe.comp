@@ -7,7 +7,7 @@
 
 float parity_eval(uint fn, uint i) {
   float x = arg(i, 0u), y = arg(i, 1u);
-  switch (fn) {
+  switch (int(fn)) {  // int: the ids are int literals (GLSL ES wants case labels of the switch type)
     case SBRDF_PARITY_PROBE_EXP: return exp(x);
     case SBRDF_PARITY_PROBE_EXP2: return exp2(x);
     case SBRDF_PARITY_PROBE_LOG: return log(x);

@@ -1,6 +1,6 @@
 #pragma once
 // The C++ side of the GLSL parity shaders: parity_eval<T>(fn, args) evaluates the C++ function
-// with id fn (tests/vulkan/shaders/parity_ids.h) on the inputs of one invocation, exactly as the
+// with id fn (tests/parity/shaders/parity_ids.h) on the inputs of one invocation, exactly as the
 // shader's switch does for the GLSL twin. T = float is the transcription reference, T = double
 // the accuracy reference, T = parity::vk_float the set of results the Vulkan rules allow and
 // T = parity::lvp_float the set of results lavapipe's measured behaviour allows.
@@ -46,19 +46,6 @@ gk15_result<basic_vk_float<R>> gauss_kronrod15(F&& f, basic_vk_float<R> a, basic
 #include "shaders/parity_ids.h"
 
 namespace schlickbrdf::parity {
-
-// One entry of the job table of a parity dispatch (parity_io.glsl's ParityJob, std430: 32 bytes).
-struct parity_job {
-  std::uint32_t fn;
-  std::uint32_t arity;
-  std::uint32_t out_arity;
-  std::uint32_t count;
-  std::uint32_t arg_offset;
-  std::uint32_t out_offset;
-  std::uint32_t pad0;
-  std::uint32_t pad1;
-};
-static_assert(sizeof(parity_job) == 32, "parity_job must match the std430 layout of ParityJob");
 
 // A buffer float as the shader sees it: the value itself, or for an interval type an input
 // interval (under the Vulkan rules a subnormal may be flushed on use).

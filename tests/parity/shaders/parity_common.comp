@@ -1,14 +1,14 @@
 #version 450
 // GLSL parity suite, group "common": the helpers of common.glsl and the rational moment.
 // Selected by the push-constant function id (parity_ids.h); C++ twin: parity_eval_common() in
-// tests/vulkan/parity_functions.hpp.
+// tests/parity/parity_functions.hpp.
 #extension GL_GOOGLE_include_directive : require
 
 #include "schlickbrdf/common.glsl"
 #include "parity_io.glsl"
 
 float parity_eval(uint fn, uint i) {
-  switch (fn) {
+  switch (int(fn)) {  // int: the ids are int literals (GLSL ES wants case labels of the switch type)
     case SBRDF_PARITY_SATURATE: return sbrdf_saturate(arg(i, 0u));
     case SBRDF_PARITY_NONNEGATIVE: return sbrdf_nonnegative(arg(i, 0u));
     case SBRDF_PARITY_CLAMP_SPECULARITY: return sbrdf_clamp_specularity(arg(i, 0u));

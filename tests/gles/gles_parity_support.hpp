@@ -1,0 +1,12 @@
+#pragma once
+// What the GLES parity runner's main (gles_parity_main.cpp) and its tests
+// (test_gles_parity.cpp) share.
+
+namespace schlickbrdf::gles_test {
+
+// ctest's SKIP_RETURN_CODE (tests/gles/CMakeLists.txt); 77 is the automake convention.
+constexpr int kSkipReturnCode = 77;
+// True once a test case was skipped for lack of a device.
+bool skipped();
+
+}  // namespace schlickbrdf::gles_test
