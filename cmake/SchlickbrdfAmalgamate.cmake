@@ -1,5 +1,5 @@
 # Writes the single-file amalgamation of the GLSL twins, for OpenGL and other users without
-# #include support:
+# #include support (and of their HLSL form, from schlickbrdf.hlsl):
 #
 #   cmake -DINPUT=<shaders/schlickbrdf.glsl> -DOUTPUT=<schlickbrdf_all.glsl> -P SchlickbrdfAmalgamate.cmake
 #
@@ -64,8 +64,13 @@ endfunction()
 get_filename_component(_sbrdf_name "${INPUT}" NAME)
 _sbrdf_inline("${_sbrdf_input}")
 set(_sbrdf_header "// Generated from ${_sbrdf_name} by cmake/SchlickbrdfAmalgamate.cmake. Do not edit.\n")
-string(APPEND _sbrdf_header "// The schlickbrdf GLSL twins in one file, #includes inlined once each in dependency order.\n")
-string(APPEND _sbrdf_header "// No #version line: paste this after your own (OpenGL GLSL >= 3.30 core, or Vulkan GLSL).\n\n")
+if(_sbrdf_name MATCHES "[.]hlsl$")
+  string(APPEND _sbrdf_header "// The schlickbrdf HLSL twins in one file, #includes inlined once each in dependency order.\n")
+  string(APPEND _sbrdf_header "// Paste or #include it into your HLSL (Shader Model 5 / 6 style).\n\n")
+else()
+  string(APPEND _sbrdf_header "// The schlickbrdf GLSL twins in one file, #includes inlined once each in dependency order.\n")
+  string(APPEND _sbrdf_header "// No #version line: paste this after your own (OpenGL GLSL >= 3.30 core, or Vulkan GLSL).\n\n")
+endif()
 # Written through a temporary so that an unchanged amalgamation keeps its time stamp.
 file(WRITE "${OUTPUT}.tmp" "${_sbrdf_header}${_sbrdf_text}")
 configure_file("${OUTPUT}.tmp" "${OUTPUT}" COPYONLY)

@@ -1,6 +1,7 @@
 # Install rules of the header-only package (included from CMakeLists.txt when SCHLICKBRDF_INSTALL):
 #   include/schlickbrdf/                  the headers
-#   share/schlickbrdf/shaders/            the GLSL twins and schlickbrdf_all.glsl
+#   share/schlickbrdf/shaders/            the GLSL twins, schlickbrdf_all.glsl, the HLSL prelude
+#                                         schlickbrdf.hlsl and schlickbrdf_all.hlsl
 #   share/cmake/schlickbrdf/              CMake package (architecture independent: no lib/)
 #   share/pkgconfig/schlickbrdf.pc        pkg-config file (Requires: glm)
 #   share/doc/schlickbrdf/                LICENSE, README.md, CHANGELOG.md
@@ -16,7 +17,8 @@ set(_sbrdf_docdir "${CMAKE_INSTALL_DATAROOTDIR}/doc/schlickbrdf")
 
 install(TARGETS schlickbrdf EXPORT schlickbrdfTargets)
 install(DIRECTORY "${PROJECT_SOURCE_DIR}/include/schlickbrdf" DESTINATION "${CMAKE_INSTALL_INCLUDEDIR}")
-install(DIRECTORY "${SCHLICKBRDF_SHADER_DIR}/" DESTINATION "${_sbrdf_shaderdir}" FILES_MATCHING PATTERN "*.glsl" PATTERN "*.inc")
+install(DIRECTORY "${SCHLICKBRDF_SHADER_DIR}/" DESTINATION "${_sbrdf_shaderdir}" FILES_MATCHING PATTERN "*.glsl" PATTERN "*.hlsl"
+        PATTERN "*.inc")
 install(FILES "${PROJECT_SOURCE_DIR}/LICENSE" "${PROJECT_SOURCE_DIR}/README.md" "${PROJECT_SOURCE_DIR}/CHANGELOG.md"
         DESTINATION "${_sbrdf_docdir}")
 install(EXPORT schlickbrdfTargets NAMESPACE schlickbrdf:: DESTINATION "${SCHLICKBRDF_INSTALL_CMAKEDIR}")

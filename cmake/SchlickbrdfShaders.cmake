@@ -3,8 +3,10 @@
 #   sbrdf_add_spirv_header(<target>
 #     OUTPUT_DIR <dir>              # where the headers go; put on <target>'s include path
 #     [INCLUDE_DIRS <dir>...]       # glslangValidator -I<dir> for #include "..."
-#     SHADERS <file.comp>...        # stage from the extension (.comp, .vert, ...)
-#     [DEFINES <NAME[=VALUE]>...])  # glslangValidator -D<...>, same for every shader of the call
+#     SHADERS <file.comp>...        # stage from the extension (.comp, .vert, ..., .comp.hlsl)
+#     [DEFINES <NAME[=VALUE]>...]   # glslangValidator -D<...>, same for every shader of the call
+#     [HLSL_ENTRY <function>])      # the shaders are HLSL (glslang's HLSL front end); <function>
+#                                   # is their entry point, named "main" in the SPIR-V
 #
 # For each shader foo.comp this generates <dir>/foo_comp_spv.h, which declares
 #   const uint32_t foo_comp_spv[];         // the SPIR-V words (glslangValidator --vn)
@@ -20,7 +22,7 @@
 include_guard(GLOBAL)
 
 function(sbrdf_add_spirv_header target)
-  cmake_parse_arguments(PARSE_ARGV 1 arg "" "OUTPUT_DIR" "INCLUDE_DIRS;SHADERS;DEFINES")
+  cmake_parse_arguments(PARSE_ARGV 1 arg "" "OUTPUT_DIR;HLSL_ENTRY" "INCLUDE_DIRS;SHADERS;DEFINES")
   if(arg_UNPARSED_ARGUMENTS)
     message(FATAL_ERROR "sbrdf_add_spirv_header(${target}): unknown arguments: ${arg_UNPARSED_ARGUMENTS}")
   endif()
@@ -39,6 +41,9 @@ function(sbrdf_add_spirv_header target)
 
   # Absolute -I paths make the depfile paths absolute too, whatever the working directory.
   set(flags -V --target-env vulkan1.1 --spirv-val --quiet)
+  if(arg_HLSL_ENTRY)
+    list(APPEND flags -D -e main --source-entrypoint "${arg_HLSL_ENTRY}")
+  endif()
   foreach(dir IN LISTS arg_INCLUDE_DIRS)
     get_filename_component(dir "${dir}" ABSOLUTE BASE_DIR "${CMAKE_CURRENT_SOURCE_DIR}")
     list(APPEND flags "-I${dir}")

@@ -1,12 +1,14 @@
 # The GLSL twins as a user's shader compiler sees them, in the installed layout: a staging folder
-# with a copy of every .glsl under shaders/ and the generated single-file amalgamation
-# schlickbrdf_all.glsl (for OpenGL without #include support). Both are made at configure time, so
+# with a copy of every .glsl (and the HLSL prelude schlickbrdf.hlsl) under shaders/ and the
+# generated single-file amalgamations schlickbrdf_all.glsl (for OpenGL without #include support)
+# and schlickbrdf_all.hlsl. Both are made at configure time, so
 # `cmake --install` works right after configure and SCHLICKBRDF_SHADER_DIR names a complete
 # folder in every way the library is consumed (installed, add_subdirectory, FetchContent).
 # The GLSL compile tests (tests/glsl, added from tests/CMakeLists.txt) read the staged list from
 # the global property SCHLICKBRDF_GLSL_STAGED.
 
-file(GLOB_RECURSE SBRDF_GLSL_SOURCES CONFIGURE_DEPENDS "${CMAKE_CURRENT_SOURCE_DIR}/*.glsl")
+file(GLOB_RECURSE SBRDF_GLSL_SOURCES CONFIGURE_DEPENDS "${CMAKE_CURRENT_SOURCE_DIR}/*.glsl"
+     "${CMAKE_CURRENT_SOURCE_DIR}/*.hlsl")
 file(GLOB_RECURSE SBRDF_GLSL_TEMPLATES CONFIGURE_DEPENDS "${CMAKE_CURRENT_SOURCE_DIR}/*.glsl.in")
 set(_stage "${PROJECT_BINARY_DIR}/share/schlickbrdf/shaders")
 set(_model_list "${PROJECT_SOURCE_DIR}/include/schlickbrdf/model_list.inc")
@@ -38,21 +40,27 @@ set(SBRDF_GLSL_STAGED "${_staged}")
 list(FILTER SBRDF_GLSL_STAGED INCLUDE REGEX "[.]glsl$")
 set_property(GLOBAL PROPERTY SCHLICKBRDF_GLSL_STAGED "${SBRDF_GLSL_STAGED}")
 set(SBRDF_GLSL_AMALGAMATION "${_stage}/schlickbrdf_all.glsl")
-file(GLOB_RECURSE _old "${_stage}/*.glsl" "${_stage}/*.inc")
+file(GLOB_RECURSE _old "${_stage}/*.glsl" "${_stage}/*.hlsl" "${_stage}/*.inc")
 foreach(_f IN LISTS _old)
-  if(NOT _f IN_LIST _staged AND NOT _f STREQUAL SBRDF_GLSL_AMALGAMATION)
+  if(NOT _f IN_LIST _staged AND NOT _f STREQUAL SBRDF_GLSL_AMALGAMATION AND NOT _f STREQUAL SBRDF_HLSL_AMALGAMATION)
     file(REMOVE "${_f}")
   endif()
 endforeach()
 
 set(_amalgamate "${PROJECT_SOURCE_DIR}/cmake/SchlickbrdfAmalgamate.cmake")
-execute_process(
-  COMMAND "${CMAKE_COMMAND}" "-DINPUT=${_stage}/schlickbrdf.glsl" "-DOUTPUT=${SBRDF_GLSL_AMALGAMATION}"
-          -P "${_amalgamate}"
-  RESULT_VARIABLE _rc)
-if(_rc)
-  message(FATAL_ERROR "schlickbrdf: amalgamating the GLSL twins failed (${_rc})")
-endif()
+# The same for HLSL: schlickbrdf_all.hlsl, the HLSL prelude with the GLSL twins inlined.
+set(SBRDF_HLSL_AMALGAMATION "${_stage}/schlickbrdf_all.hlsl")
+foreach(_pair "schlickbrdf.glsl|${SBRDF_GLSL_AMALGAMATION}" "schlickbrdf.hlsl|${SBRDF_HLSL_AMALGAMATION}")
+  string(REPLACE "|" ";" _pair "${_pair}")
+  list(GET _pair 0 _in)
+  list(GET _pair 1 _out)
+  execute_process(
+    COMMAND "${CMAKE_COMMAND}" "-DINPUT=${_stage}/${_in}" "-DOUTPUT=${_out}" -P "${_amalgamate}"
+    RESULT_VARIABLE _rc)
+  if(_rc)
+    message(FATAL_ERROR "schlickbrdf: amalgamating ${_in} failed (${_rc})")
+  endif()
+endforeach()
 set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS "${_amalgamate}")
 
 # The folder for glslangValidator -I, for users of the build tree: a cache entry so that it is

@@ -44,17 +44,31 @@
 #endif
 #endif
 
+// The two constructs GLSL and HLSL spell differently, as macros, so that one source compiles as
+// both (shaders/schlickbrdf.hlsl defines the HLSL spellings before including this file):
+// SBRDF_CONST starts a global constant (GLSL `const`; HLSL `static const`, since a global `const`
+// there is a uniform whose initializer is ignored), and a constant array is written
+// `SBRDF_ARRAY_BEGIN(float, N) a, b, ... SBRDF_ARRAY_END` (GLSL's constructor `float[N](a, b, ...)`,
+// which GLSL ES 3.00 needs: it has no `{...}` initializer lists; HLSL's `{a, b, ...}`).
+#ifndef SBRDF_CONST
+#define SBRDF_CONST const
+#endif
+#ifndef SBRDF_ARRAY_BEGIN
+#define SBRDF_ARRAY_BEGIN(type, size) type[size](
+#define SBRDF_ARRAY_END )
+#endif
+
 // pi to 21 significant digits; the literal rounds decimal -> double -> float exactly as C++
 // T(...) does, so both twins see the same constant (no f-suffixed literals here).
-const SBRDF_HIGHP float sbrdf_pi_v = 3.14159265358979323846;
+SBRDF_CONST SBRDF_HIGHP float sbrdf_pi_v = 3.14159265358979323846;
 
 // std::numeric_limits<float>::min() = FLT_MIN = 2^-126, the smallest normal float. GLSL has no
 // numeric_limits and no hex floats; 9 significant digits round-trip every float, so this literal
 // is exactly 2^-126.
-const SBRDF_HIGHP float sbrdf_float_min = 1.17549435e-38;
+SBRDF_CONST SBRDF_HIGHP float sbrdf_float_min = 1.17549435e-38;
 // std::numeric_limits<float>::epsilon() = FLT_EPSILON = 2^-23, written with enough digits to
 // round to exactly 2^-23.
-const SBRDF_HIGHP float sbrdf_float_epsilon = 1.1920929e-07;
+SBRDF_CONST SBRDF_HIGHP float sbrdf_float_epsilon = 1.1920929e-07;
 
 // Clamp to [0, 1] written as selects (not max/min): compilers turn these into blend
 // instructions, so loops over the lobes vectorize. The lower select comes first so that NaN
@@ -71,7 +85,7 @@ SBRDF_HIGHP float sbrdf_nonnegative(SBRDF_HIGHP float x) {
 }
 
 // The largest finite float, FLT_MAX = (2 - 2^-23) 2^127; 9 significant digits round to it exactly.
-const SBRDF_HIGHP float sbrdf_float_max = 3.40282347e38;
+SBRDF_CONST SBRDF_HIGHP float sbrdf_float_max = 3.40282347e38;
 
 // The specularity as a lobe uses it: max(n, 0) capped at the largest finite value, as selects.
 // NaN and n < 0 behave like n = 0; n = +infinity behaves like the largest finite n, so the lobe
@@ -87,8 +101,8 @@ SBRDF_HIGHP float sbrdf_lobe_specularity(SBRDF_HIGHP float n) {
 // and double. The closed forms are stated and tested on [1e-3, 1e8]; the wider domain keeps
 // their intermediate powers finite in float (x^3 with x = w / (C - n), b^2 with b ~ n).
 // Validation (C++ validate.hpp) rejects n outside it; evaluation clamps into it.
-const SBRDF_HIGHP float sbrdf_specularity_min = 1e-6;
-const SBRDF_HIGHP float sbrdf_specularity_max = 1e10;
+SBRDF_CONST SBRDF_HIGHP float sbrdf_specularity_min = 1e-6;
+SBRDF_CONST SBRDF_HIGHP float sbrdf_specularity_max = 1e10;
 
 // Clamps n into [specularity_min, specularity_max] with selects; NaN maps to the minimum.
 SBRDF_HIGHP float sbrdf_clamp_specularity(SBRDF_HIGHP float n) {
@@ -97,7 +111,7 @@ SBRDF_HIGHP float sbrdf_clamp_specularity(SBRDF_HIGHP float n) {
 }
 
 // 1/sqrt(2): the lower end of u = N.H at normal incidence (theta_v = pi/2 gives H at pi/4).
-const SBRDF_HIGHP float sbrdf_inv_sqrt2_v = 0.707106781186547524401;
+SBRDF_CONST SBRDF_HIGHP float sbrdf_inv_sqrt2_v = 0.707106781186547524401;
 
 // Floors a positive denominator at the smallest normal number: lobes divide by it, and the
 // floor keeps every quotient of a numerator in [0, 2] finite (2 / FLT_MIN = 1.7e38 < FLT_MAX)
@@ -197,11 +211,11 @@ bool sbrdf_above_horizon(SBRDF_HIGHP float NoL, SBRDF_HIGHP float NoV) {
 // where both branches stay below 1.5e-15.
 
 // |z| below this uses the series (see above for why 1/2).
-const SBRDF_HIGHP float sbrdf_rational_moment_series_limit = 0.5;
+SBRDF_CONST SBRDF_HIGHP float sbrdf_rational_moment_series_limit = 0.5;
 
 // Upper bound on series terms: at |z| < 1/2, double needs 57, long double 67; 200 leaves room
 // (float stops after about 24).
-const SBRDF_HIGHP int sbrdf_rational_moment_max_terms = 200;
+SBRDF_CONST SBRDF_HIGHP int sbrdf_rational_moment_max_terms = 200;
 
 // x^e for e >= 0 by repeated multiplication (detail::integer_power).
 SBRDF_HIGHP float sbrdf_integer_power(SBRDF_HIGHP float x, SBRDF_HIGHP int e) {

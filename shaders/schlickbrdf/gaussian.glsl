@@ -45,15 +45,15 @@ SBRDF_HIGHP float sbrdf_gaussian_lobe(SBRDF_HIGHP float u, SBRDF_HIGHP float n) 
 
 // Series thresholds: the horizon truncation exp(-n pi^2/4) at n = 16 is 6e-18 and
 // exp(-n pi^2/16) at n = 64 is 7e-18, below double rounding of E.
-const SBRDF_HIGHP float sbrdf_gaussian_series_min_n = 16.0;
-const SBRDF_HIGHP float sbrdf_gaussian_half_series_min_n = 64.0;
+SBRDF_CONST SBRDF_HIGHP float sbrdf_gaussian_series_min_n = 16.0;
+SBRDF_CONST SBRDF_HIGHP float sbrdf_gaussian_half_series_min_n = 64.0;
 // Panels of the composite rule below the thresholds: the integrand's width is 1/sqrt(2n) >= 0.18
 // (reflect) and >= 0.09 (half); panels of 0.39 and 0.098 resolve it to double rounding.
-const SBRDF_HIGHP int sbrdf_gaussian_panels = 4;
-const SBRDF_HIGHP int sbrdf_gaussian_half_panels = 8;
+SBRDF_CONST SBRDF_HIGHP int sbrdf_gaussian_panels = 4;
+SBRDF_CONST SBRDF_HIGHP int sbrdf_gaussian_half_panels = 8;
 // Series terms: the ratio is at most 2/(3n) <= 1/24 (reflect) and 8/(3n) <= 1/24 (half), so
 // 14 terms reach 1e-19; 32 is a safe cap.
-const SBRDF_HIGHP int sbrdf_gaussian_series_max_terms = 32;
+SBRDF_CONST SBRDF_HIGHP int sbrdf_gaussian_series_max_terms = 32;
 
 // Gauss-Kronrod G7/K15 tables on [-1, 1], symmetric: a node x is used as +x and -x; copied
 // digit for digit from detail::gk15_table in include/schlickbrdf/quadrature.hpp (which has no
@@ -62,7 +62,7 @@ const SBRDF_HIGHP int sbrdf_gaussian_series_max_terms = 32;
 // weights wg (used by quadrature.hpp's error estimate only) are not needed.
 // Kronrod abscissae, QUADPACK dqk15 xgk: xgk[1], xgk[3], xgk[5] are the Gauss abscissae,
 // the others the Kronrod additions; xgk[7] = 0 is the centre.
-const SBRDF_HIGHP float sbrdf_gk15_xgk[8] = float[8](
+SBRDF_CONST SBRDF_HIGHP float sbrdf_gk15_xgk[8] = SBRDF_ARRAY_BEGIN(float, 8)
     0.991455371120812639207,
     0.949107912342758524526,
     0.864864423359769072790,
@@ -70,9 +70,9 @@ const SBRDF_HIGHP float sbrdf_gk15_xgk[8] = float[8](
     0.586087235467691130294,
     0.405845151377397166907,
     0.207784955007898467601,
-    0.0);
+    0.0 SBRDF_ARRAY_END;
 // Kronrod weights, QUADPACK dqk15 wgk, one per entry of xgk (wgk[7] belongs to the centre).
-const SBRDF_HIGHP float sbrdf_gk15_wgk[8] = float[8](
+SBRDF_CONST SBRDF_HIGHP float sbrdf_gk15_wgk[8] = SBRDF_ARRAY_BEGIN(float, 8)
     0.0229353220105292249637,
     0.0630920926299785532907,
     0.104790010322250183840,
@@ -80,7 +80,7 @@ const SBRDF_HIGHP float sbrdf_gk15_wgk[8] = float[8](
     0.169004726639267902827,
     0.190350578064785409913,
     0.204432940075298892414,
-    0.209482141084727828013);
+    0.209482141084727828013 SBRDF_ARRAY_END;
 
 SBRDF_HIGHP float sbrdf_gaussian_dawson_series(SBRDF_HIGHP float n, SBRDF_HIGHP float ratio_numerator) {
   SBRDF_PRECISE SBRDF_HIGHP float sum = 1.0;
@@ -175,7 +175,7 @@ SBRDF_HIGHP float sbrdf_gaussian_half_norm(SBRDF_HIGHP float n) {
 }
 
 // pi^2 / 4: the Gaussian lobe's alpha_max^2.
-const SBRDF_HIGHP float sbrdf_quarter_pi_squared_v = 2.46740110027233965471;
+SBRDF_CONST SBRDF_HIGHP float sbrdf_quarter_pi_squared_v = 2.46740110027233965471;
 
 // Importance sampling of the lobe cosine (C++: the same functions in the lobe's header).
 // alpha^2 = -ln(1 - x K) / n, K = 1 - exp(-n pi^2/4); alpha held at pi/2.
@@ -205,7 +205,7 @@ sbrdf_lobe_sample sbrdf_gaussian_sample_lobe(SBRDF_HIGHP float xi, SBRDF_HIGHP f
   SBRDF_HIGHP float r = s > 0.0 ? rq : 1.0;
   SBRDF_PRECISE SBRDF_HIGHP float density = 2.0 * r * e / G;
   SBRDF_PRECISE SBRDF_HIGHP float ratio = G / (2.0 * r);
-  return sbrdf_lobe_sample(u, s, density, ratio);
+  return sbrdf_make_lobe_sample(u, s, density, ratio);
 }
 
 SBRDF_HIGHP float sbrdf_gaussian_lobe_pdf(SBRDF_HIGHP float u, SBRDF_HIGHP float n) {
@@ -227,8 +227,8 @@ SBRDF_HIGHP float sbrdf_gaussian_lobe_pdf(SBRDF_HIGHP float u, SBRDF_HIGHP float
 // P(0) = 1/pi: coef ~ (n + 2/3 + 8/(45 n)) / pi.
 // Relative error <= 4.5e-5 on [1, 1e4] (measured 4.25e-5, at n ~ 53).
 SBRDF_HIGHP float sbrdf_gaussian_norm_fast(SBRDF_HIGHP float n) {
-  const SBRDF_HIGHP float p[7] = float[7](3.9498652889953236, -0.64763460281794583, 0.12460310448394060,
-                              -0.74441767028140338, 0.31830988618379069, 0.0, 0.0);
+  const SBRDF_HIGHP float p[7] = SBRDF_ARRAY_BEGIN(float, 7) 3.9498652889953236, -0.64763460281794583, 0.12460310448394060,
+                              -0.74441767028140338, 0.31830988618379069, 0.0, 0.0 SBRDF_ARRAY_END;
   return sbrdf_fast_norm_poly_form(n, 3.0, p, 5);
 }
 
@@ -236,9 +236,9 @@ SBRDF_HIGHP float sbrdf_gaussian_norm_fast(SBRDF_HIGHP float n) {
 // P(0) = 1/(4 pi): coef ~ (n + 8/3) / (4 pi).
 // Relative error <= 3.2e-5 on [1, 1e4] (measured 2.96e-5, at n ~ 190).
 SBRDF_HIGHP float sbrdf_gaussian_half_norm_fast(SBRDF_HIGHP float n) {
-  const SBRDF_HIGHP float p[7] = float[7](1604.7982533326328, -804.55266029975235, 129.90655331681123,
+  const SBRDF_HIGHP float p[7] = SBRDF_ARRAY_BEGIN(float, 7) 1604.7982533326328, -804.55266029975235, 129.90655331681123,
                               -5.1081119870798126, 0.37282294098145868, -0.26630254071623088,
-                              0.079577471545947673);
+                              0.079577471545947673 SBRDF_ARRAY_END;
   return sbrdf_fast_norm_poly_form(n, 6.0, p, 7);
 }
 

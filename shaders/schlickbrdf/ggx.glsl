@@ -12,8 +12,8 @@
 #include "common.glsl"
 
 // C++ ggx_alpha_min: alpha = sqrt(2 / (n + 2)) at n = specularity_max (1e10); ggx_alpha_max = 1.
-const SBRDF_HIGHP float sbrdf_ggx_alpha_min = 1.4142135623730951e-5;
-const SBRDF_HIGHP float sbrdf_ggx_alpha_max = 1.0;
+SBRDF_CONST SBRDF_HIGHP float sbrdf_ggx_alpha_min = 1.4142135623730951e-5;
+SBRDF_CONST SBRDF_HIGHP float sbrdf_ggx_alpha_max = 1.0;
 
 // alpha clamped into [sbrdf_ggx_alpha_min, 1] as selects (NaN -> the minimum): D stays finite.
 SBRDF_HIGHP float sbrdf_ggx_clamp_alpha(SBRDF_HIGHP float alpha) {

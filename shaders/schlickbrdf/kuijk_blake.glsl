@@ -32,17 +32,25 @@
 // ---- detail (C++ namespace schlickbrdf::detail) ----
 
 // n_min: the positive root of 0.09 n^3 + 6.05 n^2 + 278.3 n - 177.52 (a(n) = b(n)).
-const SBRDF_HIGHP float sbrdf_kuijk_blake_n_min = 0.629186262923246772552;
+SBRDF_CONST SBRDF_HIGHP float sbrdf_kuijk_blake_n_min = 0.629186262923246772552;
 // pi^2 / 8 - 1/2 = integral_0^{pi/2} alpha^2 sin(2 alpha) d alpha: J for a >= pi/2.
-const SBRDF_HIGHP float sbrdf_kuijk_blake_full_moment = 0.733700550136169827354;
+SBRDF_CONST SBRDF_HIGHP float sbrdf_kuijk_blake_full_moment = 0.733700550136169827354;
 // Terms of sbrdf_kuijk_blake_series in float (C++ detail::kuijk_blake_terms(24)): the first
 // omitted term is below eps / 8 of the sum for arguments below pi/2.
-const SBRDF_HIGHP int sbrdf_kuijk_blake_terms = 8;
+SBRDF_CONST SBRDF_HIGHP int sbrdf_kuijk_blake_terms = 8;
 
 struct sbrdf_kuijk_blake_breaks {
   SBRDF_HIGHP float a;  // end of the inner quadratic
   SBRDF_HIGHP float b;  // end of the support
 };
+
+// Builds a sbrdf_kuijk_blake_breaks field by field (HLSL has no struct constructors; GLSL and HLSL share this).
+sbrdf_kuijk_blake_breaks sbrdf_make_kuijk_blake_breaks(SBRDF_HIGHP float a, SBRDF_HIGHP float b) {
+  sbrdf_kuijk_blake_breaks r;
+  r.a = a;
+  r.b = b;
+  return r;
+}
 
 // a and b of the clamped n (clamp_specularity, then up to n_min); a held at b.
 sbrdf_kuijk_blake_breaks sbrdf_kuijk_blake_ab(SBRDF_HIGHP float n) {
@@ -51,7 +59,7 @@ sbrdf_kuijk_blake_breaks sbrdf_kuijk_blake_ab(SBRDF_HIGHP float n) {
   SBRDF_PRECISE SBRDF_HIGHP float a = (nc + 5.6) / (nc * (0.09 * nc + 5.2));
   SBRDF_PRECISE SBRDF_HIGHP float b = (nc + 65.0) / (5.0 * nc + 31.7);
   SBRDF_HIGHP float ah = a < b ? a : b;  // n within a rounding of n_min
-  return sbrdf_kuijk_blake_breaks(ah, b);
+  return sbrdf_make_kuijk_blake_breaks(ah, b);
 }
 
 // The integrals J is made of at one argument x in [0, pi/2), from the Taylor series
@@ -66,6 +74,20 @@ struct sbrdf_kuijk_blake_sums {
   SBRDF_HIGHP float sin2;
   SBRDF_HIGHP float cos2;
 };
+
+// Builds a sbrdf_kuijk_blake_sums field by field (HLSL has no struct constructors; GLSL and HLSL share this).
+sbrdf_kuijk_blake_sums sbrdf_make_kuijk_blake_sums(SBRDF_HIGHP float s0, SBRDF_HIGHP float s1, SBRDF_HIGHP float s2, SBRDF_HIGHP float w, SBRDF_HIGHP float uc, SBRDF_HIGHP float us, SBRDF_HIGHP float sin2, SBRDF_HIGHP float cos2) {
+  sbrdf_kuijk_blake_sums r;
+  r.s0 = s0;
+  r.s1 = s1;
+  r.s2 = s2;
+  r.w = w;
+  r.uc = uc;
+  r.us = us;
+  r.sin2 = sin2;
+  r.cos2 = cos2;
+  return r;
+}
 
 sbrdf_kuijk_blake_sums sbrdf_kuijk_blake_series(SBRDF_HIGHP float x) {
   SBRDF_PRECISE SBRDF_HIGHP float z = -(2.0 * x) * (2.0 * x);
@@ -98,7 +120,7 @@ sbrdf_kuijk_blake_sums sbrdf_kuijk_blake_series(SBRDF_HIGHP float x) {
   SBRDF_PRECISE SBRDF_HIGHP float rc = 2.0 * x2 * x * uc;
   SBRDF_PRECISE SBRDF_HIGHP float rs = 4.0 * x2 * x2 * us;
   SBRDF_PRECISE SBRDF_HIGHP float rn = 2.0 * x * sn;
-  return sbrdf_kuijk_blake_sums(r0, r1, r2, rw, rc, rs, rn, cs);
+  return sbrdf_make_kuijk_blake_sums(r0, r1, r2, rw, rc, rs, rn, cs);
 }
 
 // J(a, b) = integral_0^{pi/2} lobe(alpha) sin(2 alpha) d alpha for breakpoints a <= b.
@@ -171,7 +193,7 @@ SBRDF_HIGHP float sbrdf_kuijk_blake_half_norm(SBRDF_HIGHP float n) {
 
 // Relative width of the band below b1 where neither the sampler nor the pdf puts density (float:
 // 2^-12; C++ detail::kuijk_blake_end_band says why).
-const SBRDF_HIGHP float sbrdf_kuijk_blake_end_band = 0.000244140625;
+SBRDF_CONST SBRDF_HIGHP float sbrdf_kuijk_blake_end_band = 0.000244140625;
 
 struct sbrdf_kuijk_blake_proposal {
   SBRDF_HIGHP float a;
@@ -187,6 +209,24 @@ struct sbrdf_kuijk_blake_proposal {
   SBRDF_HIGHP float scale; // la / (b^2 - a^2): q(alpha) / alpha = scale (b^2 - alpha^2) on the outer piece
   SBRDF_HIGHP float end;   // where the support ends: b1 less the end band where b < pi/2, else b1
 };
+
+// Builds a sbrdf_kuijk_blake_proposal field by field (HLSL has no struct constructors; GLSL and HLSL share this).
+sbrdf_kuijk_blake_proposal sbrdf_make_kuijk_blake_proposal(SBRDF_HIGHP float a, SBRDF_HIGHP float b, SBRDF_HIGHP float a1, SBRDF_HIGHP float b1, SBRDF_HIGHP float la, SBRDF_HIGHP float m1, SBRDF_HIGHP float m2, SBRDF_HIGHP float span, SBRDF_HIGHP float c0, SBRDF_HIGHP float c1, SBRDF_HIGHP float scale, SBRDF_HIGHP float end) {
+  sbrdf_kuijk_blake_proposal r;
+  r.a = a;
+  r.b = b;
+  r.a1 = a1;
+  r.b1 = b1;
+  r.la = la;
+  r.m1 = m1;
+  r.m2 = m2;
+  r.span = span;
+  r.c0 = c0;
+  r.c1 = c1;
+  r.scale = scale;
+  r.end = end;
+  return r;
+}
 
 sbrdf_kuijk_blake_proposal sbrdf_kuijk_blake_proposal_of(SBRDF_HIGHP float n) {
   const SBRDF_HIGHP float half_pi = 0.5 * sbrdf_pi_v;
@@ -204,7 +244,7 @@ sbrdf_kuijk_blake_proposal sbrdf_kuijk_blake_proposal_of(SBRDF_HIGHP float n) {
   // The band only where the outer piece reaches b (C++: kuijk_blake_proposal_of says why).
   SBRDF_PRECISE SBRDF_HIGHP float banded = b1 - b1 * sbrdf_kuijk_blake_end_band;
   SBRDF_HIGHP float end = br.b < half_pi ? banded : b1;
-  return sbrdf_kuijk_blake_proposal(br.a, br.b, a1, b1, la, m1, m2, span, c0, c1, scale, end);
+  return sbrdf_make_kuijk_blake_proposal(br.a, br.b, a1, b1, la, m1, m2, span, c0, c1, scale, end);
 }
 
 // ---- end of detail ----
@@ -251,7 +291,7 @@ sbrdf_lobe_sample sbrdf_kuijk_blake_sample_lobe(SBRDF_HIGHP float xi, SBRDF_HIGH
   SBRDF_PRECISE SBRDF_HIGHP float ratio = Z * lobe / (sbrdf_floor_denominator(q) * r);
   SBRDF_PRECISE SBRDF_HIGHP float cu = cos(alpha);
   SBRDF_HIGHP float u = sbrdf_saturate(cu);  // cos(float(pi/2)) = -4.4e-8: held at 0
-  return sbrdf_lobe_sample(u, s, density, ratio);
+  return sbrdf_make_lobe_sample(u, s, density, ratio);
 }
 
 // Density of sbrdf_kuijk_blake_sample_lobe's u: (alpha / sin alpha) q(alpha) / (alpha Z) at

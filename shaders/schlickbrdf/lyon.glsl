@@ -37,13 +37,13 @@ SBRDF_HIGHP float sbrdf_lyon_lobe(SBRDF_HIGHP float u, SBRDF_HIGHP float n) {
 }
 
 // 1 - 1/sqrt(2): the range of t = 1 - s of the half-vector moment.
-const SBRDF_HIGHP float sbrdf_lyon_half_t_max = 0.292893218813452475599;
+SBRDF_CONST SBRDF_HIGHP float sbrdf_lyon_half_t_max = 0.292893218813452475599;
 // c_j of J(n) = sum_j c_j M^j, M = 1 - w (1 - 1/sqrt2) (C++: the local array c of lyon_half_moment),
 // c_0 first.
-const SBRDF_HIGHP float sbrdf_lyon_half_series[9] = float[9](
+SBRDF_CONST SBRDF_HIGHP float sbrdf_lyon_half_series[9] = SBRDF_ARRAY_BEGIN(float, 9)
     0.0280749049265497869915, 0.0238958123732246264598, 0.0199989796699225562457,
     0.0163769731672691169010, 0.0130223592158898489778, 0.00992770416641029302788,
-    0.00708557436945598960322, 0.00448853617565247925574, 0.00212915593562530253736);
+    0.00708557436945598960322, 0.00448853617565247925574, 0.00212915593562530253736 SBRDF_ARRAY_END;
 
 // I(n) = integral_0^1 lobe(u, n) u du: sum_j (9 - j) m^j / 90 (m = 1 - w) for w < 1, x (10 - x) / 90
 // (x = 1 / w) above.
@@ -94,7 +94,7 @@ SBRDF_HIGHP float sbrdf_lyon_half_norm(SBRDF_HIGHP float n) {
 // ---- detail (C++ namespace schlickbrdf::detail) ----
 
 // y below which a draw has density 0 (an invalid sample): 2^-12 = sqrt(FLT_EPSILON) (C++ lyon_min_base).
-const SBRDF_HIGHP float sbrdf_lyon_min_base = 0.000244140625;
+SBRDF_CONST SBRDF_HIGHP float sbrdf_lyon_min_base = 0.000244140625;
 
 // D / w of the lobe's u-distribution: sum_{j=0}^{8} m^j (m = 1 - w) for w < 1, 1 / w above.
 SBRDF_HIGHP float sbrdf_lyon_mass_over_w(SBRDF_HIGHP float w) {

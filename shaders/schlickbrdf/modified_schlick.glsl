@@ -27,7 +27,7 @@
 
 // c = 1 + 1/4: the paper's constant; makes lobe(1) = 2/c^3 and puts the removable singularity
 // of the closed form at n = c.
-const SBRDF_HIGHP float sbrdf_modified_schlick_c = 1.25;
+SBRDF_CONST SBRDF_HIGHP float sbrdf_modified_schlick_c = 1.25;
 
 SBRDF_HIGHP float sbrdf_modified_schlick_lobe(SBRDF_HIGHP float u, SBRDF_HIGHP float n) {
   const SBRDF_HIGHP float c = sbrdf_modified_schlick_c;
@@ -46,7 +46,7 @@ SBRDF_HIGHP float sbrdf_modified_schlick_lobe(SBRDF_HIGHP float u, SBRDF_HIGHP f
 // evaluated through sbrdf_rational_moment (degree 2) with P(u) = 2u^2/c, k = 2.
 SBRDF_HIGHP float sbrdf_modified_schlick_moment(SBRDF_HIGHP float n) {
   const SBRDF_HIGHP float c = sbrdf_modified_schlick_c;
-  const SBRDF_HIGHP float p[5] = float[5](0.0, 0.0, 2.0 / c, 0.0, 0.0);
+  const SBRDF_HIGHP float p[5] = SBRDF_ARRAY_BEGIN(float, 5) 0.0, 0.0, 2.0 / c, 0.0, 0.0 SBRDF_ARRAY_END;
   return sbrdf_rational_moment(p, 2, sbrdf_clamp_specularity(n), c, 2, 0.0);
 }
 
@@ -72,7 +72,7 @@ SBRDF_HIGHP float sbrdf_modified_schlick_norm_paper(SBRDF_HIGHP float n) {
 // i.e. sbrdf_rational_moment (degree 4) with P(s) = (4 s^4 - 2 s^2) / c, k = 2, s0 = 1/sqrt(2).
 SBRDF_HIGHP float sbrdf_modified_schlick_half_moment(SBRDF_HIGHP float n) {
   const SBRDF_HIGHP float c = sbrdf_modified_schlick_c;
-  const SBRDF_HIGHP float p[5] = float[5](0.0, 0.0, -2.0 / c, 0.0, 4.0 / c);
+  const SBRDF_HIGHP float p[5] = SBRDF_ARRAY_BEGIN(float, 5) 0.0, 0.0, -2.0 / c, 0.0, 4.0 / c SBRDF_ARRAY_END;
   return sbrdf_rational_moment(p, 4, sbrdf_clamp_specularity(n), c, 2, sbrdf_inv_sqrt2_v);
 }
 
@@ -133,9 +133,9 @@ SBRDF_HIGHP float sbrdf_modified_schlick_lobe_pdf(SBRDF_HIGHP float u, SBRDF_HIG
 // P(0) = 2.56 pi = 4 pi / c^2 and Q(0) = 0: 1/coef ~ 2 pi * 1.28 / n with no ln(n)/n term.
 // Relative error <= 3.3e-5 on [1, 1e4] (measured 3.08e-5; extrema at n = 1 and 5.8).
 SBRDF_HIGHP float sbrdf_modified_schlick_norm_fast(SBRDF_HIGHP float n) {
-  const SBRDF_HIGHP float p[4] = float[4](-122.64457811885626, 87.617432973844032, 44.718725959581690,
-                              8.0424771931898711);
-  const SBRDF_HIGHP float q[4] = float[4](-83.536495183713669, -95.287746348876226, -19.804150264787680, 0.0);
+  const SBRDF_HIGHP float p[4] = SBRDF_ARRAY_BEGIN(float, 4) -122.64457811885626, 87.617432973844032, 44.718725959581690,
+                              8.0424771931898711 SBRDF_ARRAY_END;
+  const SBRDF_HIGHP float q[4] = SBRDF_ARRAY_BEGIN(float, 4) -83.536495183713669, -95.287746348876226, -19.804150264787680, 0.0 SBRDF_ARRAY_END;
   return sbrdf_fast_norm_log_form(n, 1.5, p, 4, q, 4);
 }
 
@@ -143,9 +143,9 @@ SBRDF_HIGHP float sbrdf_modified_schlick_norm_fast(SBRDF_HIGHP float n) {
 // P(0) = 10.24 pi = 16 pi / c^2 and Q(0) = 0: 1/coef ~ 8 pi (2 / c) / (c n).
 // Relative error <= 2.2e-5 on [1, 1e4] (measured 2.02e-5 in float, 1.84e-5 in double).
 SBRDF_HIGHP float sbrdf_modified_schlick_half_norm_fast(SBRDF_HIGHP float n) {
-  const SBRDF_HIGHP float p[4] = float[4](-664.87324149723281, 9431.1665323223951, 848.24607619130416,
-                              32.169908772759484);
-  const SBRDF_HIGHP float q[4] = float[4](-14429.588622441530, -4160.3081877112227, -238.82750424594943, 0.0);
+  const SBRDF_HIGHP float p[4] = SBRDF_ARRAY_BEGIN(float, 4) -664.87324149723281, 9431.1665323223951, 848.24607619130416,
+                              32.169908772759484 SBRDF_ARRAY_END;
+  const SBRDF_HIGHP float q[4] = SBRDF_ARRAY_BEGIN(float, 4) -14429.588622441530, -4160.3081877112227, -238.82750424594943, 0.0 SBRDF_ARRAY_END;
   return sbrdf_fast_norm_log_form(n, 8.0, p, 4, q, 4);
 }
 

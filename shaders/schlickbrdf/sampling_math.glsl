@@ -16,14 +16,24 @@ struct sbrdf_lobe_sample {
   SBRDF_HIGHP float ratio;      // lobe(u, n) / p(u)
 };
 
+// Builds a sbrdf_lobe_sample field by field (HLSL has no struct constructors; GLSL and HLSL share this).
+sbrdf_lobe_sample sbrdf_make_lobe_sample(SBRDF_HIGHP float cos_theta, SBRDF_HIGHP float sin_theta, SBRDF_HIGHP float density, SBRDF_HIGHP float ratio) {
+  sbrdf_lobe_sample r;
+  r.cos_theta = cos_theta;
+  r.sin_theta = sin_theta;
+  r.density = density;
+  r.ratio = ratio;
+  return r;
+}
+
 // ---- detail (C++ namespace schlickbrdf::detail) ----
 
 // |argument| below which the series replace exp(x) - 1 and ln(1 + x) (see sampling.hpp).
-const SBRDF_HIGHP float sbrdf_sampling_series_limit = 0.5;
+SBRDF_CONST SBRDF_HIGHP float sbrdf_sampling_series_limit = 0.5;
 // Fixed term counts of the series for float (C++ exprel_terms(24), atanh_series_terms(24)): the
 // remainder at |argument| = 1/2 is below eps/8 of the sum.
-const SBRDF_HIGHP int sbrdf_exprel_terms = 9;
-const SBRDF_HIGHP int sbrdf_atanh_series_terms = 12;
+SBRDF_CONST SBRDF_HIGHP int sbrdf_exprel_terms = 9;
+SBRDF_CONST SBRDF_HIGHP int sbrdf_atanh_series_terms = 12;
 
 // (exp(x) - 1) / x, 1 at x = 0.
 SBRDF_HIGHP float sbrdf_exprel(SBRDF_HIGHP float x) {
@@ -68,6 +78,14 @@ struct sbrdf_unit_draw {
   SBRDF_HIGHP float omv;  // 1 - v
 };
 
+// Builds a sbrdf_unit_draw field by field (HLSL has no struct constructors; GLSL and HLSL share this).
+sbrdf_unit_draw sbrdf_make_unit_draw(SBRDF_HIGHP float v, SBRDF_HIGHP float omv) {
+  sbrdf_unit_draw r;
+  r.v = v;
+  r.omv = omv;
+  return r;
+}
+
 // v on [0, 1] with the density lambda + 2 (1 - lambda) v.
 sbrdf_unit_draw sbrdf_linear_warp(SBRDF_HIGHP float x, SBRDF_HIGHP float lambda) {
   SBRDF_PRECISE SBRDF_HIGHP float oml = 1.0 - lambda;
@@ -76,7 +94,7 @@ sbrdf_unit_draw sbrdf_linear_warp(SBRDF_HIGHP float x, SBRDF_HIGHP float lambda)
   SBRDF_HIGHP float v = den > 0.0 ? q : 0.0;
   v = v < 1.0 ? v : 1.0;  // the quotient exceeded 1 by one rounding at x = 1
   SBRDF_PRECISE SBRDF_HIGHP float omv = (1.0 - x) / (oml * (1.0 + v) + lambda);
-  return sbrdf_unit_draw(v, omv);
+  return sbrdf_make_unit_draw(v, omv);
 }
 
 SBRDF_HIGHP float sbrdf_linear_warp_density(SBRDF_HIGHP float v, SBRDF_HIGHP float lambda) {
@@ -91,6 +109,16 @@ struct sbrdf_proposal_draw {
   SBRDF_HIGHP float k;    // q(u) = k / w or k / w^2
 };
 
+// Builds a sbrdf_proposal_draw field by field (HLSL has no struct constructors; GLSL and HLSL share this).
+sbrdf_proposal_draw sbrdf_make_proposal_draw(SBRDF_HIGHP float u, SBRDF_HIGHP float omu, SBRDF_HIGHP float w, SBRDF_HIGHP float k) {
+  sbrdf_proposal_draw r;
+  r.u = u;
+  r.omu = omu;
+  r.w = w;
+  r.k = k;
+  return r;
+}
+
 // q(u) = n C / w^2 (docs/sampling.md, the cheap proposal).
 sbrdf_proposal_draw sbrdf_inverse_square_draw(SBRDF_HIGHP float v, SBRDF_HIGHP float omv, SBRDF_HIGHP float n, SBRDF_HIGHP float C) {
   SBRDF_PRECISE SBRDF_HIGHP float d = C * omv + v * n;
@@ -98,7 +126,7 @@ sbrdf_proposal_draw sbrdf_inverse_square_draw(SBRDF_HIGHP float v, SBRDF_HIGHP f
   SBRDF_PRECISE SBRDF_HIGHP float omu = C * omv / d;
   SBRDF_PRECISE SBRDF_HIGHP float w = n * omu + C * u;
   SBRDF_PRECISE SBRDF_HIGHP float k = n * C;
-  return sbrdf_proposal_draw(u, omu, w, k);
+  return sbrdf_make_proposal_draw(u, omu, w, k);
 }
 
 // q(u) = k / w, k = (C - n) / l, l = ln(C / n).
@@ -114,13 +142,13 @@ sbrdf_proposal_draw sbrdf_inverse_linear_draw(SBRDF_HIGHP float v, SBRDF_HIGHP f
   SBRDF_HIGHP float u = omu < 0.5 ? u_near_one : u_quotient;
   SBRDF_PRECISE SBRDF_HIGHP float w = n * omu + C * u;
   SBRDF_PRECISE SBRDF_HIGHP float k = (C - n) / l;
-  return sbrdf_proposal_draw(u, omu, w, k);
+  return sbrdf_make_proposal_draw(u, omu, w, k);
 }
 
 // u in [0, 1] by construction for every draw that ends here (sampling.hpp).
 sbrdf_lobe_sample sbrdf_finish_lobe_sample(SBRDF_HIGHP float u, SBRDF_HIGHP float omu, SBRDF_HIGHP float density, SBRDF_HIGHP float ratio) {
   SBRDF_PRECISE SBRDF_HIGHP float s = sqrt(omu * (1.0 + u));
-  return sbrdf_lobe_sample(u, s, density, ratio);
+  return sbrdf_make_lobe_sample(u, s, density, ratio);
 }
 
 #endif  // SBRDF_SAMPLING_MATH_GLSL

@@ -35,7 +35,7 @@ SBRDF_HIGHP float sbrdf_schlick_lobe(SBRDF_HIGHP float u, SBRDF_HIGHP float n) {
 //     Int_s(n) = [(1 - n)(1 - 3n)/2 - n^2 ln n] / (1 - n)^3,   Int_s(1) = 1/3,
 // evaluated through sbrdf_rational_moment (degree 2) with P(u) = u^2, C = 1, k = 1.
 SBRDF_HIGHP float sbrdf_schlick_moment(SBRDF_HIGHP float n) {
-  const SBRDF_HIGHP float p[5] = float[5](0.0, 0.0, 1.0, 0.0, 0.0);
+  const SBRDF_HIGHP float p[5] = SBRDF_ARRAY_BEGIN(float, 5) 0.0, 0.0, 1.0, 0.0, 0.0 SBRDF_ARRAY_END;
   return sbrdf_rational_moment(p, 2, sbrdf_clamp_specularity(n), 1.0, 1, 0.0);
 }
 
@@ -49,7 +49,7 @@ SBRDF_HIGHP float sbrdf_schlick_norm(SBRDF_HIGHP float n) {
 // lobe(s) s (2 s^2 - 1) ds, i.e. sbrdf_rational_moment (degree 4) with P(s) = 2 s^4 - s^2, C = 1,
 // k = 1.
 SBRDF_HIGHP float sbrdf_schlick_half_moment(SBRDF_HIGHP float n) {
-  const SBRDF_HIGHP float p[5] = float[5](0.0, 0.0, -1.0, 0.0, 2.0);
+  const SBRDF_HIGHP float p[5] = SBRDF_ARRAY_BEGIN(float, 5) 0.0, 0.0, -1.0, 0.0, 2.0 SBRDF_ARRAY_END;
   return sbrdf_rational_moment(p, 4, sbrdf_clamp_specularity(n), 1.0, 1, sbrdf_inv_sqrt2_v);
 }
 
@@ -111,9 +111,9 @@ SBRDF_HIGHP float sbrdf_schlick_lobe_pdf(SBRDF_HIGHP float u, SBRDF_HIGHP float 
 // P(0) = -3 pi and Q(0) = 2 pi: 1/coef ~ 2 pi (ln n - 3/2) / n.
 // Relative error <= 4.1e-5 on [1, 1e4] (measured 3.82e-5, at n ~ 39).
 SBRDF_HIGHP float sbrdf_schlick_norm_fast(SBRDF_HIGHP float n) {
-  const SBRDF_HIGHP float p[4] = float[4](109.72133079511754, -11.226690519863270, -49.516859302116735,
-                              -9.4247779607693793);
-  const SBRDF_HIGHP float q[4] = float[4](91.295621986104251, 33.671740260967056, 6.2831853071795862, 0.0);
+  const SBRDF_HIGHP float p[4] = SBRDF_ARRAY_BEGIN(float, 4) 109.72133079511754, -11.226690519863270, -49.516859302116735,
+                              -9.4247779607693793 SBRDF_ARRAY_END;
+  const SBRDF_HIGHP float q[4] = SBRDF_ARRAY_BEGIN(float, 4) 91.295621986104251, 33.671740260967056, 6.2831853071795862, 0.0 SBRDF_ARRAY_END;
   return sbrdf_fast_norm_log_form(n, 2.5, p, 4, q, 3);
 }
 
@@ -122,9 +122,9 @@ SBRDF_HIGHP float sbrdf_schlick_norm_fast(SBRDF_HIGHP float n) {
 // + integral_{s0}^1 (P(s) - 1) / (1 - s) ds) / n with P(s) = 2 s^4 - s^2, s0 = 1/sqrt2.
 // Relative error <= 4.1e-5 on [1, 1e4] (measured 3.87e-5, at n ~ 4.4).
 SBRDF_HIGHP float sbrdf_schlick_half_norm_fast(SBRDF_HIGHP float n) {
-  const SBRDF_HIGHP float p[4] = float[4](12019.537488997450, -4051.8488253513942, -1038.3463412531635,
-                              -64.762168295238780);
-  const SBRDF_HIGHP float q[4] = float[4](3304.8156278107208, 404.00357080976511, 25.132741228718345, 0.0);
+  const SBRDF_HIGHP float p[4] = SBRDF_ARRAY_BEGIN(float, 4) 12019.537488997450, -4051.8488253513942, -1038.3463412531635,
+                              -64.762168295238780 SBRDF_ARRAY_END;
+  const SBRDF_HIGHP float q[4] = SBRDF_ARRAY_BEGIN(float, 4) 3304.8156278107208, 404.00357080976511, 25.132741228718345, 0.0 SBRDF_ARRAY_END;
   return sbrdf_fast_norm_log_form(n, 9.5, p, 4, q, 3);
 }
 

@@ -84,13 +84,15 @@ get_target_property(shader_dir_property schlickbrdf::schlickbrdf SCHLICKBRDF_SHA
 if(NOT SCHLICKBRDF_SHADER_DIR STREQUAL shader_dir_property)
   message(FATAL_ERROR "SCHLICKBRDF_SHADER_DIR '${SCHLICKBRDF_SHADER_DIR}' != property '${shader_dir_property}'")
 endif()
-foreach(file schlickbrdf.glsl schlickbrdf/common.glsl schlickbrdf/version.glsl schlickbrdf_all.glsl)
+foreach(file schlickbrdf.glsl schlickbrdf/common.glsl schlickbrdf/version.glsl schlickbrdf_all.glsl schlickbrdf.hlsl
+             schlickbrdf_all.hlsl)
   if(NOT EXISTS "${SCHLICKBRDF_SHADER_DIR}/${file}")
     message(FATAL_ERROR "SCHLICKBRDF_SHADER_DIR (${SCHLICKBRDF_SHADER_DIR}) has no ${file}")
   endif()
 endforeach()
 
-# The user's shaders: Vulkan GLSL with #include, and OpenGL 3.30 pasted with the amalgamation.
+# The user's shaders: Vulkan GLSL with #include, OpenGL 3.30 and WebGL2 / ES 3.00 pasted with the
+# amalgamation, HLSL with #include.
 find_program(CONSUMER_GLSLANG NAMES glslangValidator)
 if(CONSUMER_GLSLANG)
   set(gl_frag "${CMAKE_CURRENT_BINARY_DIR}/user_gl330.frag")
@@ -103,8 +105,18 @@ if(CONSUMER_GLSLANG)
             -o user.frag.spv "${CMAKE_CURRENT_SOURCE_DIR}/user.frag"
     DEPENDS user.frag VERBATIM)
   # [/readme]
-  add_custom_target(user_shaders ALL DEPENDS user.frag.spv
-    COMMAND "${CONSUMER_GLSLANG}" "${gl_frag}" VERBATIM)
+  # WebGL2 / OpenGL ES 3.00: the amalgamation after the usual mediump default.
+  set(es_frag "${CMAKE_CURRENT_BINARY_DIR}/user_es300.frag")
+  file(READ "${CMAKE_CURRENT_SOURCE_DIR}/user_es300_body.frag" es_body)
+  file(WRITE "${es_frag}" "#version 300 es\nprecision mediump float;\n${library}${es_body}")
+  # HLSL (glslang's HLSL front end): a pixel shader with the documented include line.
+  add_custom_command(OUTPUT user_ps.spv
+    COMMAND "${CONSUMER_GLSLANG}" -D -V -e main -S frag "-I${SCHLICKBRDF_SHADER_DIR}"
+            -o user_ps.spv "${CMAKE_CURRENT_SOURCE_DIR}/user_ps.hlsl"
+    DEPENDS user_ps.hlsl VERBATIM)
+  add_custom_target(user_shaders ALL DEPENDS user.frag.spv user_ps.spv
+    COMMAND "${CONSUMER_GLSLANG}" "${gl_frag}"
+    COMMAND "${CONSUMER_GLSLANG}" "${es_frag}" VERBATIM)
 else()
   message(STATUS "glslangValidator not found: the user's shaders are not compiled")
 endif()

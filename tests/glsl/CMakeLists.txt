@@ -6,6 +6,7 @@
 #   glsl_compile_gl430_comp                  OpenGL GLSL 4.30 core (compute needs 4.30)
 #   glsl_compile_es300_{vert,frag}           OpenGL ES 3.00 / WebGL2 against the amalgamation
 #   glsl_compile_es310_comp                  OpenGL ES 3.10 compute, no mediump value from the library
+#   hlsl_compile_{ps,ps_all,cs}              HLSL pixel (with #include and amalgamated) and compute
 #   glsl_library_rules                       no #version / #extension, include guards
 # Each test shader calls every public function through call_all.glsl, expanded here from
 # call_all.glsl.in with the rows of model_list.inc (the same expander as the library's templates).
@@ -56,6 +57,20 @@ foreach(shader gl330.vert gl330.frag gl430.comp es300.vert es300.frag es310.comp
                    "-DOUTPUT=${CMAKE_CURRENT_BINARY_DIR}/${shader}"
                    "-DCHECK_PRECISION=${_check_precision}"
                    -P "${CMAKE_CURRENT_SOURCE_DIR}/compile_amalgamated.cmake")
+endforeach()
+
+# HLSL (glslang's HLSL front end, SPIR-V validated): a pixel shader through schlickbrdf.hlsl and
+# through the amalgamation schlickbrdf_all.hlsl, and a compute shader.
+foreach(variant "ps|frag|hlsl_ps.hlsl|" "ps_all|frag|hlsl_ps.hlsl|-DSBRDF_TEST_AMALGAMATION" "cs|comp|hlsl_cs.hlsl|")
+  string(REPLACE "|" ";" variant "${variant}")
+  list(GET variant 0 name)
+  list(GET variant 1 stage)
+  list(GET variant 2 file)
+  list(GET variant 3 define)
+  add_test(NAME hlsl_compile_${name}
+           COMMAND "${SBRDF_GLSLANG_VALIDATOR}" -D -V --target-env vulkan1.1 --spirv-val -e main -S ${stage} ${define}
+                   "-I${SCHLICKBRDF_SHADER_DIR}" "-I${CMAKE_CURRENT_BINARY_DIR}"
+                   -o "${CMAKE_CURRENT_BINARY_DIR}/hlsl_${name}.spv" "${CMAKE_CURRENT_SOURCE_DIR}/${file}")
 endforeach()
 
 add_test(NAME glsl_library_rules

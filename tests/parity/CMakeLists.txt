@@ -1,7 +1,8 @@
 # The GLSL parity suite's device-free core (parity_suite.hpp): one static library, compiled once
 # and linked by the Vulkan runner (tests/vulkan) and the OpenGL ES runner (tests/gles).
-# Its shaders (shaders/parity_*.comp) are Vulkan GLSL 4.50; tests/vulkan compiles them to SPIR-V
-# and sbrdf_parity_es_sources() below preprocesses them into GLSL ES 3.20 for tests/gles.
+# Its shaders (shaders/parity_*.comp) are Vulkan GLSL 4.50; tests/vulkan compiles them to SPIR-V,
+# and to SPIR-V again from HLSL (sbrdf_parity_hlsl_sources() below: the same bodies on the HLSL
+# twins), and sbrdf_parity_es_sources() preprocesses them into GLSL ES 3.20 for tests/gles.
 
 # Workgroup size of every parity shader, defined once for glslang (-D) and the runners.
 set(SBRDF_PARITY_LOCAL_SIZE 64 CACHE INTERNAL "workgroup size of the parity shaders")
@@ -44,4 +45,23 @@ function(sbrdf_parity_es_sources target out_dir)
     list(APPEND outputs "${out}")
   endforeach()
   add_custom_target(${target} DEPENDS ${outputs})
+endfunction()
+
+# sbrdf_parity_hlsl_sources(<output list variable> <output dir>): every parity shader as HLSL
+# (<output dir>/parity_<name>.comp.hlsl, hlsl_shader.cmake), made at build time in the calling
+# directory, whose sbrdf_add_spirv_header(... HLSL_ENTRY parity_hlsl_entry) compiles them.
+function(sbrdf_parity_hlsl_sources out_var out_dir)
+  set(outputs "")
+  foreach(src IN LISTS SBRDF_PARITY_SHADERS)
+    get_filename_component(name "${src}" NAME)
+    set(out "${out_dir}/${name}.hlsl")
+    add_custom_command(
+      OUTPUT "${out}"
+      COMMAND "${CMAKE_COMMAND}" "-DSOURCE=${src}" "-DOUTPUT=${out}" -P "${CMAKE_CURRENT_FUNCTION_LIST_DIR}/hlsl_shader.cmake"
+      DEPENDS "${src}" "${CMAKE_CURRENT_FUNCTION_LIST_DIR}/hlsl_shader.cmake"
+      COMMENT "parity shader ${name} -> HLSL"
+      VERBATIM)
+    list(APPEND outputs "${out}")
+  endforeach()
+  set(${out_var} "${outputs}" PARENT_SCOPE)
 endfunction()

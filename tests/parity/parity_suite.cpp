@@ -464,6 +464,49 @@ void run_cases(backend& device, const std::vector<function_case>& cases) {
 
 namespace {
 
+// A float to 9 significant digits (its round trip).
+std::string float_text(float v) {
+  std::ostringstream o;
+  o.precision(9);
+  o << v;
+  return o.str();
+}
+
+}  // namespace
+
+void check_same_results(backend& first, backend& second, const std::vector<function_case>& cases) {
+  run_timing t;
+  const std::vector<std::vector<float>> a = run_group(first, cases, t);
+  const std::vector<std::vector<float>> b = run_group(second, cases, t);
+  std::printf("parity: | function | results | not bit-identical | max ulp |\n");
+  for (std::size_t j = 0; j < cases.size(); ++j) {
+    const function_case& f = cases[j];
+    std::size_t differ = 0, first_at = SIZE_MAX;
+    std::uint32_t max_ulp = 0;
+    for (std::size_t k = 0; k < a[j].size(); ++k) {
+      const bool both_nan = std::isnan(a[j][k]) && std::isnan(b[j][k]);
+      const std::uint32_t u = both_nan ? 0 : ulp_distance(a[j][k], b[j][k]);
+      if (u == 0 && std::signbit(a[j][k]) == std::signbit(b[j][k])) continue;
+      if (differ++ == 0) first_at = k;
+      max_ulp = std::max(max_ulp, u);
+    }
+    std::printf("parity: | %s | %zu | %zu | %u |\n", f.name.c_str(), a[j].size(), differ, max_ulp);
+    INFO("function " << f.name << " (id " << f.id << "): " << differ << " of " << a[j].size()
+         << " results differ between the two devices; first: "
+         << (differ ? describe_input(f, first_at) + ": " + float_text(a[j][first_at]) + " vs " +
+                          float_text(b[j][first_at])
+                    : std::string("-")));
+    // Functions of + - * / sqrt and selects only: any difference is a transcription difference.
+    // Those that call the driver's built-ins are bounded by each device's own run against the
+    // C++ (run_cases); here their differences are counted (an optimizer may simplify exp(log x)).
+    if (f.bound.driver_functions == nullptr) CHECK(differ == 0);
+  }
+  check_no_device_messages(first);
+  check_no_device_messages(second);
+}
+
+namespace {
+
 function_case make_case(int id, std::string name, group g, int arity, input_set inputs, transcription_bound bound = kExact,
                         std::size_t stride = 1, std::size_t edge_block = 0, int out_arity = 1) {
   function_case f;

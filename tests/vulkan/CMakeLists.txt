@@ -14,6 +14,15 @@ sbrdf_add_spirv_header(sbrdf_vk_test_shaders
   INCLUDE_DIRS "${CMAKE_CURRENT_SOURCE_DIR}/shaders" "${SBRDF_PARITY_SHADER_DIR}" "${SCHLICKBRDF_SHADER_DIR}"
   SHADERS ${SBRDF_VK_TEST_SHADERS} ${SBRDF_PARITY_SHADERS}
   DEFINES "SBRDF_LOCAL_SIZE=${SBRDF_PARITY_LOCAL_SIZE}")
+# The parity shaders again, on the HLSL twins (shaders/schlickbrdf.hlsl), through glslang's HLSL
+# front end.
+sbrdf_parity_hlsl_sources(SBRDF_VK_HLSL_SHADERS "${CMAKE_CURRENT_BINARY_DIR}/hlsl")
+sbrdf_add_spirv_header(sbrdf_vk_hlsl_shaders
+  OUTPUT_DIR "${CMAKE_CURRENT_BINARY_DIR}/spirv"
+  INCLUDE_DIRS "${SBRDF_PARITY_SHADER_DIR}" "${SCHLICKBRDF_SHADER_DIR}"
+  SHADERS ${SBRDF_VK_HLSL_SHADERS}
+  DEFINES "SBRDF_LOCAL_SIZE=${SBRDF_PARITY_LOCAL_SIZE}"
+  HLSL_ENTRY parity_hlsl_entry)
 
 file(GLOB SBRDF_VK_TEST_SOURCES CONFIGURE_DEPENDS "${CMAKE_CURRENT_SOURCE_DIR}/test_*.cpp")
 add_executable(schlickbrdf_vulkan_tests vk_test_main.cpp vk_test_support.hpp ${SBRDF_VK_TEST_SOURCES})
@@ -21,7 +30,7 @@ add_executable(schlickbrdf_vulkan_tests vk_test_main.cpp vk_test_support.hpp ${S
 # tests/CMakeLists.txt).
 set_source_files_properties(vk_test_main.cpp PROPERTIES COMPILE_OPTIONS "$<$<CXX_COMPILER_ID:GNU,Clang,AppleClang>:-O0>")
 target_link_libraries(schlickbrdf_vulkan_tests PRIVATE
-  schlickbrdf_vk sbrdf_vk_test_shaders schlickbrdf_parity_core schlickbrdf::schlickbrdf schlickbrdf_warnings
+  schlickbrdf_vk sbrdf_vk_test_shaders sbrdf_vk_hlsl_shaders schlickbrdf_parity_core schlickbrdf::schlickbrdf schlickbrdf_warnings
   Catch2::Catch2)
 target_compile_definitions(schlickbrdf_vulkan_tests PRIVATE "SBRDF_LOCAL_SIZE=${SBRDF_PARITY_LOCAL_SIZE}")
 # The smoke test's C++ side rounds like the GLSL `precise` code: no a*b+c -> fma contraction.

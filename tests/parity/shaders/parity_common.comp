@@ -20,11 +20,11 @@ float parity_eval(uint fn, uint i) {
     case SBRDF_PARITY_ABOVE_HORIZON: return sbrdf_above_horizon(arg(i, 0u), arg(i, 1u)) ? 1.0 : 0.0;
     case SBRDF_PARITY_INTEGER_POWER: return sbrdf_integer_power(arg(i, 0u), iarg(i, 1u));
     case SBRDF_PARITY_RATIONAL_MOMENT_2: {
-      float p[5] = float[5](arg(i, 0u), arg(i, 1u), arg(i, 2u), 0.0, 0.0);
+      float p[5] = SBRDF_ARRAY_BEGIN(float, 5) arg(i, 0u), arg(i, 1u), arg(i, 2u), 0.0, 0.0 SBRDF_ARRAY_END;
       return sbrdf_rational_moment(p, 2, arg(i, 3u), arg(i, 4u), iarg(i, 5u), arg(i, 6u));
     }
     case SBRDF_PARITY_RATIONAL_MOMENT_4: {
-      float p[5] = float[5](arg(i, 0u), arg(i, 1u), arg(i, 2u), arg(i, 3u), arg(i, 4u));
+      float p[5] = SBRDF_ARRAY_BEGIN(float, 5) arg(i, 0u), arg(i, 1u), arg(i, 2u), arg(i, 3u), arg(i, 4u) SBRDF_ARRAY_END;
       return sbrdf_rational_moment(p, 4, arg(i, 5u), arg(i, 6u), iarg(i, 7u), arg(i, 8u));
     }
     default: break;

@@ -16,7 +16,7 @@
 #define PARITY_SUPPORTS (uint(SBRDF_MODEL_COUNT) * uint(SBRDF_NORM_METHOD_COUNT))
 
 float constant_value(uint i) {
-  float t[PARITY_CONSTANTS] = float[PARITY_CONSTANTS](
+  float t[PARITY_CONSTANTS] = SBRDF_ARRAY_BEGIN(float, PARITY_CONSTANTS)
       sbrdf_pi_v, sbrdf_float_min, sbrdf_float_epsilon, sbrdf_specularity_min, sbrdf_specularity_max,
       sbrdf_inv_sqrt2_v, sbrdf_modified_schlick_c, sbrdf_rational_moment_series_limit,
       float(sbrdf_rational_moment_max_terms), sbrdf_gaussian_series_min_n, sbrdf_gaussian_half_series_min_n,
@@ -24,7 +24,7 @@ float constant_value(uint i) {
       sbrdf_gk15_xgk[0], sbrdf_gk15_xgk[1], sbrdf_gk15_xgk[2], sbrdf_gk15_xgk[3],
       sbrdf_gk15_xgk[4], sbrdf_gk15_xgk[5], sbrdf_gk15_xgk[6], sbrdf_gk15_xgk[7],
       sbrdf_gk15_wgk[0], sbrdf_gk15_wgk[1], sbrdf_gk15_wgk[2], sbrdf_gk15_wgk[3],
-      sbrdf_gk15_wgk[4], sbrdf_gk15_wgk[5], sbrdf_gk15_wgk[6], sbrdf_gk15_wgk[7]);
+      sbrdf_gk15_wgk[4], sbrdf_gk15_wgk[5], sbrdf_gk15_wgk[6], sbrdf_gk15_wgk[7] SBRDF_ARRAY_END;
   return t[i];
 }
 
@@ -36,7 +36,7 @@ void main() {
   if (k < PARITY_CONSTANTS) {
     v = constant_value(k);
   } else if ((k -= PARITY_CONSTANTS) < PARITY_COUNTS) {
-    int counts[4] = int[4](SBRDF_MODEL_COUNT, SBRDF_LOBE_COUNT, SBRDF_PARAMETRIZATION_COUNT, SBRDF_NORM_METHOD_COUNT);
+    int counts[4] = SBRDF_ARRAY_BEGIN(int, 4) SBRDF_MODEL_COUNT, SBRDF_LOBE_COUNT, SBRDF_PARAMETRIZATION_COUNT, SBRDF_NORM_METHOD_COUNT SBRDF_ARRAY_END;
     v = float(counts[k]);
   } else if ((k -= PARITY_COUNTS) < PARITY_PER_MODEL) {
     v = float(sbrdf_model_lobe(int(k)));

@@ -1,10 +1,10 @@
 // Function ids of the GLSL parity suite: the one place they are defined. Included by the parity
-// shaders (tests/vulkan/shaders/parity_*.comp, glslang) and by the C++ side
-// (tests/vulkan/parity_functions.hpp), so both switch on the same numbers. Plain #defines: the
+// shaders (tests/parity/shaders/parity_*.comp, glslang) and by the C++ side
+// (tests/parity/parity_functions.hpp), so both switch on the same numbers. Plain #defines: the
 // only syntax GLSL and C++ share. Ids are unique across all groups (a shader given an id of
 // another group writes NaN, which the suite reports).
 // The job table that selects them per workgroup row: parity_io.glsl (ParityJob) and parity_job
-// in parity_functions.hpp.
+// in parity_suite.hpp.
 
 #ifndef SBRDF_PARITY_IDS_H
 #define SBRDF_PARITY_IDS_H
