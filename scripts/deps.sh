@@ -9,6 +9,7 @@ SCHLICKBRDF_PACKAGES=(
   libegl-dev libgles-dev libegl-mesa0 libgl1-mesa-dri   # GLSL ES twins on llvmpipe (EGL surfaceless)
   libbenchmark-dev                           # schlickbrdf_bench
   libstb-dev libglfw3-dev xvfb xauth         # examples: PNG output, the viewer under xvfb-run
+  chromium                                   # the WebGL2 page, headless (software WebGL)
   clang libclang-rt-14-dev                   # sanitizer build and libFuzzer
 )
 

@@ -9,14 +9,15 @@
 # with that stage's compiler.
 # In CI (CI=true) or with SCHLICKBRDF_REQUIRE_VULKAN=1 a missing Vulkan device fails the suite
 # instead of skipping; likewise a missing OpenGL ES device (EGL surfaceless) with
-# SCHLICKBRDF_REQUIRE_GLES=1. SCHLICKBRDF_SKIP_SANITIZERS=1 runs stage 1 only (quick local iteration).
+# SCHLICKBRDF_REQUIRE_GLES=1, and a missing headless Chromium (the WebGL2 page) with
+# SCHLICKBRDF_REQUIRE_WEBGL=1. SCHLICKBRDF_SKIP_SANITIZERS=1 runs stage 1 only (quick local iteration).
 set -euo pipefail
 cd "$(dirname "$0")/.."
 source scripts/deps.sh
 source scripts/cuda.sh
 schlickbrdf_install_packages
 schlickbrdf_install_nvcc  # sets SCHLICKBRDF_NVCC (empty if it cannot be installed: tests/cuda skip)
-if [ "${CI:-}" = "true" ]; then export SCHLICKBRDF_REQUIRE_VULKAN=1 SCHLICKBRDF_REQUIRE_GLES=1; fi
+if [ "${CI:-}" = "true" ]; then export SCHLICKBRDF_REQUIRE_VULKAN=1 SCHLICKBRDF_REQUIRE_GLES=1 SCHLICKBRDF_REQUIRE_WEBGL=1; fi
 jobs="$(nproc)"
 
 echo "== stage 1: Release build and tests"

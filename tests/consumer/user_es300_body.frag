@@ -1,7 +1,7 @@
 // Body of the user's WebGL2 / OpenGL ES 3.00 fragment shader: CMakeLists.txt writes the three
 // lines the snippet starts with in front of it (the version, the usual mediump default, and the
 // installed schlickbrdf_all.glsl) and glslang validates it as GLSL ES 3.00.
-// [readme:webgl2]
+// [readme:webgl]
 // #version 300 es
 // precision mediump float;  // fine: every value of the library is highp (SBRDF_HIGHP)
 // <the text of schlickbrdf_all.glsl>  (in JavaScript: prepend it to this source string)

@@ -22,6 +22,27 @@ set_tests_properties(examples.render_spheres_pixels PROPERTIES
   LABELS "examples;vulkan" SKIP_REGULAR_EXPRESSION "SKIPPED:" TIMEOUT 120)
 set_tests_properties(examples.render_spheres_bad_input PROPERTIES LABELS examples TIMEOUT 60)
 
+# The WebGL2 page (examples/web) in headless Chromium: its screenshot against the C++ twin, two
+# scenes like render_spheres_pixels'. Chromium is required in CI (SCHLICKBRDF_REQUIRE_WEBGL=1, set
+# by scripts/test.sh), skipped (77) elsewhere when missing.
+if(TARGET sbrdf_web_scene)
+  find_program(SBRDF_CHROMIUM NAMES chromium chromium-browser DOC "headless Chromium for the WebGL2 page test")
+  if(NOT SBRDF_CHROMIUM)
+    set(SBRDF_CHROMIUM "")
+  endif()
+  set(_cases "all|--size|320x200" "three|--size|300x180|--models|modified_schlick,blinn_phong,gaussian_half|--n|1.5,7,33.3,400|--light|1,0.2,0.3|--exposure|4")
+  foreach(_case IN LISTS _cases)
+    string(REPLACE "|" ";" _args "${_case}")
+    list(POP_FRONT _args _name)
+    add_test(NAME examples.webgl_page_pixels_${_name}
+             COMMAND "${CMAKE_CURRENT_SOURCE_DIR}/webgl_page.sh" "${SBRDF_CHROMIUM}" "$<TARGET_FILE:sbrdf_web_scene>"
+                     "$<TARGET_FILE:sbrdf_example_check>" "${SBRDF_WEB_SITE}" "${CMAKE_CURRENT_BINARY_DIR}/webgl_${_name}"
+                     ${_args})
+    set_tests_properties(examples.webgl_page_pixels_${_name} PROPERTIES LABELS "examples;webgl" SKIP_RETURN_CODE 77
+                         TIMEOUT 180 ENVIRONMENT "ASAN_OPTIONS=detect_leaks=0")
+  endforeach()
+endif()
+
 # The viewer needs GLFW besides what render_spheres needs: it may be left out alone.
 if(NOT TARGET viewer)
   return()

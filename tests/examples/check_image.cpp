@@ -4,6 +4,8 @@
 //       Every sphere pixel of a render_spheres image against the C++ twin of the fragment shader
 //       (sbrdf_example::shade<float>, same cosines, same BRDF, same tone map), the background
 //       between the spheres against the clear colour, and the labels' presence.
+//   sbrdf_example_check webgl SCREENSHOT.png [scene options]
+//       The same for a screenshot of the WebGL2 page (examples/web): its own tolerance, no labels.
 //   sbrdf_example_check compare SCREENSHOT.png HEADLESS.png [scene options]
 //       The sphere discs of a viewer screenshot against the headless render of the same settings.
 // Scene options are those of render_spheres (--size, --models, --n, --light, --exposure), so the
@@ -48,6 +50,14 @@ constexpr double kMinCoverage = 0.9;
 // Failing spheres printed one line each; the rest are counted.
 constexpr long kMaxFailuresShown = 8;
 
+// WebGL2 page in headless Chromium (SwiftShader) against the same C++ float twin: GLSL ES 3.00
+// has no `precise`, so the driver may contract and re-associate the page's shading and the
+// library's arithmetic, and SwiftShader's pow/exp/log are its own. Each of those moves the shaded
+// value by a small relative amount, below one 8-bit level after the tone map, so what changes is
+// a value next to a rounding boundary of the output flipping by one level. Tolerance: 1 level per
+// channel (measured: 10 of 412,560 values differ by 1 on the default grid, none by 2;
+// docs/examples.md).
+constexpr int kWebglToleranceLevels = 1;
 // Viewer screenshot against the headless render: same device, shaders and settings, the
 // swapchain is UNORM as the offscreen image is, so the discs should be equal; what may differ is
 // a presentation engine's own conversion. Bounds: mean absolute difference over all disc pixels
@@ -81,7 +91,13 @@ ex::scene_settings parse_scene(int argc, char** argv, int first, std::vector<std
   }
 }
 
-int check_pixels(const std::string& path, const ex::scene_settings& s) {
+// What differs between the image checks: the tolerance, and whether the image has labels.
+struct pixel_rules {
+  int tolerance_levels;
+  bool labels;
+};
+
+int check_pixels(const std::string& path, const ex::scene_settings& s, const pixel_rules& rules) {
   const ex::rgba_image img = ex::read_png(path);
   if (img.width != s.width || img.height != s.height) {
     std::printf("FAIL: %s is %dx%d, expected %dx%d\n", path.c_str(), img.width, img.height, s.width, s.height);
@@ -136,7 +152,7 @@ int check_pixels(const std::string& path, const ex::scene_settings& s) {
       }
     max_twin = std::max(max_twin, worst);
     const double expected = 3.14159265358979 * double(c.radius) * double(c.radius);
-    const bool ok = worst <= kTwinToleranceLevels && double(in_this) >= kMinCoverage * expected;
+    const bool ok = worst <= rules.tolerance_levels && double(in_this) >= kMinCoverage * expected;
     if (!ok && ++failures <= kMaxFailuresShown) {
       const ex::shaded<float> f = ex::shade<float>(c, coef_f, s.light, s.exposure, wx, wy);
       const std::uint8_t* p = img.at(wx, wy);
@@ -155,12 +171,12 @@ int check_pixels(const std::string& path, const ex::scene_settings& s) {
   std::printf("checked %ld sphere pixels x 3 channels in %zu spheres (%zu models x %zu n) of %s\n", checked,
               cells.size(), s.models.size(), s.ns.size(), path.c_str());
   std::printf("|GPU - C++ float twin| in 8-bit levels: 0: %ld, 1: %ld, 2: %ld, >2: %ld (max %d, tolerance %d)\n",
-              hist[0], hist[1], hist[2], hist[3], max_twin, kTwinToleranceLevels);
+              hist[0], hist[1], hist[2], hist[3], max_twin, rules.tolerance_levels);
   std::printf("|GPU - C++ double reference|: max %d levels (reported only)\n", max_double);
   if (failures > 0) std::printf("%ld of %zu spheres failed\n", failures, cells.size());
   std::printf("background pixels: %ld, not the clear colour: %ld; silhouette band skipped: %ld; label pixels: %ld\n",
               background, background_bad, silhouette, label_pixels);
-  const bool pass = failures == 0 && background_bad == 0 && checked > 0 && label_pixels > 0;
+  const bool pass = failures == 0 && background_bad == 0 && checked > 0 && (label_pixels > 0 || !rules.labels);
   std::printf("%s\n", pass ? "PASS" : "FAIL");
   return pass ? 0 : 1;
 }
@@ -209,13 +225,14 @@ int compare(const std::string& shot_path, const std::string& ref_path, const ex:
 
 int main(int argc, char** argv) {
   try {
-    if (argc < 2) throw usage_error{"usage: sbrdf_example_check pixels IMAGE | compare SHOT HEADLESS [scene options]"};
+    if (argc < 2) throw usage_error{"usage: sbrdf_example_check pixels IMAGE | webgl SCREENSHOT | compare SHOT HEADLESS [scene options]"};
     const std::string cmd = argv[1];
     std::vector<std::string> files;
     const ex::scene_settings s = parse_scene(argc, argv, 2, files);
-    if (cmd == "pixels" && files.size() == 1) return check_pixels(files[0], s);
+    if (cmd == "pixels" && files.size() == 1) return check_pixels(files[0], s, {kTwinToleranceLevels, true});
+    if (cmd == "webgl" && files.size() == 1) return check_pixels(files[0], s, {kWebglToleranceLevels, false});
     if (cmd == "compare" && files.size() == 2) return compare(files[0], files[1], s);
-    throw usage_error{"usage: sbrdf_example_check pixels IMAGE | compare SHOT HEADLESS [scene options]"};
+    throw usage_error{"usage: sbrdf_example_check pixels IMAGE | webgl SCREENSHOT | compare SHOT HEADLESS [scene options]"};
   } catch (const usage_error& e) {
     std::cerr << "sbrdf_example_check: " << e.message << "\n";
     return ex::exit_usage;
