@@ -18,7 +18,7 @@
 
 #include "gles_context.hpp"
 #include "gles_parity_support.hpp"
-#include "parity_suite.hpp"
+#include "parity_test_cases.hpp"
 
 #ifndef SBRDF_PARITY_ES_DIR
 #error "SBRDF_PARITY_ES_DIR (the GLSL ES parity shaders) must come from tests/gles/CMakeLists.txt"
@@ -179,52 +179,4 @@ bool skipped() { return g_skipped; }
   }                                                                                                         \
   ::schlickbrdf::gles_test::gles_backend& name = *name##_ptr
 
-namespace parity = schlickbrdf::parity;
-using schlickbrdf::gles_test::gles_size;
-
-TEST_CASE("GLES parity: common.glsl helpers and the rational moment", "[parity][gles]") {
-  SBRDF_GLES_PARITY_DEVICE(device);
-  parity::run_cases(device, parity::common_cases(gles_size()));
-}
-
-TEST_CASE("GLES parity: lobes", "[parity][gles]") {
-  SBRDF_GLES_PARITY_DEVICE(device);
-  parity::run_cases(device, parity::lobe_cases(gles_size()));
-}
-
-TEST_CASE("GLES parity: normalizations, moments and energies", "[parity][gles]") {
-  SBRDF_GLES_PARITY_DEVICE(device);
-  parity::run_cases(device, parity::norm_cases(gles_size()));
-}
-
-TEST_CASE("GLES parity: BRDFs from the three cosines", "[parity][gles]") {
-  SBRDF_GLES_PARITY_DEVICE(device);
-  parity::run_cases(device, parity::brdf_cases(gles_size()));
-}
-
-TEST_CASE("GLES parity: vector wrappers", "[parity][gles]") {
-  SBRDF_GLES_PARITY_DEVICE(device);
-  parity::run_cases(device, parity::vec_cases(gles_size()));
-}
-
-TEST_CASE("GLES parity: fast normalizations", "[parity][gles]") {
-  SBRDF_GLES_PARITY_DEVICE(device);
-  parity::run_cases(device, parity::fast_norm_cases(gles_size()));
-}
-
-TEST_CASE("GLES parity: importance sampling", "[parity][gles]") {
-  SBRDF_GLES_PARITY_DEVICE(device);
-  parity::run_cases(device, parity::sampling_cases(gles_size()));
-}
-
-TEST_CASE("GLES parity: constants and the GLSL expansion of the model list agree bit for bit", "[parity][gles]") {
-  SBRDF_GLES_PARITY_DEVICE(device);
-  parity::check_constants(device);
-}
-
-// llvmpipe's built-ins behind both drivers: the GLES driver must fit the same measured model as
-// lavapipe for check 1 of the transcendental functions to apply here.
-TEST_CASE("GLES parity: the driver's exp, exp2, log, log2, pow, sin, cos fit the lavapipe model, acos is measured", "[parity][gles]") {
-  SBRDF_GLES_PARITY_DEVICE(device);
-  parity::check_driver_model(device, gles_size());
-}
+SBRDF_PARITY_TEST_CASES("GLES", "[parity][gles]", SBRDF_GLES_PARITY_DEVICE, ::schlickbrdf::gles_test::gles_size)
