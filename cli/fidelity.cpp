@@ -79,7 +79,7 @@ double moment(const fidelity_lobe& row, double p, double a, double b) {
   double pts[40];
   const int np = sb::detail::conversion_breakpoints(row.width(p), 1.0, pts);  // a width of 1 adds none
   auto f = [&](double mu) { return row.shape(mu, p) * mu; };
-  return sb::integrate(f, a, b, pts, np, 0.0, energy_rel_tol, energy_max_intervals).value;
+  return sb::integrate(f, a, b, pts, np, 0.0, energy_rel_tol, energy_max_intervals, sb::quadrature_mode::adaptive).value;
 }
 
 // The criterion's view of a row (conversion.hpp's family interface): the shape normalized by

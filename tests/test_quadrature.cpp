@@ -338,8 +338,11 @@ TEMPLATE_TEST_CASE("peaked lobes in t = 1-x converge with breakpoints 10^-k, few
                    "[quadrature]", float, double, long double) {
   // x^n = exp(n log1p(-t)) and 1/(1+n(1-x))^2 = 1/(1+nt)^2, both with integral 1/(n+1) on [0,1].
   // In t the peak sits at 0, where floating-point points are dense, so f is well conditioned
-  // (|t f'/f| <= 2 where f matters) and the tight bound applies.
+  // (|t f'/f| <= 2 where f matters) and the tight bound applies. The plain mode, as energy.hpp
+  // integrates its lobes: at 1000 eps the extrapolating mode's roundoff test (QUADPACK's iroff)
+  // stops first on these peaks, with a flag.
   using T = TestType;
+  constexpr sb::quadrature_mode plain = sb::quadrature_mode::adaptive;
   const T rtol = T(kSmoothTolUlps * rule_epsilon<T>());
   for (double n = 10; n <= 1e6; n *= 10) {
     double dist[8];
@@ -360,19 +363,19 @@ TEMPLATE_TEST_CASE("peaked lobes in t = 1-x converge with breakpoints 10^-k, few
       return T(1) / (d * d);
     };
     CAPTURE(n, np);
-    const auto rp = sb::integrate(power, T(0), T(1), points, np, T(0), rtol, kIntervals);
+    const auto rp = sb::integrate(power, T(0), T(1), points, np, T(0), rtol, kIntervals, plain);
     CAPTURE(rp.evaluations, rp.intervals);
     CHECK(rp.converged);
     CHECK(rp.evaluations == calls);
     CHECK(rp.evaluations <= kMaxPeakedEvaluations);
     require_error_bounds(rp, exact);
-    const auto rr = sb::integrate(rational, T(0), T(1), points, np, T(0), rtol, kIntervals);
+    const auto rr = sb::integrate(rational, T(0), T(1), points, np, T(0), rtol, kIntervals, plain);
     CAPTURE(rr.evaluations, rr.intervals);
     CHECK(rr.converged);
     CHECK(rr.evaluations <= kMaxPeakedEvaluations);
     require_error_bounds(rr, exact);
     // 1/(1+nt)^2 has a heavy tail that every node sees, so plain bisection finds it too.
-    const auto rb = sb::integrate(rational, T(0), T(1), T(0), rtol, kIntervals);
+    const auto rb = sb::integrate(rational, T(0), T(1), T(0), rtol, kIntervals, plain);
     CAPTURE(rb.evaluations, rb.intervals);
     CHECK(rb.converged);
     CHECK(rb.evaluations <= kMaxPeakedEvaluations);
@@ -388,7 +391,9 @@ TEMPLATE_TEST_CASE("peaked lobes in x converge with breakpoints 1-10^-k up to ar
   // (quadrature.hpp, Limits), and the bound is checked with that allowance on top.
   // float stops at n = 1e3: near 1 its points are 6e-8 apart, so from n = 1e4 on the panels
   // near 1 become too narrow to bisect and the integrator (honestly) reports converged == false.
+  // The plain mode, as in the test above.
   using T = TestType;
+  constexpr sb::quadrature_mode plain = sb::quadrature_mode::adaptive;
   const T rtol = T(kSmoothTolUlps * rule_epsilon<T>());
   const double max_n = std::is_same<T, float>::value ? 1e3 : 1e6;
   for (double n = 10; n <= max_n; n *= 10) {
@@ -408,12 +413,12 @@ TEMPLATE_TEST_CASE("peaked lobes in x converge with breakpoints 1-10^-k up to ar
       return T(1) / (d * d);
     };
     CAPTURE(n, np, sci(conditioning));
-    const auto rp = sb::integrate(power, T(0), T(1), points, np, T(0), rtol, kIntervals);
+    const auto rp = sb::integrate(power, T(0), T(1), points, np, T(0), rtol, kIntervals, plain);
     CAPTURE(rp.evaluations, rp.intervals);
     CHECK(rp.converged);
     CHECK(rp.evaluations <= kMaxPeakedEvaluations);
     require_error_bounds(rp, exact, conditioning);
-    const auto rr = sb::integrate(rational, T(0), T(1), points, np, T(0), rtol, kIntervals);
+    const auto rr = sb::integrate(rational, T(0), T(1), points, np, T(0), rtol, kIntervals, plain);
     CAPTURE(rr.evaluations, rr.intervals);
     CHECK(rr.converged);
     CHECK(rr.evaluations <= kMaxPeakedEvaluations);
@@ -538,14 +543,22 @@ TEMPLATE_TEST_CASE("endpoint singularities never pass silently with a wrong valu
   };
   for (const Case& c : cases) {
     for (int limit : kSingularLimits) {
-      const auto r = sb::integrate(c.f, T(0), T(1), tol, tol, limit);
+      // Plain bisection: a tight tolerance is out of reach of a few intervals, no silent pass.
+      const auto r = sb::integrate(c.f, T(0), T(1), tol, tol, limit, sb::quadrature_mode::adaptive);
       const long double true_error = std::fabs(static_cast<long double>(r.value) - c.exact);
       CAPTURE(c.name, limit, sci(r.value), sci(r.error), sci(true_error), r.intervals,
               r.converged);
       CHECK(r.intervals <= limit);
-      // A tight tolerance is out of reach of a few intervals: no silent pass.
       CHECK_FALSE(r.converged);
       require_error_bounds(r, c.exact);
+      // Extrapolation reaches it within 10 intervals (x^-1/2: 1.3e-15 true, 5.8e-15 estimated);
+      // converged only when it is met, and honest either way.
+      const auto e = sb::integrate(c.f, T(0), T(1), tol, tol, limit);
+      const long double e_true = std::fabs(static_cast<long double>(e.value) - c.exact);
+      CAPTURE(sci(e.value), sci(e.error), sci(e_true), e.intervals, e.converged, e.roundoff);
+      CHECK(e.intervals <= limit);
+      if (e.converged) CHECK(e_true <= static_cast<long double>(tol) * (1 + std::fabs(c.exact)) + ulp_slack<T>(c.exact));
+      if (!e.roundoff) require_error_bounds(e, c.exact);
     }
     // With the full capacity and a reachable tolerance it converges, still honestly.
     const T reachable = T(1e3) * T(rule_epsilon<T>());
@@ -558,18 +571,25 @@ TEMPLATE_TEST_CASE("endpoint singularities never pass silently with a wrong valu
 
 TEST_CASE("the interval count never exceeds max_intervals or quadrature_capacity",
           "[quadrature]") {
-  // 1/x on (0, 1] is not integrable: the integrator can only run out of intervals.
+  // 1/x on (0, 1] is not integrable: plain bisection can only run out of intervals; the
+  // extrapolating mode may stop earlier, with a flag (roundoff or divergence), never converged.
   const auto f = [](double x) { return 1.0 / x; };
-  for (int limit : {1, 7, 100}) {
-    const auto r = sb::integrate(f, 0.0, 1.0, 1e-8, 1e-8, limit);
-    CAPTURE(limit, r.intervals, r.evaluations);
+  for (sb::quadrature_mode mode : {sb::quadrature_mode::adaptive, sb::quadrature_mode::extrapolate}) {
+    const bool plain = mode == sb::quadrature_mode::adaptive;
+    for (int limit : {1, 7, 100}) {
+      const auto r = sb::integrate(f, 0.0, 1.0, 1e-8, 1e-8, limit, mode);
+      CAPTURE(plain, limit, r.intervals, r.evaluations);
+      CHECK_FALSE(r.converged);
+      CHECK(r.intervals <= limit);
+      if (plain) CHECK(r.intervals == limit);
+      CHECK(r.evaluations == 15 + 30 * (r.intervals - 1));
+    }
+    const auto r = sb::integrate(f, 0.0, 1.0, 1e-8, 1e-8, 1000000, mode);
+    CAPTURE(plain, r.intervals);
     CHECK_FALSE(r.converged);
-    CHECK(r.intervals == limit);
-    CHECK(r.evaluations == 15 + 30 * (limit - 1));
+    CHECK(r.intervals <= sb::quadrature_capacity);
+    if (plain) CHECK(r.intervals == sb::quadrature_capacity);
   }
-  const auto r = sb::integrate(f, 0.0, 1.0, 1e-8, 1e-8, 1000000);
-  CHECK_FALSE(r.converged);
-  CHECK(r.intervals == sb::quadrature_capacity);
   // max_intervals <= 0 still evaluates the initial panel.
   const auto z = sb::integrate([](double x) { return x; }, 0.0, 1.0, 1e-8, 1e-8, 0);
   CHECK(z.evaluations == 15);
@@ -580,10 +600,19 @@ TEST_CASE("the interval count never exceeds max_intervals or quadrature_capacity
 TEMPLATE_TEST_CASE("a tolerance below the rounding floor is reported as not converged",
                    "[quadrature]", float, double, long double) {
   using T = TestType;
+  // Plain bisection runs into the interval limit; the extrapolating mode sees at once that the
+  // first panel's estimate is at the rounding floor (QUADPACK's ier = 2) and says so.
+  const auto plain = sb::integrate([](T x) { return std::exp(x); }, T(0), T(1), T(0), T(0), 20,
+                                   sb::quadrature_mode::adaptive);
+  CAPTURE(sci(plain.value), sci(plain.error), plain.intervals);
+  CHECK_FALSE(plain.converged);
+  CHECK(plain.intervals == 20);
+  require_error_bounds(plain, std::exp(1.0L) - 1);
   const auto r = sb::integrate([](T x) { return std::exp(x); }, T(0), T(1), T(0), T(0), 20);
-  CAPTURE(sci(r.value), sci(r.error), r.intervals);
+  CAPTURE(sci(r.value), sci(r.error), r.intervals, r.roundoff);
   CHECK_FALSE(r.converged);
-  CHECK(r.intervals == 20);
+  CHECK(r.roundoff);
+  CHECK(r.intervals == 1);
   require_error_bounds(r, std::exp(1.0L) - 1);
 }
 

@@ -146,8 +146,13 @@ T stationarity(const Ref& ref, T r, const Fam& fam, T n) {
   auto abs_g = [&](T mu) { return std::fabs(g(mu)); };
   T pts[40];
   const int np = conversion_breakpoints(ref.width(r), fam.width(n), pts);
-  const T scale = integrate(abs_g, T(0), T(1), pts, np, T(0), conversion_scale_tol<T>, conversion_max_intervals).value;
-  return integrate(g, T(0), T(1), pts, np, conversion_integral_tol<T>() * scale, T(0), conversion_max_intervals).value;
+  // Plain bisection (QAG), as for the albedos: smooth integrands split at the lobes' scales.
+  const T scale = integrate(abs_g, T(0), T(1), pts, np, T(0), conversion_scale_tol<T>, conversion_max_intervals,
+                            quadrature_mode::adaptive)
+                      .value;
+  return integrate(g, T(0), T(1), pts, np, conversion_integral_tol<T>() * scale, T(0), conversion_max_intervals,
+                   quadrature_mode::adaptive)
+      .value;
 }
 
 // Steps x = ln(p) from x0 by ln 2 toward the root of f (slope: +1 when f increases through it,

@@ -134,7 +134,11 @@ albedo_result<T> albedo_from_incidence(model m, T n, T coef, T theta_i, T cos_i,
   T pts[40];
   int np = albedo_breakpoints(mi.param, n, theta_i, pts);
   np = lobe_breakpoints(mi.lobe, n, pts, np);
-  integration_result<T> r = integrate(integrand, T(0), T(1), pts, np, T(0), rel_tol, albedo_max_intervals);
+  // Plain bisection (QAG): the integrand is smooth between the breakpoints, which put the peak's
+  // scale in the initial partition; extrapolation has nothing to add, and the albedos stay as
+  // they were measured against mpmath (docs/quadrature.md).
+  integration_result<T> r =
+      integrate(integrand, T(0), T(1), pts, np, T(0), rel_tol, albedo_max_intervals, quadrature_mode::adaptive);
   return {coef * r.value, coef * r.error, r.evaluations, r.converged};
 }
 
