@@ -9,8 +9,8 @@
 // peak of width w at c, from the battery's table) is resolved in a run when some node the
 // integrator evaluated lies within w of c; a peak no node has seen cannot be estimated by any
 // rule (kahaner_21's third peak at 1e-6, the 4^-20 peak at its first panel). A run flagged
-// `roundoff` is not converged and its estimate is the noise level, not a bound (rounding limited
-// the accuracy, e.g. 1e-14 relative asked of x^-0.9 log(1/x)). The plain mode
+// `roundoff` (rounding limited the accuracy, e.g. 1e-14 relative asked of x^-0.9 log(1/x)) is
+// never converged, and its estimate must bound the true error too. The plain mode
 // (quadrature_mode::adaptive) is run and printed for the comparison, not checked here: its known
 // limits are in quadrature.hpp. Evaluation counts are printed per run and summed per mode.
 // SCHLICKBRDF_QUADRATURE_BATTERY_OUT=<file> writes every run as JSON lines for
@@ -155,7 +155,7 @@ TEST_CASE("quadrature battery: converged runs meet the tolerance and every estim
                       << x.r.roundoff);
           if (mode == sb::quadrature_mode::extrapolate && x.resolved) {
             if (x.r.converged) CHECK(is_within);
-            if (!x.r.roundoff) CHECK(is_honest);
+            CHECK(is_honest);
           }
         }
     std::printf("quadrature battery: %s: %d runs, %d converged (%d within the tolerance), %d honest estimates, "

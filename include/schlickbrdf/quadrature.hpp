@@ -43,9 +43,10 @@
 //   - an extrapolated limit must also agree with the previous one, and a partition sum that
 //     missed the tolerance reports at least its distance from the extrapolated value;
 //   - roundoff (QUADPACK's ier 2, its extrapolation's ier 4 and roundoff in the limit) is
-//     reported in integration_result::roundoff, and such a result is never converged.
+//     reported in integration_result::roundoff, and such a result is never converged; an
+//     extrapolated one adds its distance from the previous limit to its estimate.
 //   On the battery's 320 runs: the estimate bounds the true error in every run whose features a
-//   node saw and that is not flagged roundoff (312 of 320 in all; scipy's QAGS: 287).
+//   node saw (313 of 320 in all; the other 7 are peaks no node came near; scipy's QAGS: 287).
 //
 // Guarantees
 //   - No heap allocation and no exceptions: intervals live in arrays of quadrature_capacity
@@ -989,12 +990,19 @@ SBRDF_FUNC integration_result<T> integrate_extrapolated(F&& f, T lo, T hi, bool 
     }
   }
   res.value = reversed ? -result : result;
-  res.error = abserr;
   // QUADPACK's ier after its final decrement: 0 success, 1 limit, 2 roundoff, 3 bad integrand
   // (too narrow), 4 extrapolation roundoff / no convergence, 5 divergent. Rounding detected in
   // the bisection (ier 2) or in the extrapolation that gave the value (ierro 3, ier 5) means the
   // estimate is at the noise level: never converged then.
   res.roundoff = ier == 2 || ier == 5 || (ierro == 3 && !use_sum);
+  if (res.roundoff && res.extrapolated) {
+    // Beyond QUADPACK: an extrapolation stopped by rounding has an estimate at the noise level
+    // (x^-0.9 log(1/x) asked for 1e-14 relative: 1.5e-12 estimated, 4.2e-12 true); the last
+    // limit the table gave is as good a value as the chosen one, so their distance is added.
+    const T apart = have_previous ? std::fabs(result - previous_reseps) : T(0);
+    abserr = abserr + apart;
+  }
+  res.error = abserr;
   const T tol = abs_tol > rel_tol * std::fabs(result) ? abs_tol : rel_tol * std::fabs(result);
   res.converged = ier == 0 && abserr <= tol && !res.roundoff;
   return res;
