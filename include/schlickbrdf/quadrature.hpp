@@ -50,7 +50,8 @@
 //
 // Guarantees
 //   - No heap allocation and no exceptions: intervals live in arrays of quadrature_capacity
-//     entries on the stack (about 40 KiB for double, 72 KiB for long double in extrapolate mode).
+//     entries on the stack (extrapolate mode: about 49 KiB for double, 89 KiB for long double;
+//     adaptive: about 40 and 80 KiB).
 //   - converged == true means the error estimate is <= max(abs_tol, rel_tol * |value|).
 //     converged == false means one of: the interval count reached
 //     min(max_intervals, quadrature_capacity); an interval became too narrow to bisect
