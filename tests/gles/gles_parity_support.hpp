@@ -4,8 +4,6 @@
 
 namespace schlickbrdf::gles_test {
 
-// ctest's SKIP_RETURN_CODE (tests/gles/CMakeLists.txt); 77 is the automake convention.
-constexpr int kSkipReturnCode = 77;
 // True once a test case was skipped for lack of a device.
 bool skipped();
 

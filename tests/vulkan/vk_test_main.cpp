@@ -2,6 +2,7 @@
 // exit (Mesa tears its threads down in atexit handlers), fails the run on any validation
 // message, and returns 77 when a test was skipped for lack of a Vulkan device.
 #define CATCH_CONFIG_RUNNER
+#include "device_test_session.hpp"
 #include "vk_test_support.hpp"
 
 #include <cstdio>
@@ -9,10 +10,6 @@
 
 namespace schlickbrdf::gpu::test {
 namespace {
-
-// ctest's SKIP_RETURN_CODE for this executable (tests/vulkan/CMakeLists.txt); 77 is the
-// automake convention.
-constexpr int kSkipReturnCode = 77;
 
 struct shared_state {
   bool tried = false;
@@ -45,14 +42,9 @@ void note_skipped() { state().skipped = true; }
 
 int main(int argc, char* argv[]) {
   namespace t = schlickbrdf::gpu::test;
-  Catch::Session session;
-  if (int rc = session.applyCommandLine(argc, argv); rc != 0) return rc;
-  const Catch::ConfigData& cfg = session.configData();
-  if (cfg.showHelp || cfg.listTests || cfg.listTestNamesOnly || cfg.listTags || cfg.listReporters)
-    return session.run();  // listings return their count; catch_discover_tests relies on that
-
-  int rc = session.run();
-  if (rc == t::kSkipReturnCode) rc = 1;  // 77 failed assertions must not read as "skipped"
+  bool listed = false;
+  int rc = schlickbrdf::parity::run_device_session(argc, argv, listed);
+  if (listed) return rc;
 
   t::shared_state& s = t::state();
   if (s.runner) {
@@ -64,6 +56,6 @@ int main(int argc, char* argv[]) {
     }
     s.runner.reset();
   }
-  if (rc == 0 && s.skipped) return t::kSkipReturnCode;
+  if (rc == 0 && s.skipped) return schlickbrdf::parity::kSkipReturnCode;
   return rc;
 }
