@@ -86,6 +86,7 @@ if(SCHLICKBRDF_BUILD_BENCH)
 endif()
 
 if(SCHLICKBRDF_BUILD_TESTS)
+  add_subdirectory(tools)
   add_subdirectory(tests)
   add_subdirectory(fuzz)
 endif()

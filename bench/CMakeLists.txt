@@ -9,7 +9,7 @@ find_package(nlohmann_json 3 REQUIRED)
 option(SCHLICKBRDF_BENCH_NATIVE "Compile schlickbrdf_bench with -O3 -march=native" ON)
 
 add_executable(schlickbrdf_bench
-  main.cpp registry.cpp report.cpp inputs.cpp cpu_vector.cpp cpu_scalar.cpp cpu_energy.cpp vulkan.cpp)
+  main.cpp registry.cpp report.cpp inputs.cpp cpu_vector.cpp cpu_scalar.cpp cpu_energy.cpp cpu_compensation.cpp vulkan.cpp)
 target_link_libraries(schlickbrdf_bench PRIVATE
   schlickbrdf::schlickbrdf benchmark::benchmark nlohmann_json::nlohmann_json schlickbrdf_warnings)
 target_include_directories(schlickbrdf_bench PRIVATE "${CMAKE_CURRENT_SOURCE_DIR}")

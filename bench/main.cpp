@@ -97,6 +97,7 @@ int main(int argc, char** argv) {
   register_cpu_vector();
   register_cpu_scalar();
   register_energy();
+  register_compensation();
   vulkan_status vk = register_vulkan(cfg);
   // No device: one line, and the run goes on without the Vulkan section (the bench is not a
   // test). The tables print it themselves; with --json, stdout is the document, so stderr.

@@ -17,6 +17,7 @@
 #include <utility>
 
 #include <nlohmann/json.hpp>
+#include <schlickbrdf/albedo_fit.hpp>
 #include <schlickbrdf/version.hpp>
 
 #include "bench_models.hpp"
@@ -165,6 +166,14 @@ struct energy_row {
   double albedo, error_estimate, phong_brdf_evaluations;
 };
 constexpr int energy_theta_deg = 60;
+
+// One (model, form) of the compensation section: ns per call of the fitted albedo and of the
+// compensated BRDF, float and double, and the fit's size.
+struct compensation_row {
+  std::string model, form;
+  double fit_ns[2], compensated_ns[2], plain_ns[2];  // float, double; plain: the model's brdf_scalar
+  double bytes;
+};
 constexpr double energy_rel_tol = 1e-10;
 
 struct vulkan_cell {
@@ -205,6 +214,7 @@ struct bench_results {
   std::vector<abstraction_row> abstraction;
   std::vector<norm_row> normalization;
   std::vector<energy_row> energy;
+  std::vector<compensation_row> compensation;
   vulkan_status vk;
   std::vector<vulkan_row> vulkan;  // empty when !vk.available
   std::vector<target> targets;
@@ -343,6 +353,25 @@ std::vector<energy_row> gather_energy(const lookup& L) {
   return rows;
 }
 
+std::vector<compensation_row> gather_compensation(const lookup& L) {
+  std::vector<compensation_row> rows;
+  const char* types[2] = {"float", "double"};
+  for (const model_info& mi : model_table)
+    for (int f = 0; f < energy_form_count; ++f) {
+      const auto form = static_cast<energy_form>(f);
+      const detail::albedo_fit_entry& e = detail::albedo_fit_entry_of(mi.id, form);
+      compensation_row r{mi.name, energy_form_name(form), {}, {}, {}, 0};
+      for (int t = 0; t < 2; ++t) {
+        r.fit_ns[t] = L.ns("compensation", "fitted_albedo", types[t], mi.name, r.form);
+        r.compensated_ns[t] = L.ns("compensation", "compensated_brdf", types[t], mi.name, r.form);
+        r.plain_ns[t] = L.ns("cpu", "brdf_scalar", types[t], mi.name);
+      }
+      r.bytes = 4.0 * (e.x_count + e.y_count + e.x_count * e.y_count + 2 * e.x_count);
+      rows.push_back(r);
+    }
+  return rows;
+}
+
 std::optional<vulkan_cell> gather_vulkan_cell(const lookup& L, const std::string& variant, const std::string& m) {
   const case_result* r = L.find("vulkan", variant, "float", m);
   if (!r) return std::nullopt;
@@ -476,6 +505,7 @@ bench_results gather(const config& cfg, const collector& col, const vulkan_statu
   b.abstraction = gather_abstraction(L);
   b.normalization = gather_norms(L);
   b.energy = gather_energy(L);
+  b.compensation = gather_compensation(L);
   b.vk = vk;
   if (vk.available) b.vulkan = gather_vulkan(L);
   b.targets = gather_targets(b);
@@ -577,6 +607,18 @@ json energy_json(const bench_results& b) {
   return rows;
 }
 
+json compensation_json(const bench_results& b) {
+  json rows = json::array();
+  for (const compensation_row& r : b.compensation)
+    rows.push_back({{"model", r.model},
+                    {"form", r.form},
+                    {"fit_bytes", r.bytes},
+                    {"fitted_albedo_ns", {{"float", num(r.fit_ns[0])}, {"double", num(r.fit_ns[1])}}},
+                    {"compensated_brdf_ns", {{"float", num(r.compensated_ns[0])}, {"double", num(r.compensated_ns[1])}}},
+                    {"plain_brdf_ns", {{"float", num(r.plain_ns[0])}, {"double", num(r.plain_ns[1])}}}});
+  return rows;
+}
+
 json vulkan_cell_json(const char* variant, const std::string& model, const vulkan_cell& c) {
   json e = {{"variant", variant},
             {"model", model},
@@ -639,6 +681,7 @@ json to_json(const bench_results& b) {
   doc["abstraction"] = abstraction_json(b);
   doc["normalization"] = normalization_json(b);
   doc["energy"] = energy_json(b);
+  doc["compensation"] = compensation_json(b);
   doc["vulkan"] = vulkan_json(b);
   json targets = json::array();
   for (const target& t : b.targets) targets.push_back(target_json(t));
@@ -760,6 +803,19 @@ void print_energy(std::ostream& os, const bench_results& b) {
   os << "  (= Phong: the call's cost in scalar double Phong BRDF evaluations)\n\n";
 }
 
+void print_compensation(std::ostream& os, const bench_results& b) {
+  os << "Energy-correct materials (compensation.hpp) at n = " << b.cfg.n
+     << ": ns per call of the fitted albedo E(mu) and of the compensated conserving BRDF, beside the plain brdf\n";
+  os << pad("model", 22, true) << pad("form", 8, true) << pad("fit bytes", 10) << pad("E float", 9)
+     << pad("E double", 9) << pad("comp float", 11) << pad("comp double", 12) << pad("plain float", 12)
+     << pad("plain double", 13) << "\n";
+  for (const compensation_row& r : b.compensation)
+    os << pad(r.model, 22, true) << pad(r.form, 8, true) << pad(fmt("%.0f", r.bytes), 10) << pad(fmt_ns(r.fit_ns[0]), 9)
+       << pad(fmt_ns(r.fit_ns[1]), 9) << pad(fmt_ns(r.compensated_ns[0]), 11) << pad(fmt_ns(r.compensated_ns[1]), 12)
+       << pad(fmt_ns(r.plain_ns[0]), 12) << pad(fmt_ns(r.plain_ns[1]), 13) << "\n";
+  os << "\n";
+}
+
 // "rate (ratio)" and "net (ratio)" of one variant's cell, "-" where there is none.
 std::string vulkan_rate(const std::optional<vulkan_cell>& c) {
   return c ? fmt("%.0f", c->evaluations_per_s / 1e6) + " (" + fmt_ratio(c->speedup_vs_phong) + ")" : "-";
@@ -820,6 +876,7 @@ void print_text(std::ostream& os, const bench_results& b) {
   print_abstraction(os, b);
   print_norms(os, b);
   print_energy(os, b);
+  print_compensation(os, b);
   print_vulkan(os, b);
   os << "Targets" << (b.cfg.quick ? " (a --quick run is one short repetition: judge the targets on a full run)" : "")
      << "\n";

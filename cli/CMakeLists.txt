@@ -5,7 +5,7 @@
 find_package(CLI11 REQUIRED)
 find_package(nlohmann_json 3 REQUIRED)
 
-add_library(schlickbrdf_cli STATIC cli.cpp conversions.cpp fidelity.cpp report.cpp)
+add_library(schlickbrdf_cli STATIC cli.cpp conversions.cpp energy_forms.cpp fidelity.cpp report.cpp)
 target_link_libraries(schlickbrdf_cli PUBLIC schlickbrdf::schlickbrdf PRIVATE CLI11::CLI11
                       nlohmann_json::nlohmann_json schlickbrdf_warnings)
 target_include_directories(schlickbrdf_cli PUBLIC "${CMAKE_CURRENT_SOURCE_DIR}")

@@ -48,7 +48,7 @@ sb::norm_method require_method(sb::model m, const std::string& name) {
     std::string known;
     for (int i = 0; i < sb::norm_method_count; ++i)
       known += std::string(known.empty() ? "" : ", ") + sb::norm_method_name(static_cast<sb::norm_method>(i));
-    throw bad_input{"unknown method '" + name + "' (known: " + known + ")"};
+    throw bad_input{"unknown method '" + name + "' (known: " + known + ", " + sb::conserving_method_name + " for albedo)"};
   }
   std::string why = sb::check_method(m, *meth);
   if (!why.empty()) throw bad_input{why};
@@ -71,6 +71,13 @@ double require_theta(const std::string& text) {
   why = sb::check_incidence_deg(t);
   if (!why.empty()) throw bad_input{why};
   return t;
+}
+
+sb::energy_form require_form(const std::string& name) {
+  if (name.empty()) return sb::energy_form::plain;
+  auto f = sb::find_energy_form(name);
+  if (!f) throw bad_input{"unknown energy form '" + name + "' (known: " + sb::energy_form_names() + ")"};
+  return *f;
 }
 
 // Coefficient by method, in long double for the quadrature (numeric) path.
@@ -182,6 +189,16 @@ std::string parse_number(const std::string& text, const std::string& what, doubl
   return {};
 }
 
+// A material for `albedo`: --method conserving is the conserving normalization of the form
+// (compensation.hpp); any other method is a norm_method, checked for the model.
+sb::energy_material<long double> require_material(sb::model m, const std::string& method_name, sb::energy_form form,
+                                                  bool compensated, double n) {
+  const bool conserving = method_name == sb::conserving_method_name;
+  const sb::energy_options options{form, conserving, compensated};
+  if (conserving) return sb::make_energy_material<long double>(m, n, options);
+  return sb::make_energy_material<long double>(m, n, coefficient(m, require_method(m, method_name), n), options);
+}
+
 std::string version_text() {
   return "schlickbrdf " + std::to_string(SCHLICKBRDF_VERSION_MAJOR) + "." + std::to_string(SCHLICKBRDF_VERSION_MINOR) +
          "." + std::to_string(SCHLICKBRDF_VERSION_PATCH);
@@ -206,8 +223,15 @@ int run(const std::vector<std::string>& args, std::ostream& out, std::ostream& e
   albedo_cmd->add_option("--model", model_name, "Model name (see `models`)")->required();
   albedo_cmd->add_option("--n", n_text, "Specularity n > 0")->required();
   albedo_cmd->add_option("--theta-deg", theta_text, "Incidence angle in degrees, [0, 90)")->required();
-  albedo_cmd->add_option("--method", method_name, "Normalization method (default: the accurate one)");
-  albedo_cmd->add_flag("--json", json, "Print {\"albedo\", \"error_estimate\", \"evaluations\"} as JSON");
+  albedo_cmd->add_option("--method", method_name,
+                          "Normalization method, or conserving (the largest coef whose albedo never exceeds 1 in the "
+                          "form; default: the accurate one)");
+  std::string form_name;
+  bool compensated = false;
+  albedo_cmd->add_option("--form", form_name, "Energy form: plain (coef * lobe, default) or neumann (/ max(N.L, N.V))");
+  albedo_cmd->add_flag("--compensated", compensated, "Add the Kulla-Conty compensation lobe (from the fitted albedo)");
+  albedo_cmd->add_flag("--json", json,
+                       "Print {\"albedo\", \"error_estimate\", \"evaluations\", \"coef\", \"form\", \"compensated\"} as JSON");
 
   std::string n_min_text = "1e-3", n_max_text = "1e4";
   CLI::App* threshold_cmd =
@@ -273,11 +297,10 @@ int run(const std::vector<std::string>& args, std::ostream& out, std::ostream& e
       sb::model m = require_model(model_name);
       double n = require_specularity(n_text);
       double theta = require_theta(theta_text);
-      sb::norm_method method = require_method(m, method_name);
-      long double coef = coefficient(m, method, n);
+      const sb::energy_form form = require_form(form_name);
+      const sb::energy_material<long double> mat = require_material(m, method_name, form, compensated, n);
       // long double: 1 - u near a peak of width 1/n keeps 1e-10 relative up to n = 1e8.
-      auto r = sb::directional_albedo<long double>(m, n, coef, theta * sb::pi_v<long double> / 180,
-                                                   1e-12L);
+      auto r = sb::material_albedo<long double>(mat, theta * sb::pi_v<long double> / 180, 1e-12L);
       if (!r.converged)
         err << app.get_name() << ": warning: the albedo integral did not reach its tolerance (error estimate "
             << format17(static_cast<double>(r.error)) << ")\n";
@@ -286,6 +309,9 @@ int run(const std::vector<std::string>& args, std::ostream& out, std::ostream& e
         j["albedo"] = static_cast<double>(r.value);
         j["error_estimate"] = static_cast<double>(r.error);
         j["evaluations"] = r.evaluations;
+        j["coef"] = static_cast<double>(mat.coef);
+        j["form"] = sb::energy_form_name(form);
+        j["compensated"] = compensated;
         out << j.dump() << "\n";
       } else {
         out << format17(static_cast<double>(r.value)) << "\n";

@@ -1,8 +1,9 @@
 // `schlickbrdf report`: the paper's table and error curve next to the exact normalization,
 // then energy, albedo, maximum albedo, reciprocity, sampling efficiency and energy thresholds of
-// every model, the fidelity of every lobe to Phong (fidelity.cpp) and the parameter conversions
-// (conversions.cpp). Markdown + gnuplot PNGs. Each section is measured into its own struct
-// (measure_*), then printed from it (print_*); write_report runs the ten in order.
+// every model, the fidelity of every lobe to Phong (fidelity.cpp), the parameter conversions
+// (conversions.cpp) and the energy forms (energy_forms.cpp). Markdown + gnuplot PNGs. Each section
+// is measured into its own struct (measure_*), then printed from it (print_*); write_report runs
+// the eleven in order.
 #include "report.hpp"
 #include "format.hpp"
 
@@ -24,6 +25,7 @@
 
 #include "cli.hpp"
 #include "conversions.hpp"
+#include "energy_forms.hpp"
 #include "fidelity.hpp"
 
 namespace schlickbrdf_cli {
@@ -129,14 +131,14 @@ std::string table_rule(std::size_t columns) {
   return s;
 }
 
-// "[k/10] what" on the progress stream, one line per section.
+// "[k/11] what" on the progress stream, one line per section.
 class stage_counter {
  public:
   explicit stage_counter(std::ostream& progress) : progress_(progress) {}
   void next(const std::string& what) { progress_ << "[" << ++step_ << "/" << steps << "] " << what << "\n" << std::flush; }
 
  private:
-  static constexpr int steps = 10;
+  static constexpr int steps = 11;
   std::ostream& progress_;
   int step_ = 0;
 };
@@ -651,6 +653,7 @@ struct report_data {
   threshold_section thresholds;
   fidelity_section fidelity;
   conversion_section conversions;
+  energy_forms_section forms;
 };
 
 report_data measure_all(std::ostream& progress) {
@@ -676,6 +679,8 @@ report_data measure_all(std::ostream& progress) {
   r.fidelity = measure_fidelity();
   stage.next("parameter conversions");
   r.conversions = measure_conversions();
+  stage.next("energy forms");
+  r.forms = measure_energy_forms();
   return r;
 }
 
@@ -695,6 +700,7 @@ std::string markdown(const report_data& r) {
   print_thresholds(md, r.thresholds);
   print_fidelity_markdown(md, r.fidelity);
   print_conversions_markdown(md, r.conversions);
+  print_energy_forms_markdown(md, r.forms);
   return md.str();
 }
 
@@ -704,6 +710,7 @@ std::string write_files(const fs::path& dir, const report_data& r, std::vector<s
   write_error_curve_dat(dir / "coef_error.dat", r.curve);
   scripts = write_fidelity_plot_files(dir.string(), r.fidelity);
   scripts.push_back(write_conversion_plot_files(dir.string(), r.conversions));
+  for (const std::string& script : write_energy_forms_plot_files(dir.string(), r.forms)) scripts.push_back(script);
   for (const albedo_model& a : r.albedo) write_albedo_dat(dir / ("albedo_" + a.name + ".dat"), a);
   for (const threshold_row& t : r.thresholds.rows)
     if (!t.curve.empty()) write_threshold_dat(dir / ("threshold_" + std::string(t.model) + ".dat"), t);
@@ -786,7 +793,9 @@ void print_summary(std::ostream& out, const fs::path& dir, const report_data& r)
       << fmt("%.2f", r.efficiency.seconds) << " s)\n"
       << "energy thresholds: " << threshold_summary(r.thresholds) << " (" << fmt("%.2f", r.thresholds.seconds) << " s)\n";
   for (const fidelity_claim& c : r.fidelity.claims) out << "claim: " << c.claim << ": " << c.verdict << " (" << c.number << ")\n";
-  out << "conversions: largest round-trip error " << e3(r.conversions.worst_round_trip) << "\n";
+  out << "conversions: largest round-trip error " << e3(r.conversions.worst_round_trip) << "\n"
+      << "energy forms: compensated conserving max |albedo - 1| " << e3(r.forms.worst_compensated) << " ("
+      << fmt("%.2f", r.forms.seconds) << " s)\n";
 }
 
 // The output folder exists and, with plots, gnuplot is there; empty, or the reason.

@@ -12,12 +12,14 @@ include("${SOURCE_DIR}/cmake/SchlickbrdfGlslTemplates.cmake")
 schlickbrdf_read_model_list("${SOURCE_DIR}/include/schlickbrdf/model_list.inc")
 
 # The list itself, and per-model data: the reference values tools/make_references.py generates for
-# every row of the list and the conversion fits tools/fit_conversions.py generates for every model
+# every row of the list, the conversion fits tools/fit_conversions.py and the albedo fit
+# tools/make_albedo_fit.cpp generate for every model
 # (docs/adding-a-model.md; their GLSL copy names the models by their SBRDF_MODEL_ ids, which this
 # scan does not read).
 set(ALLOWED
   include/schlickbrdf/model_list.inc
   include/schlickbrdf/conversion_fits.inc
+  include/schlickbrdf/albedo_fit_data.inc
   tests/reference_values.hpp)
 set(FOLDERS include shaders cli vk examples bench fuzz tests cmake scripts tools)
 set(PATTERNS *.hpp *.cpp *.h *.inc *.glsl *.in *.comp *.vert *.frag *.cmake CMakeLists.txt *.sh *.py)

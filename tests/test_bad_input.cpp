@@ -86,6 +86,36 @@ TEST_CASE("bad input: the CLI rejects missing values", "[bad_input][cli]") {
   check_rejected({"albedo", "--model", "phong", "--n", "3"}, "--theta-deg");
 }
 
+TEST_CASE("bad input: the CLI rejects unknown energy forms and conserving outside albedo", "[bad_input][cli]") {
+  check_rejected({"albedo", "--model", "phong", "--n", "3", "--theta-deg", "10", "--form", "ward"},
+                 "unknown energy form 'ward' (known: plain, neumann)");
+  check_rejected({"coef", "--model", "phong", "--n", "3", "--method", "conserving"}, "unknown method 'conserving'");
+  check_rejected({"albedo", "--model", "phong", "--n", "3", "--theta-deg", "10", "--method", "paper"},
+                 "method 'paper' is not available for model 'phong'");
+}
+
+TEST_CASE("bad input: the CLI's albedo options give the forms' albedo", "[cli][energy]") {
+  // modified_schlick n = 50 at 80 degrees: plain 0.203, neumann 0.716 (docs/energy-forms.md), and the
+  // compensated conserving material returns all the light (within the fit's 1e-4).
+  const std::vector<std::string> base = {"albedo", "--model", "modified_schlick", "--n", "50", "--theta-deg", "80"};
+  auto albedo_of = [&](std::vector<std::string> extra) {
+    std::vector<std::string> args = base;
+    args.insert(args.end(), extra.begin(), extra.end());
+    cli_result r = run_cli(args);
+    INFO(r.err);
+    REQUIRE(r.status == 0);
+    REQUIRE(r.err.empty());
+    return std::stod(r.out);
+  };
+  CHECK(std::fabs(albedo_of({}) - 0.203034) < 1e-6);
+  CHECK(std::fabs(albedo_of({"--form", "neumann"}) - 0.715766) < 1e-6);
+  CHECK(std::fabs(albedo_of({"--form", "neumann", "--method", "conserving", "--compensated"}) - 1) < 1e-4);
+  CHECK(std::fabs(albedo_of({"--method", "conserving", "--compensated"}) - 1) < 1e-4);
+  cli_result r = run_cli({"albedo", "--model", "phong", "--n", "10", "--theta-deg", "30", "--form", "neumann", "--json"});
+  CHECK(r.out.find("\"form\":\"neumann\"") != std::string::npos);
+  CHECK(r.out.find("\"compensated\":false") != std::string::npos);
+}
+
 TEST_CASE("bad input: the CLI rejects bad conversions and fidelity options", "[bad_input][cli]") {
   check_rejected({"convert", "--from", "cook_torrance", "--param", "10", "--to", "phong"}, "unknown model 'cook_torrance'");
   check_rejected({"convert", "--from", "phong", "--param", "10", "--to", "beckmann"}, "unknown model 'beckmann'");

@@ -22,9 +22,19 @@
 #include <schlickbrdf/sampling.hpp>
 #include <schlickbrdf/sampling_efficiency.hpp>
 
+#include "sampling_checks.hpp"
+
 namespace sb = schlickbrdf;
 
 namespace {
+
+using sbrdf_test::chi2_cos_cells;
+using sbrdf_test::chi2_phi_cells;
+using sbrdf_test::chi2_outcome;
+using sbrdf_test::chi_square;
+using sbrdf_test::furnace_sigmas;
+using sbrdf_test::geometry;
+using sbrdf_test::z_edges;
 
 // Significance of the whole chi-square family (all models, n and incidences together), as in
 // PBRT-v4's and Mitsuba 3's tests; each case is tested at the Sidak-corrected level.
@@ -32,16 +42,7 @@ constexpr double chi2_family_significance = 0.01;
 // Samples per chi-square case: enough that the cells with the lobe's tail carry counts >= 5, small
 // enough that the 120 cases run in a few seconds.
 constexpr std::size_t chi2_samples = 200000;
-// Grid over the sphere in the frame of the mirror direction R: 20 rows in z = cos(theta') x 40
-// columns in phi' (PBRT-v4's 20 x 40). The rows are [-1, 0] and then 19 rows geometric in 1 - z
-// from 1 down to chi2_peak_scale / max(n, 1), plus the cap above: every lobe, however narrow,
-// spreads over many rows (a uniform grid in z puts all of a lobe at n = 1000 into its top row and
-// tests only the tail). The cone edge R.L = 0 of the reflect lobes is the row boundary z = 0.
-constexpr int chi2_cos_cells = 20;
-constexpr double chi2_peak_scale = 0.01;
-constexpr int chi2_phi_cells = 40;
-// Cells with an expected count below 5 are pooled (the chi-square approximation needs >= 5).
-constexpr double chi2_min_expected = 5;
+
 // Per-cell integrals of the pdf: 1e-8 relative (abs 1e-10 per cell, 8e-8 over the sphere)
 // makes the expected counts exact far below the statistical noise of 2e5 samples. The half
 // models' pdf has an integrable 1/|L + V| point singularity at L = -V, held at sqrt(eps) by
@@ -74,106 +75,10 @@ const double incidences_deg[] = {0, 45, 80};
 
 double deg(double d) { return d * sb::pi_v<double> / 180; }
 
-// Regularized upper incomplete gamma Q(a, x) (Press et al. 2007, "Numerical Recipes", 6.2: the
-// series for x < a + 1, Lentz's continued fraction above), for the chi-square p-value
-// Q(dof / 2, chi2 / 2). Accurate to ~1e-14, far below any significance used here.
-double gamma_q(double a, double x) {
-  if (x <= 0) return 1;
-  const double gln = std::lgamma(a);
-  if (x < a + 1) {
-    double ap = a, sum = 1 / a, del = sum;
-    for (int i = 0; i < 1000; ++i) {
-      ap += 1;
-      del *= x / ap;
-      sum += del;
-      if (std::fabs(del) < std::fabs(sum) * 1e-15) break;
-    }
-    return 1 - sum * std::exp(-x + a * std::log(x) - gln);
-  }
-  const double tiny = 1e-300;
-  double b = x + 1 - a, c = 1 / tiny, d = 1 / b, h = d;
-  for (int i = 1; i < 1000; ++i) {
-    double an = -i * (i - a);
-    b += 2;
-    d = an * d + b;
-    if (std::fabs(d) < tiny) d = tiny;
-    c = b + an / c;
-    if (std::fabs(c) < tiny) c = tiny;
-    d = 1 / d;
-    double del = d * c;
-    h *= del;
-    if (std::fabs(del - 1) < 1e-15) break;
-  }
-  return std::exp(-x + a * std::log(x) - gln) * h;
-}
-
-// The test geometry: N = z, V in the xz plane at theta_i, the frame (R, b1, b2) of the mirror
-// direction in which the chi-square grid lives.
-struct geometry {
-  glm::dvec3 N, V, R, b1, b2;
-  explicit geometry(double theta_i) {
-    N = glm::dvec3(0, 0, 1);
-    V = glm::dvec3(std::sin(theta_i), 0, std::cos(theta_i));
-    R = glm::dvec3(-V.x, -V.y, V.z);
-    sb::orthonormal_basis(R, b1, b2);
-  }
-  glm::dvec3 direction(double z, double phi) const {
-    double s = std::sqrt(std::max(0.0, 1 - z * z));
-    return z * R + s * (std::cos(phi) * b1 + std::sin(phi) * b2);
-  }
-  // Cell index of L on the grid of row edges `z_edges` (ascending, chi2_cos_cells + 1), clamped.
-  int cell(const glm::dvec3& L, const std::vector<double>& z_edges) const {
-    double z = glm::dot(L, R);
-    double phi = std::atan2(glm::dot(L, b2), glm::dot(L, b1));
-    int i = static_cast<int>(std::upper_bound(z_edges.begin(), z_edges.end(), z) - z_edges.begin()) - 1;
-    int j = static_cast<int>((phi + sb::pi_v<double>) / (2 * sb::pi_v<double>) * chi2_phi_cells);
-    i = std::min(std::max(i, 0), chi2_cos_cells - 1);
-    j = std::min(std::max(j, 0), chi2_phi_cells - 1);
-    return i * chi2_phi_cells + j;
-  }
-};
-
-// Row edges in z for specularity n (see chi2_cos_cells).
-std::vector<double> z_edges(double n) {
-  std::vector<double> e = {-1.0, 0.0};
-  const double s_min = chi2_peak_scale / std::max(n, 1.0);
-  for (int k = 1; k < chi2_cos_cells - 1; ++k) e.push_back(1 - std::pow(s_min, double(k) / (chi2_cos_cells - 2)));
-  e.push_back(1.0);
-  return e;
-}
-
-// Integral of pdf<M> over each grid cell (nested adaptive Gauss-Kronrod, z outer with the peak
-// breakpoints 1 - 4^j / n inside the cell, phi inner). Also counts the cells whose integrals did
-// not all converge.
 template <sb::model M>
 std::vector<double> compute_cell_integrals(const geometry& g, double n, int& unconverged) {
-  std::vector<double> out(chi2_cos_cells * chi2_phi_cells);
-  unconverged = 0;
-  std::vector<double> peak;
-  for (double s = 1 / n; s < 1; s *= 4) peak.push_back(1 - s);
-  const std::vector<double> edges = z_edges(n);
-  for (int i = 0; i < chi2_cos_cells; ++i) {
-    double z0 = edges[i], z1 = edges[i + 1];
-    std::vector<double> pts;
-    for (double p : peak)
-      if (p > z0 && p < z1) pts.push_back(p);
-    for (int j = 0; j < chi2_phi_cells; ++j) {
-      double p0 = -sb::pi_v<double> + 2 * sb::pi_v<double> * j / chi2_phi_cells;
-      double p1 = p0 + 2 * sb::pi_v<double> / chi2_phi_cells;
-      bool converged = true;
-      auto inner = [&](double z) {
-        auto f = [&](double phi) { return sb::pdf<M>(g.N, g.V, g.direction(z, phi), n); };
-        auto r = sb::integrate(f, p0, p1, cell_abs_tol, cell_rel_tol, cell_max_intervals);
-        converged = converged && r.converged;
-        return r.value;
-      };
-      auto r = sb::integrate(inner, z0, z1, pts.data(), static_cast<int>(pts.size()), cell_abs_tol, cell_rel_tol,
-                             cell_max_intervals);
-      if (!(converged && r.converged)) ++unconverged;
-      out[i * chi2_phi_cells + j] = r.value;
-    }
-  }
-  return out;
+  auto pdf = [&](const glm::dvec3& L) { return sb::pdf<M>(g.N, g.V, L, n); };
+  return sbrdf_test::cell_integrals(pdf, g, n, cell_abs_tol, cell_rel_tol, cell_max_intervals, unconverged);
 }
 
 struct cell_table {
@@ -190,41 +95,6 @@ const cell_table& cell_integrals(double n, double theta_i_deg) {
   cell_table t;
   t.integrals = compute_cell_integrals<M>(geometry(deg(theta_i_deg)), n, t.unconverged);
   return cache.emplace(std::make_pair(n, theta_i_deg), std::move(t)).first->second;
-}
-
-struct chi2_outcome {
-  double chi2;
-  int dof;
-  double p_value;
-  bool impossible;  // a sample fell where the pdf integrates to 0
-};
-
-// PBRT-v4's chiSquareTest: cells sorted by expected count, those below chi2_min_expected pooled.
-chi2_outcome chi_square(const std::vector<double>& expected, const std::vector<double>& observed) {
-  std::vector<int> order(expected.size());
-  for (std::size_t i = 0; i < order.size(); ++i) order[i] = static_cast<int>(i);
-  std::sort(order.begin(), order.end(), [&](int a, int b) { return expected[a] < expected[b]; });
-  chi2_outcome o{0, -1, 1, false};
-  double pooled_e = 0, pooled_o = 0;
-  for (int k : order) {
-    if (expected[k] == 0) {
-      if (observed[k] > 0) o.impossible = true;
-    } else if (expected[k] < chi2_min_expected) {
-      pooled_e += expected[k];
-      pooled_o += observed[k];
-    } else {
-      double d = observed[k] - expected[k];
-      o.chi2 += d * d / expected[k];
-      ++o.dof;
-    }
-  }
-  if (pooled_e > 0) {
-    double d = pooled_o - pooled_e;
-    o.chi2 += d * d / pooled_e;
-    ++o.dof;
-  }
-  o.p_value = o.dof > 0 ? gamma_q(0.5 * o.dof, 0.5 * o.chi2) : 1;
-  return o;
 }
 
 std::string write_histograms(const std::string& name, const std::vector<double>& expected,
@@ -333,30 +203,8 @@ TEST_CASE("sampling: the chi-square test rejects samples from a different pdf an
 // while every cell reported convergence; a polar rule about -V found 1 - 8e-8).
 template <sb::model M>
 double half_pdf_integral(const geometry& g, double n, bool& converged) {
-  std::vector<double> pts = {0.0};
-  for (double s = 1 / n; s < 1; s *= 4) {
-    pts.push_back(1 - s);
-    pts.push_back(s - 1);
-  }
-  std::sort(pts.begin(), pts.end());
-  glm::dvec3 t1(0), t2(0);
-  sb::orthonormal_basis(g.N, t1, t2);
-  converged = true;
-  auto ring = [&](double z) {
-    const double s = std::sqrt(std::max(0.0, 1 - z * z));
-    auto f = [&](double phi) {
-      const glm::dvec3 h = z * g.N + s * (std::cos(phi) * t1 + std::sin(phi) * t2);
-      const double vh = glm::dot(g.V, h);
-      return sb::pdf<M>(g.N, g.V, 2 * vh * h - g.V, n) * 4 * std::fabs(vh);
-    };
-    auto r = sb::integrate(f, -sb::pi_v<double>, sb::pi_v<double>, cell_abs_tol, cell_rel_tol, cell_max_intervals);
-    converged = converged && r.converged;
-    return r.value;
-  };
-  auto r = sb::integrate(ring, -1.0, 1.0, pts.data(), static_cast<int>(pts.size()), cell_abs_tol, cell_rel_tol,
-                         cell_max_intervals);
-  converged = converged && r.converged;
-  return r.value / 2;
+  auto pdf = [&](const glm::dvec3& L) { return sb::pdf<M>(g.N, g.V, L, n); };
+  return sbrdf_test::half_pdf_integral(pdf, g, n, cell_abs_tol, cell_rel_tol, cell_max_intervals, converged);
 }
 
 TEST_CASE("sampling: the pdf integrates to 1 over the sphere", "[sampling]") {
@@ -503,20 +351,8 @@ TEMPLATE_TEST_CASE("sampling: xi at the ends of [0, 1] gives a consistent sample
   CHECK(valid_count > checked / 4);
 }
 
-// The two-sided normal quantile of the Sidak-corrected per-case significance for `cases` cases
-// (bisection on erfc, whose root is simple and bracketed by [0, 40]).
-double furnace_sigmas(int cases) {
-  const double per_case = 1 - std::pow(1 - furnace_family_significance, 1.0 / cases);
-  double lo = 0, hi = 40;
-  for (int k = 0; k < 100; ++k) {
-    const double mid = 0.5 * (lo + hi);
-    (std::erfc(mid / std::sqrt(2.0)) > per_case ? lo : hi) = mid;
-  }
-  return 0.5 * (lo + hi);
-}
-
 TEST_CASE("sampling: the white furnace estimate agrees with the quadrature albedo", "[sampling]") {
-  const double sigmas = furnace_sigmas(static_cast<int>(chi2_case_count));  // the same model x n x incidence grid
+  const double sigmas = furnace_sigmas(static_cast<int>(chi2_case_count), furnace_family_significance);  // the same model x n x incidence grid
   double worst_sigmas = 0;
   std::uint64_t seed = 5000;
   sb::for_each_model([&](auto tag) {

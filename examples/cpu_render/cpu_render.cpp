@@ -80,8 +80,29 @@ glm::dvec3 cosine_direction(const glm::dvec3& N, const glm::dvec3& t, const glm:
   return r * std::cos(phi) * t + r * std::sin(phi) * b + std::sqrt(1.0 - xi1) * N;
 }
 
+// What the furnace estimators need of a BRDF: its value, its importance sample and its pdf. The
+// compile-time model (no dispatch in the loop) and a material in an energy form.
 template <sb::model M>
-estimate furnace_cosine(const glm::dvec3& N, double n, double coef, int spp, std::uint64_t seed) {
+struct model_bsdf {
+  double n, coef;
+  double brdf(const glm::dvec3& N, const glm::dvec3& L, const glm::dvec3& V) const { return sb::brdf<M>(N, L, V, n, coef); }
+  sb::sample_result<double> sample(const glm::dvec3& N, const glm::dvec3& V, double xi1, double xi2) const {
+    return sb::sample<M>(N, V, n, coef, xi1, xi2);
+  }
+  double pdf(const glm::dvec3& N, const glm::dvec3& V, const glm::dvec3& L) const { return sb::pdf<M>(N, V, L, n); }
+};
+
+struct material_bsdf {
+  const sb::energy_material<double>& mat;
+  double brdf(const glm::dvec3& N, const glm::dvec3& L, const glm::dvec3& V) const { return sb::brdf(mat, N, L, V); }
+  sb::sample_result<double> sample(const glm::dvec3& N, const glm::dvec3& V, double xi1, double xi2) const {
+    return sb::sample(mat, N, V, xi1, xi2);
+  }
+  double pdf(const glm::dvec3& N, const glm::dvec3& V, const glm::dvec3& L) const { return sb::pdf(mat, N, V, L); }
+};
+
+template <class Bsdf>
+estimate furnace_cosine(const Bsdf& bsdf, const glm::dvec3& N, int spp, std::uint64_t seed) {
   const glm::dvec3 V(0.0, 0.0, 1.0);
   glm::dvec3 t, b;
   sb::orthonormal_basis(N, t, b);  // Duff et al. 2017, the library's (sampling.hpp)
@@ -92,7 +113,7 @@ estimate furnace_cosine(const glm::dvec3& N, double n, double coef, int spp, std
     const double xi2 = rng.uniform();
     const glm::dvec3 L = cosine_direction(N, t, b, xi1, xi2);
     // weight = f (N.L) / pdf = pi f: the sky radiance is 1 in every direction above N.
-    stats.add(sb::pi_v<double> * sb::brdf<M>(N, L, V, n, coef));
+    stats.add(sb::pi_v<double> * bsdf.brdf(N, L, V));
   }
   return stats.result();
 }
@@ -100,15 +121,15 @@ estimate furnace_cosine(const glm::dvec3& N, double n, double coef, int spp, std
 // The library's importance sampling: L drawn from the lobe around R (reflect models) or H
 // around N (half models), weight = f (N.L) / pdf, exactly 0 for a sample below the horizon
 // (valid == false), which keeps the estimator unbiased.
-template <sb::model M>
-estimate furnace_brdf(const glm::dvec3& N, double n, double coef, int spp, std::uint64_t seed) {
+template <class Bsdf>
+estimate furnace_brdf(const Bsdf& bsdf, const glm::dvec3& N, int spp, std::uint64_t seed) {
   const glm::dvec3 V(0.0, 0.0, 1.0);
   pcg32 rng(seed);
   running_stats stats;
   for (int i = 0; i < spp; ++i) {
     const double xi1 = rng.uniform();
     const double xi2 = rng.uniform();
-    stats.add(sb::sample<M>(N, V, n, coef, xi1, xi2).weight);
+    stats.add(bsdf.sample(N, V, xi1, xi2).weight);
   }
   return stats.result();
 }
@@ -118,8 +139,8 @@ estimate furnace_brdf(const glm::dvec3& N, double n, double coef, int spp, std::
 // sampling with probability 1/2 and is weighted by f (N.L) / (pdf_cos / 2 + pdf_brdf / 2), so
 // it keeps the low variance of cosine sampling where the lobe is wide (half models at small n)
 // and that of brdf sampling where it is narrow.
-template <sb::model M>
-estimate furnace_mis(const glm::dvec3& N, double n, double coef, int spp, std::uint64_t seed) {
+template <class Bsdf>
+estimate furnace_mis(const Bsdf& bsdf, const glm::dvec3& N, int spp, std::uint64_t seed) {
   const glm::dvec3 V(0.0, 0.0, 1.0);
   glm::dvec3 t, b;
   sb::orthonormal_basis(N, t, b);  // Duff et al. 2017, the library's (sampling.hpp)
@@ -133,11 +154,11 @@ estimate furnace_mis(const glm::dvec3& N, double n, double coef, int spp, std::u
     if (cosine) {
       L = cosine_direction(N, t, b, xi1, xi2);
     } else {
-      L = sb::sample<M>(N, V, n, coef, xi1, xi2).L;
+      L = bsdf.sample(N, V, xi1, xi2).L;
     }
     const double NoL = glm::dot(N, L);
-    const double f = sb::brdf<M>(N, L, V, n, coef);
-    const double p = 0.5 * (NoL > 0.0 ? NoL / sb::pi_v<double> : 0.0) + 0.5 * sb::pdf<M>(N, V, L, n);
+    const double f = bsdf.brdf(N, L, V);
+    const double p = 0.5 * (NoL > 0.0 ? NoL / sb::pi_v<double> : 0.0) + 0.5 * bsdf.pdf(N, V, L);
     // f > 0 needs N.L > 0, where the cosine density alone is > 0: no 0/0.
     stats.add(f > 0.0 ? f * NoL / p : 0.0);
   }
@@ -194,8 +215,13 @@ cell make_cell(const options& o, int row, int col) {
   const double n = o.ns[static_cast<std::size_t>(col)];
   c.n = o.kind == scene::spheres ? static_cast<double>(static_cast<float>(n)) : n;
   const sb::norm_method method = sb::supports(c.model, o.method) ? o.method : sb::info(c.model).default_method;
-  c.coef = sb::normalization(c.model, method, c.n);
+  c.coef = o.energy.conserving ? sb::conserving_norm(c.model, o.energy.form, c.n) : sb::normalization(c.model, method, c.n);
+  c.material = sb::make_energy_material(c.model, c.n, c.coef, o.energy);
   return c;
+}
+
+bool uses_energy_options(const options& o) {
+  return o.energy.form != sb::energy_form::plain || o.energy.conserving || o.energy.compensated;
 }
 
 pixel_hit sphere_at(const grid_layout& g, int x, int y) {
@@ -229,14 +255,23 @@ glm::vec3 direct_radiance(sb::model m, const glm::vec3& N, const glm::vec3& L, f
           light_color[2] * fNoL + ambient_color[2]};
 }
 
+template <class Bsdf>
+estimate furnace_estimate(const Bsdf& bsdf, const glm::dvec3& N, int spp, std::uint64_t seed, sampling s) {
+  if (s == sampling::brdf) return furnace_brdf(bsdf, N, spp, seed);
+  if (s == sampling::mis) return furnace_mis(bsdf, N, spp, seed);
+  return furnace_cosine(bsdf, N, spp, seed);
+}
+
 estimate furnace_pixel(sb::model m, const glm::dvec3& N, double n, double coef, int spp,
                        std::uint64_t seed, sampling s) {
   return sb::visit_model(m, [&](auto tag) {
-    constexpr sb::model M = decltype(tag)::value;
-    if (s == sampling::brdf) return furnace_brdf<M>(N, n, coef, spp, seed);
-    if (s == sampling::mis) return furnace_mis<M>(N, n, coef, spp, seed);
-    return furnace_cosine<M>(N, n, coef, spp, seed);
+    return furnace_estimate(model_bsdf<decltype(tag)::value>{n, coef}, N, spp, seed, s);
   });
+}
+
+estimate furnace_pixel(const sb::energy_material<double>& mat, const glm::dvec3& N, int spp, std::uint64_t seed,
+                       sampling s) {
+  return furnace_estimate(material_bsdf{mat}, N, spp, seed, s);
 }
 
 std::uint64_t pixel_seed(std::uint64_t seed, int x, int y, int w) {
@@ -319,6 +354,7 @@ image render(const options& opts, const std::function<void(int, int)>& progress)
   img.std_error.assign(npix, 0.0f);
   if (furnace && o.check) img.albedo.assign(npix, 1.0f);
   const glm::vec3 L = glm::normalize(o.light);
+  const bool energy = uses_energy_options(o);
 
   auto shade_row = [&](int y) {
     for (int x = 0; x < o.width; ++x) {
@@ -332,13 +368,15 @@ image render(const options& opts, const std::function<void(int, int)>& progress)
         continue;
       }
       const glm::dvec3 N = furnace_normal(h.N);
-      const estimate e = furnace_pixel(c.model, N, c.n, c.coef, o.spp, pixel_seed(o.seed, x, y, o.width), o.sampler);
+      const std::uint64_t seed = pixel_seed(o.seed, x, y, o.width);
+      const estimate e = energy ? furnace_pixel(c.material, N, o.spp, seed, o.sampler)
+                                : furnace_pixel(c.model, N, c.n, c.coef, o.spp, seed, o.sampler);
       img.radiance[i] = glm::vec3(static_cast<float>(e.mean));
       img.std_error[i] = static_cast<float>(e.std_error);
       if (o.check) {
         // theta = acos(N.V) with V = (0, 0, 1); 1e-10: far below any Monte Carlo error.
         const double theta = std::acos(std::min(N.z, 1.0));
-        img.albedo[i] = static_cast<float>(sb::directional_albedo(c.model, c.n, c.coef, theta, 1e-10).value);
+        img.albedo[i] = static_cast<float>(sb::material_albedo(c.material, theta, 1e-10).value);
       }
     }
   };

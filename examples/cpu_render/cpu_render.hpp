@@ -70,6 +70,9 @@ struct options {
   // Normalization of every cell: the model's accurate one unless the model supports this method
   // (so `paper` changes the modified_schlick row only, `blinn8` the blinn_phong row only).
   sb::norm_method method = sb::norm_method::exact;
+  // Furnace: the energy form, the conserving normalization (which replaces `method`) and the
+  // Kulla-Conty compensation (compensation.hpp); the default is the paper's plain coef * lobe.
+  sb::energy_options energy{};
   glm::vec3 light{-0.5f, 0.6f, 1.0f};  // toward the light; normalized by the renderer
   float exposure = 1.0f;
   bool labels = true;
@@ -102,8 +105,12 @@ grid_layout make_layout(const options& o);
 struct cell {
   sb::model model;
   double n;
-  double coef;  // sb::normalization(model, method, n) in double, once per cell
+  double coef;  // sb::normalization(model, method, n), or the conserving one, in double, once per cell
+  sb::energy_material<double> material;  // the furnace's material: model, form, coef, compensation
 };
+
+// True when o asks for more than the plain form with its method's coefficient.
+bool uses_energy_options(const options& o);
 cell make_cell(const options& o, int row, int col);
 
 // What the pixel (x, y) sees: a sphere (row, col, N) or the background.
@@ -128,6 +135,9 @@ struct estimate {
 // depends on nothing else (thread, order).
 estimate furnace_pixel(sb::model m, const glm::dvec3& N, double n, double coef, int spp,
                        std::uint64_t seed, sampling s);
+// The same for a material in an energy form (runtime model dispatch, compensation.hpp).
+estimate furnace_pixel(const sb::energy_material<double>& mat, const glm::dvec3& N, int spp, std::uint64_t seed,
+                       sampling s);
 // The seed of pixel (x, y) of an image of width w, from the image seed.
 std::uint64_t pixel_seed(std::uint64_t seed, int x, int y, int w);
 // The furnace normal of a hit: the float N of sphere_at, in double and renormalized.

@@ -97,9 +97,17 @@ int run(int argc, char** argv) {
     methods.push_back(sb::norm_method_name(static_cast<sb::norm_method>(i)));
     method_list += (i ? "|" : "") + methods.back();
   }
+  methods.push_back(sb::conserving_method_name);
   app.add_option("--norm", method,
-                 "Normalization where the model has it: " + method_list + " (default: each model's accurate one)")
+                 "Normalization where the model has it: " + method_list + " (default: each model's accurate one), or " +
+                     sb::conserving_method_name + " (furnace: no albedo above 1 in the form)")
       ->check(CLI::IsMember(methods));
+  std::vector<std::string> forms;
+  for (int i = 0; i < sb::energy_form_count; ++i) forms.push_back(sb::energy_form_name(static_cast<sb::energy_form>(i)));
+  std::string form = "plain";
+  app.add_option("--form", form, "Furnace: energy form, " + sb::energy_form_names() + " (default plain)")
+      ->check(CLI::IsMember(forms));
+  app.add_flag("--compensated", o.energy.compensated, "Furnace: add the Kulla-Conty compensation lobe");
   app.add_option("--spp", o.spp, "Furnace: samples per pixel (default 256)");
   app.add_option("--seed", o.seed, "Furnace: seed of the per-pixel generators (default 1)");
   app.add_option("--sampling", sampler,
@@ -156,7 +164,12 @@ int run(int argc, char** argv) {
   }
   if (!exposure.empty()) o.exposure = static_cast<float>(parse_number("--exposure", exposure));
   o.labels = !no_labels;
-  o.method = *sb::find_method(method);
+  o.energy.conserving = method == sb::conserving_method_name;
+  o.method = o.energy.conserving ? sb::norm_method::exact : *sb::find_method(method);
+  o.energy.form = *sb::find_energy_form(form);
+  if (!furnace && cpu_render::uses_energy_options(o))
+    throw bad_input{"--form, --compensated and --norm conserving need --scene furnace (the spheres scene is "
+                    "render_spheres' picture, whose GLSL twin has no energy forms yet)"};
   o.sampler = sampler == "brdf" ? cpu_render::sampling::brdf
               : sampler == "mis" ? cpu_render::sampling::mis
                                  : cpu_render::sampling::cosine;

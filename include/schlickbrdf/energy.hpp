@@ -25,6 +25,7 @@
 #include <cmath>
 #include <limits>
 
+#include "energy_form.hpp"
 #include "models.hpp"
 #include "quadrature.hpp"
 
@@ -49,11 +50,9 @@ inline constexpr T numeric_norm_rel_tol = T(1e-13);
 // Intervals allowed per integral: peaked lobes at n = 1e8 converge in about 60.
 inline constexpr int albedo_max_intervals = 400;
 
-// Azimuthal integral of the reflect parametrization (see the file comment).
+// Integral over phi in [-pi, pi] of max(a + b cos(phi), 0), b >= 0.
 template <class T>
-T reflect_azimuthal(T u, T cos_i, T sin_i) {
-  T a = u * cos_i;
-  T b = std::sqrt(nonnegative(T(1) - u * u)) * sin_i;
+T clamped_cosine_integral(T a, T b) {
   if (a >= b) return T(2) * pi_v<T> * a;
   if (a <= -b) return T(0);
   T t = -a / b;
@@ -61,13 +60,40 @@ T reflect_azimuthal(T u, T cos_i, T sin_i) {
   return T(2) * (a * phi_m + b * std::sqrt(nonnegative(T(1) - t * t)));
 }
 
-// Azimuthal integral of the half-vector parametrization (see the file comment).
+// Measure of the phi in [-pi, pi] where a + b cos(phi) > 0, b >= 0.
 template <class T>
-T half_azimuthal(T u, T cos_i, T sin_i) {
-  if (!(u > T(0))) return T(0);
-  T A = u * cos_i;
-  T B = std::sqrt(nonnegative(T(1) - u * u)) * sin_i;
-  T K = cos_i / (T(2) * u);
+T positive_cosine_measure(T a, T b) {
+  if (a >= b) return T(2) * pi_v<T>;
+  if (a <= -b) return T(0);
+  return T(2) * std::acos(-a / b);
+}
+
+// Azimuthal integral of the reflect parametrization (see the file comment): cos(theta_v) =
+// a + b cos(phi) clamped at the horizon.
+template <class T>
+T reflect_azimuthal(T u, T cos_i, T sin_i) {
+  T a = u * cos_i;
+  T b = std::sqrt(nonnegative(T(1) - u * u)) * sin_i;
+  return clamped_cosine_integral(a, b);
+}
+
+// The same for the Neumann form: the integrand cos(theta_v) / max(cos_i, cos(theta_v)) is
+// min(x, c) / c for x = a + b cos(phi) > 0, c = cos_i, i.e. (F(a) - F(a - c)) / c with
+// F = clamped_cosine_integral; at grazing incidence (c = 0) its limit, the measure where x > 0.
+// The difference cancels by about eps F / c: below 1e-12 for c >= 1e-3 (89.94 degrees) in double.
+template <class T>
+T reflect_neumann_azimuthal(T u, T cos_i, T sin_i) {
+  T a = u * cos_i;
+  T b = std::sqrt(nonnegative(T(1) - u * u)) * sin_i;
+  if (!(cos_i > T(0))) return positive_cosine_measure(a, b);
+  return (clamped_cosine_integral(a, b) - clamped_cosine_integral(a - cos_i, b)) / cos_i;
+}
+
+// G(k) = integral over phi of 4 x max(2 u x - k, 0), x = L.H = A + B cos(phi): the half-vector
+// azimuthal integral with the threshold N.V > k - cos_i (the file comment's Psi is G(cos_i)).
+template <class T>
+T half_threshold_integral(T u, T A, T B, T k) {
+  T K = k / (T(2) * u);
   T p;
   if (A - B >= K) {
     p = pi_v<T>;
@@ -81,22 +107,55 @@ T half_azimuthal(T u, T cos_i, T sin_i) {
   T s = std::sin(p);
   T c = std::cos(p);
   return T(8) * u * (T(2) * A * A * p + T(4) * A * B * s + B * B * (p + s * c)) -
-         T(4) * cos_i * (T(2) * A * p + T(2) * B * s);
+         T(4) * k * (T(2) * A * p + T(2) * B * s);
 }
 
-// Breakpoints: the kinks of the azimuthal factor and the peak scales 1 - 4^j / n.
-// Returns the count written into pts (capacity 40; at most 38, lobe_breakpoints adds 2).
+// Azimuthal integral of the half-vector parametrization (see the file comment).
 template <class T>
-int albedo_breakpoints(parametrization param, T n, T theta_i, T* pts) {
+T half_azimuthal(T u, T cos_i, T sin_i) {
+  if (!(u > T(0))) return T(0);
+  T A = u * cos_i;
+  T B = std::sqrt(nonnegative(T(1) - u * u)) * sin_i;
+  return half_threshold_integral(u, A, B, cos_i);
+}
+
+// The same for the Neumann form: N.V = 2 u x - c, and 4 x N.V / max(c, N.V) integrates to
+// (G(c) - G(2c)) / c; at grazing incidence its limit -dG/dk(0) = 8 (A phi_0 + B sin(phi_0)),
+// phi_0 where x = 0.
+template <class T>
+T half_neumann_azimuthal(T u, T cos_i, T sin_i) {
+  if (!(u > T(0))) return T(0);
+  T A = u * cos_i;
+  T B = std::sqrt(nonnegative(T(1) - u * u)) * sin_i;
+  if (!(cos_i > T(0))) {
+    if (!(B > T(0))) return A > T(0) ? T(8) * pi_v<T> * A : T(0);
+    T t = -A / B;
+    t = t < T(1) ? (t > T(-1) ? t : T(-1)) : T(1);
+    T p = std::acos(t);
+    return T(8) * (A * p + B * std::sin(p));
+  }
+  return (half_threshold_integral(u, A, B, cos_i) - half_threshold_integral(u, A, B, T(2) * cos_i)) / cos_i;
+}
+
+// Breakpoints: the kinks of the azimuthal factor and the peak scales 1 - 4^j / n; the Neumann
+// form adds the kink where N.V = cos_i starts to cut the cone: u = cos(2 theta_i) (reflect, when
+// theta_i < 45 degrees) or u = cos(theta_i) (half).
+// Returns the count written into pts (capacity albedo_breakpoint_capacity; lobe_breakpoints adds 2).
+inline constexpr int albedo_breakpoint_capacity = 44;
+template <class T>
+int albedo_breakpoints(parametrization param, energy_form form, T n, T theta_i, T* pts) {
   int count = 0;
+  const bool neumann = form == energy_form::neumann;
   if (param == parametrization::reflect) {
     pts[count++] = std::sin(theta_i);
+    if (neumann) pts[count++] = std::cos(T(2) * theta_i);  // outside (0, 1) is ignored by integrate()
   } else {
     pts[count++] = std::cos(T(0.5) * (T(0.5) * pi_v<T> - theta_i));
     pts[count++] = std::cos(T(0.5) * (T(0.5) * pi_v<T> + theta_i));
+    if (neumann) pts[count++] = std::cos(theta_i);
   }
   T scale = T(1) / clamp_specularity(n);
-  while (scale < T(1) && count < 38) {
+  while (scale < T(1) && count < albedo_breakpoint_capacity - 2) {
     pts[count++] = T(1) - scale;
     scale *= T(4);
   }
@@ -106,7 +165,7 @@ int albedo_breakpoints(parametrization param, T n, T theta_i, T* pts) {
 // Lobe angles where a lobe is not analytic, as breakpoints in u: the three-quadratic lobe's join
 // u = cos(a) and the end of its support u = cos(b) (its second derivative jumps there; without
 // them the integrator's error estimate was optimistic across the kinks: 3.6e-9 instead of 1e-13
-// at n = 30). Points outside (0, 1) are ignored by integrate(). Appends to pts (capacity 40).
+// at n = 30). Points outside (0, 1) are ignored by integrate(). Appends to pts.
 template <class T>
 int lobe_breakpoints(lobe_kind l, T n, T* pts, int count) {
   if (l == lobe_kind::kuijk_blake) {
@@ -121,18 +180,24 @@ int lobe_breakpoints(lobe_kind l, T n, T* pts, int count) {
 
 namespace detail {
 
+// The azimuthal factor of a parametrization and form (see the file comment).
+template <class T>
+T azimuthal_factor(parametrization param, energy_form form, T u, T cos_i, T sin_i) {
+  const bool neumann = form == energy_form::neumann;
+  if (param == parametrization::reflect)
+    return neumann ? reflect_neumann_azimuthal(u, cos_i, sin_i) : reflect_azimuthal(u, cos_i, sin_i);
+  return neumann ? half_neumann_azimuthal(u, cos_i, sin_i) : half_azimuthal(u, cos_i, sin_i);
+}
+
 // Directional albedo from the cosine and sine of the incidence (theta_i only places the
 // breakpoints): max_albedo passes cos = 0, sin = 1 exactly at 90 degrees, the grazing limit.
 template <class T>
-albedo_result<T> albedo_from_incidence(model m, T n, T coef, T theta_i, T cos_i, T sin_i, T rel_tol) {
+albedo_result<T> albedo_from_incidence(model m, energy_form form, T n, T coef, T theta_i, T cos_i, T sin_i,
+                                       T rel_tol) {
   const model_info& mi = info(m);
-  auto integrand = [&](T u) {
-    T az = mi.param == parametrization::reflect ? reflect_azimuthal(u, cos_i, sin_i)
-                                                : half_azimuthal(u, cos_i, sin_i);
-    return lobe(mi.lobe, u, n) * az;
-  };
-  T pts[40];
-  int np = albedo_breakpoints(mi.param, n, theta_i, pts);
+  auto integrand = [&](T u) { return lobe(mi.lobe, u, n) * azimuthal_factor(mi.param, form, u, cos_i, sin_i); };
+  T pts[albedo_breakpoint_capacity];
+  int np = albedo_breakpoints(mi.param, form, n, theta_i, pts);
   np = lobe_breakpoints(mi.lobe, n, pts, np);
   // Plain bisection (QAG): the integrand is smooth between the breakpoints, which put the peak's
   // scale in the initial partition; extrapolation has nothing to add, and the albedos stay as
@@ -146,10 +211,15 @@ albedo_result<T> albedo_from_incidence(model m, T n, T coef, T theta_i, T cos_i,
 // exists and is not 0: half the reflect lobe stays above the horizon (integrand lobe * 2 sin(alpha)),
 // the half-vector lobe keeps L.H > 0 (integrand lobe * 4 pi u (1 - u^2)).
 template <class T>
-albedo_result<T> albedo_at_deg(model m, T n, T coef, T theta_deg, T rel_tol) {
+albedo_result<T> albedo_at_deg(model m, energy_form form, T n, T coef, T theta_deg, T rel_tol) {
   const T theta_i = theta_deg * pi_v<T> / T(180);
-  if (!(theta_deg < T(90))) return albedo_from_incidence(m, n, coef, T(0.5) * pi_v<T>, T(0), T(1), rel_tol);
-  return albedo_from_incidence(m, n, coef, theta_i, std::cos(theta_i), std::sin(theta_i), rel_tol);
+  if (!(theta_deg < T(90))) return albedo_from_incidence(m, form, n, coef, T(0.5) * pi_v<T>, T(0), T(1), rel_tol);
+  return albedo_from_incidence(m, form, n, coef, theta_i, std::cos(theta_i), std::sin(theta_i), rel_tol);
+}
+
+template <class T>
+albedo_result<T> albedo_at_deg(model m, T n, T coef, T theta_deg, T rel_tol) {
+  return albedo_at_deg(m, energy_form::plain, n, coef, theta_deg, rel_tol);
 }
 
 }  // namespace detail
@@ -158,7 +228,14 @@ albedo_result<T> albedo_at_deg(model m, T n, T coef, T theta_deg, T rel_tol) {
 // (radians, [0, pi/2)), to relative tolerance rel_tol.
 template <class T>
 albedo_result<T> directional_albedo(model m, T n, T coef, T theta_i, T rel_tol) {
-  return detail::albedo_from_incidence(m, n, coef, theta_i, std::cos(theta_i), std::sin(theta_i), rel_tol);
+  return detail::albedo_from_incidence(m, energy_form::plain, n, coef, theta_i, std::cos(theta_i), std::sin(theta_i),
+                                       rel_tol);
+}
+
+// The same in an energy form (energy_form.hpp).
+template <class T>
+albedo_result<T> directional_albedo(model m, energy_form form, T n, T coef, T theta_i, T rel_tol) {
+  return detail::albedo_from_incidence(m, form, n, coef, theta_i, std::cos(theta_i), std::sin(theta_i), rel_tol);
 }
 
 // Normal-incidence energy E(n) of the un-normalized lobe by quadrature (method `numeric`).
@@ -260,17 +337,23 @@ incidence_max<T> maximize_over_incidence(F& f) {
 // scan brackets it, golden section refines it to 1e-6 degrees (detail::maximize_over_incidence).
 // Deterministic. Do not assume normal incidence is the maximum: half-vector lobes peak elsewhere.
 template <class T>
-max_albedo_result<T> max_albedo(model m, T n, T coef, T rel_tol) {
+max_albedo_result<T> max_albedo(model m, energy_form form, T n, T coef, T rel_tol) {
   int evals = 0;
   bool ok = true;
   auto rho = [&](T theta_deg) {
-    albedo_result<T> r = detail::albedo_at_deg(m, n, coef, theta_deg, rel_tol);
+    albedo_result<T> r = detail::albedo_at_deg(m, form, n, coef, theta_deg, rel_tol);
     evals += r.evaluations;
     ok = ok && r.converged;
     return r.value;
   };
   const detail::incidence_max<T> best = detail::maximize_over_incidence<T>(rho);
   return {best.theta_deg, best.value, evals, ok};
+}
+
+// The plain form's (the paper's).
+template <class T>
+max_albedo_result<T> max_albedo(model m, T n, T coef, T rel_tol) {
+  return max_albedo(m, energy_form::plain, n, coef, rel_tol);
 }
 
 }  // namespace schlickbrdf

@@ -22,6 +22,12 @@
   X(numeric, 4)                   \
   X(fast, 5)
 
+// Energy forms, X(name, id): how the lobe becomes a BRDF (energy_form.hpp, energy_form):
+// plain coef * lobe, neumann coef * lobe / max(N.L, N.V).
+#define SBRDF_ENERGY_FORM_LIST(X) \
+  X(plain, 0)                     \
+  X(neumann, 1)
+
 // Lobe cosines, X(name, id): u = <name>_cosine(N.L, N.V, L.V), common.hpp.
 #define SBRDF_PARAMETRIZATION_LIST(X) \
   X(reflect, 0)                       \

@@ -7,6 +7,7 @@
 #include "quadrature.hpp"
 #include "lobes.hpp"
 #include "models.hpp"
+#include "energy_form.hpp"
 #include "energy.hpp"
 #include "ggx.hpp"
 #include "conversion.hpp"
@@ -17,3 +18,5 @@
 #include "batch.hpp"
 #include "sampling.hpp"
 #include "sampling_efficiency.hpp"
+#include "albedo_fit.hpp"
+#include "compensation.hpp"

@@ -9,6 +9,7 @@
 #include <string_view>
 
 #include "detail/float_bits.hpp"
+#include "energy_form.hpp"
 #include "models.hpp"
 
 #include "detail/fp_push.hpp"
@@ -53,6 +54,24 @@ inline std::optional<norm_method> find_method(std::string_view name) {
     if (name == norm_method_name(m)) return m;
   }
   return std::nullopt;
+}
+
+inline std::optional<energy_form> find_energy_form(std::string_view name) {
+  for (int i = 0; i < energy_form_count; ++i) {
+    auto f = static_cast<energy_form>(i);
+    if (name == energy_form_name(f)) return f;
+  }
+  return std::nullopt;
+}
+
+// The energy forms, comma separated.
+inline std::string energy_form_names() {
+  std::string s;
+  for (int i = 0; i < energy_form_count; ++i) {
+    if (!s.empty()) s += ", ";
+    s += energy_form_name(static_cast<energy_form>(i));
+  }
+  return s;
 }
 
 inline std::string model_names() {

@@ -96,7 +96,7 @@ void check_furnace(cr::options o) {
         const cr::cell cl = cr::make_cell(o, r, c);
         const glm::dvec3 N = cr::furnace_normal(h.N);
         const double theta = std::acos(N.z);
-        const double albedo = sb::directional_albedo(cl.model, cl.n, cl.coef, theta, albedo_rel_tol).value;
+        const double albedo = sb::material_albedo(cl.material, theta, albedo_rel_tol).value;
         const std::size_t i = index(img, x, y);
         const double v = img.radiance[i].x;
         const double se = img.std_error[i];
@@ -108,8 +108,9 @@ void check_furnace(cr::options o) {
         CHECK(se > 0.0);
         CHECK(std::fabs(z) <= pixel_z_bound);
         // The image holds what furnace_pixel gives for the pixel's own seed (no thread state).
-        const cr::estimate e =
-            cr::furnace_pixel(cl.model, N, cl.n, cl.coef, o.spp, cr::pixel_seed(o.seed, x, y, o.width), o.sampler);
+        const std::uint64_t seed = cr::pixel_seed(o.seed, x, y, o.width);
+        const cr::estimate e = cr::uses_energy_options(o) ? cr::furnace_pixel(cl.material, N, o.spp, seed, o.sampler)
+                                                          : cr::furnace_pixel(cl.model, N, cl.n, cl.coef, o.spp, seed, o.sampler);
         CHECK(static_cast<float>(e.mean) == img.radiance[i].x);
       }
 
@@ -157,6 +158,27 @@ TEST_CASE("furnace pixels agree with the quadrature albedo, mis sampling", "[cpu
   o.spp = furnace_spp;
   o.sampler = cr::sampling::mis;
   check_furnace(o);
+}
+
+TEST_CASE("furnace pixels of compensated conserving materials are white, every sampler", "[cpu_render][furnace][compensation]") {
+  // Both forms, a broad and a narrow lobe of each parametrization: the material path (runtime
+  // dispatch, compensation.hpp) against its quadrature albedo, which is 1 within the fit's 1e-4.
+  for (sb::energy_form form : {sb::energy_form::plain, sb::energy_form::neumann})
+    for (cr::sampling s : {cr::sampling::cosine, cr::sampling::brdf, cr::sampling::mis}) {
+      // Cosine sampling only where the lobe is broad enough for it (as in the first test).
+      const std::vector<double> ns = s == cr::sampling::cosine ? std::vector<double>{2.0, 10.0} : std::vector<double>{2.0, 250.0};
+      cr::options o = small_grid(cr::scene::furnace, {sb::model::modified_schlick, sb::model::blinn_phong}, ns, 200,
+                                 240);  // cells of 37 pixels
+      o.spp = furnace_spp / 2;
+      o.sampler = s;
+      o.energy = {form, true, true};
+      o = cr::with_defaults(o);
+      for (std::size_t c = 0; c < o.ns.size(); ++c) {
+        const cr::cell cl = cr::make_cell(o, 0, int(c));
+        CHECK(std::fabs(sb::material_albedo(cl.material, 1.0, albedo_rel_tol).value - 1) < 2e-4);
+      }
+      check_furnace(o);
+    }
 }
 
 TEST_CASE("direct-light pixels are the library's BRDF times N.L", "[cpu_render][spheres]") {

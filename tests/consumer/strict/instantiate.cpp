@@ -18,7 +18,7 @@ T per_model() {
     constexpr sb::model M = decltype(tag)::value;
     acc += sb::model_traits<M>::brdf(T(0.8), T(0.8), T(0.28), n, T(1));
     acc += sb::model_traits<M>::lobe(u, n) + sb::model_traits<M>::norm(n) + sb::model_traits<M>::norm_fast(n);
-    acc += sb::brdf<M>(N, L, V, n, T(1));
+    acc += sb::brdf<M>(N, L, V, n, T(1)) + sb::brdf<M>(sb::energy_form::neumann, T(0.8), T(0.8), T(0.28), n, T(1));
     sb::sample_result<T> s = sb::sample<M>(N, V, n, T(1), T(0.3), T(0.7));
     acc += s.pdf + s.weight + sb::pdf<M>(T(0.8), T(0.8), T(0.28), n) + sb::pdf<M>(N, V, L, n);
     acc += sb::sample_lobe<M>(T(0.3), n).density + sb::lobe_pdf<M>(u, n);
@@ -58,6 +58,17 @@ T runtime_models() {
     sb::lobe_batch(mi.id, a, n, o, 3);
     sb::pdf_batch(mi.id, a, a, a, n, o, 3);
     acc += o[0];
+    for (int f = 0; f < sb::energy_form_count; ++f) {
+      const auto form = static_cast<sb::energy_form>(f);
+      acc += sb::brdf(mi.id, form, T(0.8), T(0.8), T(0.28), n, T(1)) + sb::brdf(mi.id, form, N, L, V, n, T(1));
+      acc += sb::directional_albedo(mi.id, form, n, T(1), T(0.5), T(1e-4)).value;
+      acc += sb::max_albedo(mi.id, form, n, T(1), T(1e-3)).albedo + sb::conserving_norm(mi.id, form, n);
+      acc += sb::fitted_albedo(sb::make_albedo_fit(mi.id, form, n), T(0.5));
+      const sb::energy_material<T> mat = sb::make_energy_material(mi.id, n, sb::energy_options{form, true, true});
+      acc += sb::brdf(mat, T(0.8), T(0.8), T(0.28)) + sb::brdf(mat, N, L, V) + sb::pdf(mat, N, V, L);
+      acc += sb::sample(mat, N, V, T(0.3), T(0.7)).weight + sb::material_albedo(mat, T(0.5), T(1e-4)).value;
+      acc += sb::base_albedo(mat, T(0.5)) + sb::compensation_brdf(mat, T(0.8), T(0.8));
+    }
   }
   return acc;
 }

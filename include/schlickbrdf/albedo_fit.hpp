@@ -1,0 +1,146 @@
+#pragma once
+// The fitted directional albedo E(mu, n) of every model and energy form, with the model's
+// accurate normalization (<model>_norm), its hemispherical average E_avg(n) and the conserving
+// scale: cheap enough for a renderer's inner loop and a shader, for the Kulla-Conty compensation
+// and the conserving normalization of compensation.hpp.
+//
+//   E(mu, n)     = integral over V of f(L, V) (N.V) dV, f = <model>_norm(n) * lobe in the form,
+//                  mu = N.L (the directional albedo of energy.hpp);
+//   E_avg(n)     = 2 integral_0^1 E(mu, n) mu dmu;
+//   conserving(n) = min(1, 1 / max over mu of E(mu, n)), slightly lowered (below), so that
+//                  conserving(n) * <model>_norm(n) never lets an albedo exceed 1.
+// Made by tools/make_albedo_fit.cpp from energy.hpp's quadrature; the numbers live in
+// albedo_fit_data.inc. Coordinates and interpolation: detail/albedo_fit_math.hpp (cubic Hermite in
+// log10(n) and an incidence coordinate; 16 table reads per E).
+// Accuracy (docs/energy-forms.md has the table per model and form), for n in [1e-6, 1e10]:
+//   |E_fit - E| / max(1, E) <= 1.2e-4 for incidences up to 89.5 degrees (the tool measures it at
+//   every cell centre and 2000 random points; tests/test_albedo_fit.cpp at fresh points); beyond
+//   89.5 degrees narrow lobes change within less than a grid cell and the error is larger.
+//   conserving(n) times the true maximum albedo is at most 1 - 5e-7 at the tool's check points
+//   (8 per interval of n) and 1 + 1e-9 at the test's.
+// Edges: n is clamped into [specularity_min, specularity_max] and mu into [0, 1] (NaN reads as 0,
+// i.e. grazing); every result is finite. Host code only (the tables are host data; CUDA device
+// code would need them in __constant__ memory).
+// No GLSL twin yet (docs/energy-forms.md says what is left).
+
+#include <cmath>
+#include <cstddef>
+
+#include "common.hpp"
+#include "detail/albedo_fit_math.hpp"
+#include "energy_form.hpp"
+#include "models.hpp"
+
+#include "detail/fp_push.hpp"
+
+namespace schlickbrdf {
+namespace detail {
+
+// One (model, form) of the fit: the x nodes (log10 n), the y nodes (incidence coordinate), the
+// values (x_count rows of y_count), and per x node E_avg and the conserving scale.
+struct albedo_fit_entry {
+  model m;
+  energy_form form;
+  const float* x;
+  int x_count;
+  const float* y;
+  int y_count;
+  const float* value;
+  const float* average;
+  const float* conserving;
+};
+
+#include "albedo_fit_data.inc"
+
+constexpr bool albedo_fit_table_in_list_order() {
+  if (sizeof(albedo_fit_table) / sizeof(albedo_fit_table[0]) != std::size_t(model_count * energy_form_count))
+    return false;
+  for (int i = 0; i < model_count * energy_form_count; ++i) {
+    if (int(albedo_fit_table[i].m) != i / energy_form_count) return false;
+    if (int(albedo_fit_table[i].form) != i % energy_form_count) return false;
+    if (albedo_fit_table[i].x_count > albedo_fit_max_nodes || albedo_fit_table[i].y_count > albedo_fit_max_nodes)
+      return false;
+  }
+  return true;
+}
+static_assert(albedo_fit_table_in_list_order(),
+              "albedo_fit_data.inc must have one entry per (model, energy form) in model_list.inc order: rerun "
+              "tools/make_albedo_fit.cpp after adding a model or a form");
+
+// A model or form outside the list reads as the last row, as visit_model does.
+inline const albedo_fit_entry& albedo_fit_entry_of(model m, energy_form form) {
+  int mi = int(m), fi = int(form);
+  mi = mi >= 0 && mi < model_count ? mi : model_count - 1;
+  fi = fi >= 0 && fi < energy_form_count ? fi : 0;
+  return albedo_fit_table[mi * energy_form_count + fi];
+}
+
+inline int clamp_index(int i, int count) { return i < 0 ? 0 : (i >= count ? count - 1 : i); }
+
+// Sum of w[a] * values[first + a] over the stencil, indices clamped (their weights are 0).
+template <class T>
+T stencil_sum(const hermite_stencil<T>& st, const float* values, int count, int stride) {
+  T sum = T(0);
+  for (int a = 0; a < 4; ++a) sum += st.w[a] * T(values[clamp_index(st.first + a, count) * stride]);
+  return sum;
+}
+
+}  // namespace detail
+
+// The fit of one (model, form, n): made once per material, then read per direction.
+template <class T>
+struct albedo_fit {
+  const detail::albedo_fit_entry* entry;
+  detail::hermite_stencil<T> x;  // weights of the four x rows around log10(n)
+  T width;                       // w(n) of the incidence coordinate
+  T y_scale;                     // 1 / asinh((pi/2) / w)
+  T average;                     // E_avg(n)
+  T conserving;                  // the conserving scale, in (0, 1]
+};
+
+template <class T>
+albedo_fit<T> make_albedo_fit(model m, energy_form form, T n) {
+  check_floating<T>();
+  const detail::albedo_fit_entry& e = detail::albedo_fit_entry_of(m, form);
+  const T nc = clamp_specularity(n);
+  albedo_fit<T> fit{&e, detail::hermite_weights(e.x, e.x_count, std::log10(nc)), detail::albedo_fit_width(nc), T(0),
+                    T(0), T(0)};
+  fit.y_scale = T(1) / detail::asinh_nonnegative(T(0.5) * pi_v<T> / fit.width);
+  fit.average = detail::stencil_sum(fit.x, e.average, e.x_count, 1);
+  // The conserving scale is linear in x between nodes (the tool checks that chord): the two
+  // nodes of the interval and its fraction, read back from the stencil's interval.
+  const int j = fit.x.first + 1;
+  const T t = (std::log10(nc) - T(e.x[j])) / (T(e.x[j + 1]) - T(e.x[j]));
+  const T tc = t < T(0) ? T(0) : (t > T(1) ? T(1) : t);
+  fit.conserving = T(e.conserving[j]) + tc * (T(e.conserving[j + 1]) - T(e.conserving[j]));
+  return fit;
+}
+
+// E(mu) of the fit: the directional albedo at N.L = mu with the model's accurate normalization.
+template <class T>
+T fitted_albedo(const albedo_fit<T>& fit, T mu) {
+  const detail::albedo_fit_entry& e = *fit.entry;
+  const T muc = saturate(mu);  // NaN reads as 0
+  const T g = T(0.5) * pi_v<T> - lobe_acos(muc);
+  const T gc = g > T(0) ? g : T(0);
+  const T y = detail::asinh_nonnegative(gc / fit.width) * fit.y_scale;
+  const detail::hermite_stencil<T> sy = detail::hermite_weights(e.y, e.y_count, y);
+  T sum = T(0);
+  for (int a = 0; a < 4; ++a) {
+    const int row = detail::clamp_index(fit.x.first + a, e.x_count);
+    sum += fit.x.w[a] * detail::stencil_sum(sy, e.value + row * e.y_count, e.y_count, 1);
+  }
+  return sum;
+}
+
+// The conserving normalization of a model in a form: <model>_norm(n) times the largest scale
+// that keeps every directional albedo at most 1; equal to <model>_norm(n) where the form
+// already conserves energy (up to the 1e-6 margin of the fit).
+template <class T>
+T conserving_norm(model m, energy_form form, T n) {
+  return norm(m, clamp_specularity(n)) * make_albedo_fit(m, form, n).conserving;
+}
+
+}  // namespace schlickbrdf
+
+#include "detail/fp_pop.hpp"

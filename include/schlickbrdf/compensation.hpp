@@ -1,0 +1,224 @@
+#pragma once
+// Energy-correct materials: a model in an energy form (energy_form.hpp), with the conserving
+// normalization and the Kulla-Conty compensation lobe as options; their BRDF, importance sampling
+// and pdf. Measured side by side in docs/energy-forms.md.
+//
+// Conserving normalization: coef = conserving_norm(m, form, n) = <model>_norm(n) times the
+// largest scale that keeps the directional albedo at most 1 at every incidence (albedo_fit.hpp).
+//
+// Compensation (Kulla and Conty 2017, "Revisiting Physically Based Shading at Imageworks",
+// SIGGRAPH course "Physically Based Shading in Theory and Practice"): with E(mu) the directional
+// albedo of the base (the form with its coefficient) and E_avg = 2 integral_0^1 E(mu) mu dmu,
+//     f_ms(L, V) = (1 - E(N.L)) (1 - E(N.V)) / (pi (1 - E_avg)),
+// whose own albedo at V is 1 - E(N.V), so base plus f_ms returns all the light at every
+// incidence. It needs E <= 1, i.e. a conserving base: where E > 1 (an exact coefficient on a
+// broad lobe), 1 - E is taken as 0 and the material keeps the base's gain. E and E_avg come from
+// the fit (albedo_fit.hpp), so the furnace albedo is 1 up to the fit's error (1.2e-4, measured in
+// tests/test_compensation.cpp). f_ms is symmetric in L and V bit for bit, like every form.
+//
+// Sampling. plain: the model's sampler (sampling.hpp). neumann: the same directions and pdf; the
+// weight carries the 1 / max(N.L, N.V) factor, which is at most 1 / N.V, so it stays bounded.
+// compensated: a mixture of the lobe's sampler, chosen with probability P = E(N.V) (the base's
+// share of the reflected light), and cosine-weighted directions (density N.L / pi) otherwise;
+// xi1 picks the branch and is rescaled to [0, 1) for it, so a sample still takes two numbers.
+// The pdf is the mixture's, P pdf_lobe + (1 - P) N.L / pi, and the weight f (N.L) / pdf with f
+// the whole BRDF (base plus f_ms), so the estimator is unbiased whichever branch drew L.
+// Host code only (albedo_fit.hpp's tables). No GLSL twin yet (docs/energy-forms.md says what is left).
+
+#include <cmath>
+
+#include <glm/vec3.hpp>
+
+#include "albedo_fit.hpp"
+#include "energy.hpp"
+#include "energy_form.hpp"
+#include "models.hpp"
+#include "quadrature.hpp"
+#include "sampling.hpp"
+#include "vector.hpp"
+
+#include "detail/fp_push.hpp"
+
+namespace schlickbrdf {
+
+// How a material turns its lobe into a BRDF.
+struct energy_options {
+  energy_form form = energy_form::plain;
+  bool conserving = false;   // coef = conserving_norm (else the model's accurate <model>_norm)
+  bool compensated = false;  // add the Kulla-Conty lobe f_ms
+};
+
+// The options recommended for physically correct use: the Neumann form (it keeps most of a
+// narrow lobe's light at grazing incidence, so the compensation lobe carries less of it: 25% less
+// light than on the plain form, averaged over every model and n; docs/energy-forms.md, section 6),
+// on the conserving normalization (no gain anywhere) with the compensation (no loss anywhere).
+inline constexpr energy_options physically_correct{energy_form::neumann, true, true};
+
+template <class T>
+struct energy_material {
+  model m;
+  T n;
+  T coef;
+  energy_options options;
+  albedo_fit<T> fit;
+  T albedo_scale;        // coef / <model>_norm(n): the base's E(mu) is albedo_scale * fitted_albedo(fit, mu)
+  T compensation_scale;  // 1 / (pi (1 - E_avg)) of the base; 0 without compensation or where E_avg >= 1
+};
+
+namespace detail {
+
+// 1 / (pi (1 - E_avg)), or 0 where E_avg >= 1 - compensation_min_loss: nothing is lost there,
+// and the quotient would only amplify the fit's error (1 - E_avg = 1e-6 would scale a 1e-4 error
+// in E by 1e6).
+template <class T>
+inline constexpr T compensation_min_loss = T(1e-6);
+
+template <class T>
+T compensation_scale_of(T average) {
+  const T loss = T(1) - average;
+  return loss > compensation_min_loss<T> ? T(1) / (pi_v<T> * loss) : T(0);
+}
+
+}  // namespace detail
+
+// A material with an explicit coefficient (any normalization method).
+template <class T>
+energy_material<T> make_energy_material(model m, T n, T coef, energy_options options) {
+  check_floating<T>();
+  const T nc = clamp_specularity(n);
+  energy_material<T> mat{m, nc, coef, options, make_albedo_fit(m, options.form, nc), T(0), T(0)};
+  mat.albedo_scale = coef / norm(m, nc);
+  if (options.compensated) mat.compensation_scale = detail::compensation_scale_of(mat.albedo_scale * mat.fit.average);
+  return mat;
+}
+
+// A material with the coefficient its options ask for: conserving_norm or <model>_norm.
+template <class T>
+energy_material<T> make_energy_material(model m, T n, energy_options options) {
+  const T nc = clamp_specularity(n);
+  const T coef = options.conserving ? conserving_norm(m, options.form, nc) : norm(m, nc);
+  return make_energy_material(m, nc, coef, options);
+}
+
+// The name the command line and the programs give the conserving normalization beside the
+// norm_method names ("--method conserving"): it is not a norm_method, since it depends on the form.
+inline constexpr const char* conserving_method_name = "conserving";
+
+// The base's directional albedo E(mu) (from the fit).
+template <class T>
+T base_albedo(const energy_material<T>& mat, T mu) {
+  return mat.albedo_scale * fitted_albedo(mat.fit, mu);
+}
+
+// The Kulla-Conty lobe alone (0 without compensation and below the horizon).
+template <class T>
+T compensation_brdf(const energy_material<T>& mat, T NoL, T NoV) {
+  if (!(mat.compensation_scale > T(0)) || !above_horizon(NoL, NoV)) return T(0);
+  const T li = nonnegative(T(1) - base_albedo(mat, NoL));
+  const T lo = nonnegative(T(1) - base_albedo(mat, NoV));
+  return li * lo * mat.compensation_scale;
+}
+
+// The material's BRDF from the three cosines: the form's BRDF plus the compensation lobe.
+template <class T>
+T brdf(const energy_material<T>& mat, T NoL, T NoV, T LoV) {
+  const T base = brdf(mat.m, mat.options.form, NoL, NoV, LoV, mat.n, mat.coef);
+  return mat.options.compensated ? base + compensation_brdf(mat, NoL, NoV) : base;
+}
+
+template <class T, glm::qualifier Q>
+T brdf(const energy_material<T>& mat, const glm::vec<3, T, Q>& N, const glm::vec<3, T, Q>& L,
+       const glm::vec<3, T, Q>& V) {
+  return brdf(mat, detail::dot3(N, L), detail::dot3(N, V), detail::dot3(L, V));
+}
+
+// Albedo of the compensation lobe alone at N.V = mu_o: its cosine-weighted integral over L,
+// (1 - E(mu_o)) / (pi (1 - E_avg)) 2 pi integral_0^1 (1 - E(mu)) mu dmu, by quadrature over the
+// fitted E (which makes it 1 - E(mu_o) up to the fit's error).
+template <class T>
+T compensation_albedo(const energy_material<T>& mat, T mu_o) {
+  if (!(mat.compensation_scale > T(0))) return T(0);
+  auto loss = [&](T mu) { return nonnegative(T(1) - base_albedo(mat, mu)) * mu; };
+  const T integral = integrate(loss, T(0), T(1), T(0), T(1e-10), 400, quadrature_mode::adaptive).value;
+  return nonnegative(T(1) - base_albedo(mat, mu_o)) * mat.compensation_scale * T(2) * pi_v<T> * integral;
+}
+
+// Directional albedo of the material at incidence theta_i (radians): the form's by quadrature
+// (energy.hpp) plus the compensation lobe's; rel_tol is the base integral's tolerance.
+template <class T>
+albedo_result<T> material_albedo(const energy_material<T>& mat, T theta_i, T rel_tol) {
+  albedo_result<T> r = directional_albedo(mat.m, mat.options.form, mat.n, mat.coef, theta_i, rel_tol);
+  if (mat.options.compensated) r.value += compensation_albedo(mat, std::cos(theta_i));
+  return r;
+}
+
+namespace detail {
+
+// The probability that the compensated sampler draws from the lobe: the base's share E(N.V) of
+// the reflected light, in [0, 1].
+template <class T>
+T lobe_probability(const energy_material<T>& mat, T NoV) {
+  return saturate(base_albedo(mat, NoV));
+}
+
+// Cosine-weighted direction about N (Malley's method: a uniform point of the unit disk lifted
+// to the hemisphere), density N.L / pi.
+template <class T, glm::qualifier Q>
+glm::vec<3, T, Q> cosine_direction(const glm::vec<3, T, Q>& N, T xi1, T xi2) {
+  glm::vec<3, T, Q> b1(T(0), T(0), T(0)), b2(T(0), T(0), T(0));
+  orthonormal_basis(N, b1, b2);
+  const T r = std::sqrt(saturate(xi1));
+  const T phi = T(2) * pi_v<T> * saturate(xi2);
+  const T z = std::sqrt(nonnegative(T(1) - r * r));
+  return (r * std::cos(phi)) * b1 + (r * std::sin(phi)) * b2 + z * N;
+}
+
+template <class T, glm::qualifier Q>
+T mixture_pdf(const energy_material<T>& mat, const glm::vec<3, T, Q>& N, const glm::vec<3, T, Q>& V,
+              const glm::vec<3, T, Q>& L) {
+  const T p = lobe_probability(mat, dot3(N, V));
+  const T cosine = nonnegative(dot3(N, L)) / pi_v<T>;
+  return p * pdf(mat.m, N, V, L, mat.n) + (T(1) - p) * cosine;
+}
+
+}  // namespace detail
+
+// Density of sample(mat, ...) at L.
+template <class T, glm::qualifier Q>
+T pdf(const energy_material<T>& mat, const glm::vec<3, T, Q>& N, const glm::vec<3, T, Q>& V,
+      const glm::vec<3, T, Q>& L) {
+  if (!mat.options.compensated) return pdf(mat.m, N, V, L, mat.n);
+  const T p = detail::mixture_pdf(mat, N, V, L);
+  return detail::finite_value(p) ? p : T(0);
+}
+
+// Importance sample of the material (see the file comment): L, its density, the weight
+// f (N.L) / pdf and validity, as sample(m, ...) returns them.
+template <class T, glm::qualifier Q>
+sample_result<T, Q> sample(const energy_material<T>& mat, const glm::vec<3, T, Q>& N, const glm::vec<3, T, Q>& V,
+                           T xi1, T xi2) {
+  const T NoV = detail::dot3(N, V);
+  if (!mat.options.compensated) {
+    sample_result<T, Q> s = sample(mat.m, N, V, mat.n, mat.coef, xi1, xi2);
+    s.weight *= form_scale(mat.options.form, detail::dot3(N, s.L), NoV);
+    return s;
+  }
+  const T p = detail::lobe_probability(mat, NoV);
+  const T x = saturate(xi1);
+  glm::vec<3, T, Q> L = N;
+  if (x < p) {
+    L = sample(mat.m, N, V, mat.n, mat.coef, x / p, xi2).L;
+  } else {
+    const T rest = T(1) - p;
+    L = detail::cosine_direction(N, rest > T(0) ? (x - p) / rest : T(0), xi2);
+  }
+  const T density = detail::mixture_pdf(mat, N, V, L);
+  const T NoL = detail::dot3(N, L);
+  const bool valid = NoL > T(0) && NoV > T(0) && density > T(0);
+  const T weight = valid ? brdf(mat, N, L, V) * NoL / density : T(0);
+  return detail::finish_sample(N, L, density, weight, valid);
+}
+
+}  // namespace schlickbrdf
+
+#include "detail/fp_pop.hpp"
