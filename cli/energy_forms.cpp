@@ -52,13 +52,14 @@ double variant_albedo(const sb::energy_material<double>& mat, double exact_base,
 void note_extremes(energy_form_row& row, double albedo, double n, double theta) {
   if (albedo > row.gain.value) row.gain = {albedo, n, theta};
   if (albedo < row.loss.value) row.loss = {albedo, n, theta};
+  row.deviation = std::max(row.deviation, std::fabs(albedo - 1));
 }
 
 // The rows of one model: every variant over the sweep.
 std::vector<energy_form_row> measure_model(const sb::model_info& mi, const std::vector<double>& ns, double& worst) {
   std::vector<energy_form_row> rows;
   for (const energy_variant& v : energy_variants()) {
-    energy_form_row r{mi.name, v.label, {0, 0, 0}, {1e300, 0, 0}, 0};
+    energy_form_row r{mi.name, v.label, {0, 0, 0}, {1e300, 0, 0}, 0, 0};
     rows.push_back(r);
   }
   for (int f = 0; f < sb::energy_form_count; ++f) {
@@ -75,7 +76,7 @@ std::vector<energy_form_row> measure_model(const sb::model_info& mi, const std::
           if (v.options.compensated && v.options.conserving) worst = std::max(worst, std::fabs(a - 1));
         }
         if (v.options.compensated)
-          rows[k].compensation_share += (1 - mat.albedo_scale * mat.fit.average) / double(ns.size());
+          rows[k].compensation_share += (1 - mat.albedo_scale * sb::fitted_average(mat.fit)) / double(ns.size());
       }
     }
   }
@@ -138,13 +139,16 @@ void print_energy_forms_markdown(std::ostream& md, const energy_forms_section& s
      << "Directional albedo over theta_i = 0, 1, ..., 89 degrees and n = 1e-6 ... 1e10 (" << s.n_values.size()
      << " values, " << sweep_per_decade << " per decade), albedo integrals to " << fmt("%.0e", forms_rel_tol)
      << " relative. plain: coef * lobe; neumann: coef * lobe / max(N.L, N.V); conserving: the coefficient scaled "
-        "so that no albedo exceeds 1; compensated: plus the Kulla-Conty lobe from the fitted albedo (docs/energy-forms.md). "
+        "so that no albedo exceeds 1; compensated: plus the Kulla-Conty lobe from the fitted albedo "
+        "(docs/energy-forms.md). "
         "Compensation share: the mean over n of 1 - E_avg, the light the compensation lobe carries instead of the "
         "model's own lobe.\n\n"
-     << "| model | variant | worst gain | worst loss | compensation share |\n|---|---|---|---|---|\n";
+     << "| model | variant | worst gain | worst loss | max abs(albedo - 1) | compensation share |\n"
+     << "|---|---|---|---|---|---|\n";
   for (const energy_form_row& r : s.rows)
     md << "| " << r.model << " | " << r.variant << " | " << extreme_cell(r.gain) << " | " << extreme_cell(r.loss)
-       << " | " << (r.compensation_share > 0 ? fmt("%.4f", r.compensation_share) : std::string("-")) << " |\n";
+       << " | " << fmt("%.2e", r.deviation) << " | "
+       << (r.compensation_share > 0 ? fmt("%.4f", r.compensation_share) : std::string("-")) << " |\n";
   md << "\nCompensated conserving materials: max |albedo - 1| = " << fmt("%.2e", s.worst_compensated)
      << " over every model, form, n and incidence.\n\n";
   for (const energy_curve& c : s.curves) md << "![energy forms " << c.model << "](forms_" << c.model << ".png)\n";

@@ -33,6 +33,7 @@ struct energy_form_row {
   energy_extreme gain;  // the largest albedo over n and theta_i in [0, 89] degrees
   energy_extreme loss;  // the smallest
   double compensation_share = 0;  // mean over n of 1 - E_avg of the base: the light the Kulla-Conty lobe carries
+  double deviation = 0;           // max |albedo - 1| over n and theta_i (compensated variants: the fit's error)
 };
 
 struct energy_curve {

@@ -462,6 +462,43 @@ void check_sampling(generator<T>& g, stats& s) {
   });
 }
 
+// Energy forms and materials (energy_form.hpp, albedo_fit.hpp, compensation.hpp): for finite
+// cosines every form's BRDF is finite, >= 0, reciprocal bit for bit and 0 below the horizon; the
+// fitted albedo is finite and >= 0 for any mu; a compensated conserving material's BRDF, sample
+// and pdf are finite and >= 0, for any n (the material clamps it). Materials cost a quadrature of
+// the fit (E_avg), so they are made every 64th round.
+template <class T>
+void check_forms(generator<T>& g, stats& s, std::uint64_t round) {
+  using vec = glm::vec<3, T>;
+  const T n = g.specularity(), mu = g.cosine();
+  const T NoL = g.cosine(), NoV = g.cosine(), LoV = g.cosine();
+  const bool finite_in = finite_all(NoL, NoV, LoV, n);
+  for (const sb::model_info& mi : sb::model_table)
+    for (int k = 0; k < sb::energy_form_count; ++k) {
+      const auto form = static_cast<sb::energy_form>(k);
+      const T coef = sb::norm(mi.id, n);
+      const T f = sb::brdf(mi.id, form, NoL, NoV, LoV, n, coef), r = sb::brdf(mi.id, form, NoV, NoL, LoV, n, coef);
+      const T e = sb::fitted_albedo(sb::make_albedo_fit(mi.id, form, n), mu);
+      s.inputs += 3;
+      if (finite_in && (!sbrdf_test::is_finite(f) || f < 0)) fail(s, "form brdf not finite or negative", mi.name, NoL, NoV, LoV, n, f);
+      if (finite_in && !same(f, r)) fail(s, "form brdf not reciprocal", mi.name, NoL, NoV, LoV, n, f - r);
+      if ((!sbrdf_test::positive(NoL) || !sbrdf_test::positive(NoV)) && !same(f, T(0)))
+        fail(s, "form brdf not 0 below the horizon", mi.name, NoL, NoV, LoV, n, f);
+      if (!sbrdf_test::is_finite(e) || e < 0) fail(s, "fitted albedo not finite or negative", mi.name, mu, n, T(k), T(0), e);
+      if (round % 64 != 0) continue;
+      const sb::energy_material<T> mat = sb::make_energy_material(mi.id, n, sb::energy_options{form, true, true});
+      const vec N = direction(g), V = direction(g);
+      const T x1 = xi(g), x2 = xi(g);
+      const sb::sample_result<T> smp = sb::sample(mat, N, V, x1, x2);
+      const T fm = sb::brdf(mat, NoL, NoV, LoV), p = sb::pdf(mat, N, V, smp.L);
+      s.inputs += 3;
+      if (finite_in && (!sbrdf_test::is_finite(fm) || fm < 0)) fail(s, "material brdf not finite or negative", mi.name, NoL, NoV, LoV, n, fm);
+      if (finite_vec(N) && finite_vec(V) && finite_all(x1, x2) &&
+          (!finite_vec(smp.L) || !sbrdf_test::is_finite(smp.weight) || !(smp.weight >= 0) || !sbrdf_test::is_finite(p) || !(p >= 0)))
+        fail(s, "material sample or pdf not finite or negative", mi.name, n, x1, x2, smp.weight, p);
+    }
+}
+
 template <class T>
 void check_one(generator<T>& g, stats& s, std::uint64_t round) {
   check_scalar(g, s);
@@ -469,6 +506,7 @@ void check_one(generator<T>& g, stats& s, std::uint64_t round) {
   check_vectors(g, s);
   if (round % 4096 == 0) check_energy(g, s);
   check_sampling(g, s);
+  check_forms(g, s, round);
 }
 
 }  // namespace

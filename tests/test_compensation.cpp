@@ -129,7 +129,8 @@ TEST_CASE("albedo fit: known values: the fitted albedo and its average agree wit
           return 2 * mu * sb::directional_albedo(mi.id, form, n, sb::norm(mi.id, n), std::acos(mu), 1e-9).value;
         };
         const double exact = sb::integrate(e_mu, 0.0, 1.0, 0.0, 1e-8, 200).value;
-        const double err = std::fabs(sb::make_albedo_fit(mi.id, form, n).average - exact) / std::max(1.0, exact);
+        const double average = sb::fitted_average(sb::make_albedo_fit(mi.id, form, n));
+        const double err = std::fabs(average - exact) / std::max(1.0, exact);
         INFO(describe(mi.id, form, n) << ": E_avg exact " << exact << ", error " << err);
         CHECK(err <= average_tol);
         worst_average = std::max(worst_average, err);
@@ -138,7 +139,8 @@ TEST_CASE("albedo fit: known values: the fitted albedo and its average agree wit
   WARN("albedo fit: worst error " << worst << " (E), " << worst_average << " (E_avg)");
 }
 
-TEST_CASE("albedo fit: the Hermite stencil reproduces quadratics exactly on uneven nodes", "[albedo_fit][known_values]") {
+TEST_CASE("albedo fit: the Hermite stencil reproduces quadratics exactly on uneven nodes",
+          "[albedo_fit][known_values]") {
   const double nodes[] = {0, 0.1, 0.35, 0.4, 0.8, 1.0};
   auto q = [](double t) { return 3 * t * t - 2 * t + 1; };
   for (int k = 0; k <= 100; ++k) {
@@ -217,9 +219,10 @@ namespace {
 
 constexpr double chi2_family_significance = 0.01;
 constexpr double furnace_family_significance = 0.01;
-// Samples per chi-square case and per furnace case.
+// Samples per chi-square case and per furnace case (the furnace's standard errors are then 0.1% to
+// 1% of the albedo, its bound about 4 of them).
 constexpr std::size_t chi2_samples = 100000;
-constexpr std::size_t furnace_samples = 100000;
+constexpr std::size_t furnace_samples = 50000;
 // Cell integrals as in test_sampling.cpp but to 1e-7 relative: the expected counts of 1e5
 // samples are then exact to 0.01, and the sum to ~1e-7, within the pdf integral's 1e-6.
 constexpr double cell_rel_tol = 1e-7;

@@ -1,21 +1,22 @@
 #pragma once
 // The fitted directional albedo E(mu, n) of every model and energy form, with the model's
-// accurate normalization (<model>_norm), its hemispherical average E_avg(n) and the conserving
-// scale: cheap enough for a renderer's inner loop and a shader, for the Kulla-Conty compensation
-// and the conserving normalization of compensation.hpp.
+// accurate normalization (<model>_norm), its hemispherical average E_avg(n) (by quadrature of the
+// fit) and the conserving scale: cheap enough for a renderer's inner loop, for the Kulla-Conty
+// compensation and the conserving normalization of compensation.hpp.
 //
 //   E(mu, n)     = integral over V of f(L, V) (N.V) dV, f = <model>_norm(n) * lobe in the form,
 //                  mu = N.L (the directional albedo of energy.hpp);
-//   E_avg(n)     = 2 integral_0^1 E(mu, n) mu dmu;
+//   E_avg(n)     = 2 integral_0^1 E(mu, n) mu dmu (fitted_average: once per material);
 //   conserving(n) = min(1, 1 / max over mu of E(mu, n)), slightly lowered (below), so that
 //                  conserving(n) * <model>_norm(n) never lets an albedo exceed 1.
 // Made by tools/make_albedo_fit.cpp from energy.hpp's quadrature; the numbers live in
 // albedo_fit_data.inc. Coordinates and interpolation: detail/albedo_fit_math.hpp (cubic Hermite in
 // log10(n) and an incidence coordinate; 16 table reads per E).
 // Accuracy (docs/energy-forms.md has the table per model and form), for n in [1e-6, 1e10]:
-//   |E_fit - E| / max(1, E) <= 1.2e-4 for incidences up to 89.5 degrees (the tool measures it at
-//   every cell centre and 2000 random points; tests/test_albedo_fit.cpp at fresh points); beyond
-//   89.5 degrees narrow lobes change within less than a grid cell and the error is larger.
+//   |E_fit - E| / max(1, E) <= 1.04e-4 for incidences up to 89 degrees (the tool measured it at
+//   every cell centre and 2000 random points per model and form; tests/test_compensation.cpp
+//   checks 2e-4 at 150 fresh points each); beyond 89 degrees, where a narrow lobe's or a broad
+//   half-vector Neumann lobe's albedo changes within less than a grid cell, it is larger.
 //   conserving(n) times the true maximum albedo is at most 1 - 5e-7 at the tool's check points
 //   (8 per interval of n) and 1 + 1e-9 at the test's.
 // Edges: n is clamped into [specularity_min, specularity_max] and mu into [0, 1] (NaN reads as 0,
@@ -30,6 +31,7 @@
 #include "detail/albedo_fit_math.hpp"
 #include "energy_form.hpp"
 #include "models.hpp"
+#include "quadrature.hpp"
 
 #include "detail/fp_push.hpp"
 
@@ -37,7 +39,7 @@ namespace schlickbrdf {
 namespace detail {
 
 // One (model, form) of the fit: the x nodes (log10 n), the y nodes (incidence coordinate), the
-// values (x_count rows of y_count), and per x node E_avg and the conserving scale.
+// values (x_count rows of y_count), and per x node the conserving scale.
 struct albedo_fit_entry {
   model m;
   energy_form form;
@@ -46,7 +48,6 @@ struct albedo_fit_entry {
   const float* y;
   int y_count;
   const float* value;
-  const float* average;
   const float* conserving;
 };
 
@@ -94,7 +95,6 @@ struct albedo_fit {
   detail::hermite_stencil<T> x;  // weights of the four x rows around log10(n)
   T width;                       // w(n) of the incidence coordinate
   T y_scale;                     // 1 / asinh((pi/2) / w)
-  T average;                     // E_avg(n)
   T conserving;                  // the conserving scale, in (0, 1]
 };
 
@@ -104,9 +104,8 @@ albedo_fit<T> make_albedo_fit(model m, energy_form form, T n) {
   const detail::albedo_fit_entry& e = detail::albedo_fit_entry_of(m, form);
   const T nc = clamp_specularity(n);
   albedo_fit<T> fit{&e, detail::hermite_weights(e.x, e.x_count, std::log10(nc)), detail::albedo_fit_width(nc), T(0),
-                    T(0), T(0)};
+                    T(0)};
   fit.y_scale = T(1) / detail::asinh_nonnegative(T(0.5) * pi_v<T> / fit.width);
-  fit.average = detail::stencil_sum(fit.x, e.average, e.x_count, 1);
   // The conserving scale is linear in x between nodes (the tool checks that chord): the two
   // nodes of the interval and its fraction, read back from the stencil's interval.
   const int j = fit.x.first + 1;
@@ -130,7 +129,24 @@ T fitted_albedo(const albedo_fit<T>& fit, T mu) {
     const int row = detail::clamp_index(fit.x.first + a, e.x_count);
     sum += fit.x.w[a] * detail::stencil_sum(sy, e.value + row * e.y_count, e.y_count, 1);
   }
-  return sum;
+  // An albedo is >= 0; the cubic can undershoot by a fraction of the fit's error where E is near 0
+  // (the half-vector lobes at grazing incidence and n = 1e10).
+  return nonnegative(sum);
+}
+
+// Accuracy of fitted_average: far below the fit's own error, and reachable in float.
+template <class T>
+inline constexpr T fitted_average_rel_tol =
+    T(1e-8) > T(64) * detail::epsilon_v<T> ? T(1e-8) : T(64) * detail::epsilon_v<T>;
+
+// E_avg = 2 integral_0^1 E(mu) mu dmu of the fit itself, by quadrature (about 100 to 300 fitted
+// albedos: once per material, not per direction). The compensation's furnace albedo is exact to the
+// fit only when E_avg is the fit's own integral: averages tabulated per node and interpolated in n
+// were off by up to 3e-4 of the furnace where 1 - E_avg is small (narrow lobes in the Neumann form).
+template <class T>
+T fitted_average(const albedo_fit<T>& fit) {
+  auto e_mu = [&](T mu) { return T(2) * mu * fitted_albedo(fit, mu); };
+  return integrate(e_mu, T(0), T(1), T(0), fitted_average_rel_tol<T>, 400, quadrature_mode::adaptive).value;
 }
 
 // The conserving normalization of a model in a form: <model>_norm(n) times the largest scale

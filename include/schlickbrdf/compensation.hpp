@@ -48,11 +48,16 @@ struct energy_options {
   bool compensated = false;  // add the Kulla-Conty lobe f_ms
 };
 
-// The options recommended for physically correct use: the Neumann form (it keeps most of a
-// narrow lobe's light at grazing incidence, so the compensation lobe carries less of it: 25% less
-// light than on the plain form, averaged over every model and n; docs/energy-forms.md, section 6),
-// on the conserving normalization (no gain anywhere) with the compensation (no loss anywhere).
-inline constexpr energy_options physically_correct{energy_form::neumann, true, true};
+// The options recommended for physically correct use of model m (docs/energy-forms.md, section
+// 6): the conserving normalization (no gain anywhere) with the compensation (no loss anywhere), on
+// the form that leaves the compensation lobe the least light to carry, so that the material looks
+// most like its own lobe. Averaged over n in [1e-6, 1e10] (the report's section 11), that share is
+// 0.02 to 0.11 in the Neumann form against 0.26 to 0.29 in the plain form for the reflect models,
+// and 0.27 to 0.45 plain against 0.29 to 0.49 Neumann for the half-vector models (kuijk_blake_half:
+// 0.32 plain, 0.25 Neumann; the rule keeps plain for it too, one rule per lobe cosine).
+SBRDF_FUNC constexpr energy_options physically_correct(model m) {
+  return {info(m).param == parametrization::reflect ? energy_form::neumann : energy_form::plain, true, true};
+}
 
 template <class T>
 struct energy_material {
@@ -63,6 +68,9 @@ struct energy_material {
   albedo_fit<T> fit;
   T albedo_scale;        // coef / <model>_norm(n): the base's E(mu) is albedo_scale * fitted_albedo(fit, mu)
   T compensation_scale;  // 1 / (pi (1 - E_avg)) of the base; 0 without compensation or where E_avg >= 1
+  // compensation_scale 2 pi integral_0^1 max(1 - E(mu), 0) mu dmu: the compensation lobe's albedo
+  // at N.V = mu_o is this times 1 - E(mu_o); 1 up to quadrature rounding where E <= 1 everywhere.
+  T compensation_albedo_factor;
 };
 
 namespace detail {
@@ -79,6 +87,13 @@ T compensation_scale_of(T average) {
   return loss > compensation_min_loss<T> ? T(1) / (pi_v<T> * loss) : T(0);
 }
 
+// integral_0^1 max(1 - E(mu), 0) mu dmu of a base with E(mu) = albedo_scale * fitted_albedo(fit, mu).
+template <class T>
+T loss_integral(const albedo_fit<T>& fit, T albedo_scale) {
+  auto loss = [&](T mu) { return nonnegative(T(1) - albedo_scale * fitted_albedo(fit, mu)) * mu; };
+  return integrate(loss, T(0), T(1), T(0), fitted_average_rel_tol<T>, 400, quadrature_mode::adaptive).value;
+}
+
 }  // namespace detail
 
 // A material with an explicit coefficient (any normalization method).
@@ -86,9 +101,13 @@ template <class T>
 energy_material<T> make_energy_material(model m, T n, T coef, energy_options options) {
   check_floating<T>();
   const T nc = clamp_specularity(n);
-  energy_material<T> mat{m, nc, coef, options, make_albedo_fit(m, options.form, nc), T(0), T(0)};
+  energy_material<T> mat{m, nc, coef, options, make_albedo_fit(m, options.form, nc), T(0), T(0), T(0)};
   mat.albedo_scale = coef / norm(m, nc);
-  if (options.compensated) mat.compensation_scale = detail::compensation_scale_of(mat.albedo_scale * mat.fit.average);
+  if (!options.compensated) return mat;
+  mat.compensation_scale = detail::compensation_scale_of(mat.albedo_scale * fitted_average(mat.fit));
+  if (mat.compensation_scale > T(0))
+    mat.compensation_albedo_factor =
+        mat.compensation_scale * T(2) * pi_v<T> * detail::loss_integral(mat.fit, mat.albedo_scale);
   return mat;
 }
 
@@ -133,14 +152,11 @@ T brdf(const energy_material<T>& mat, const glm::vec<3, T, Q>& N, const glm::vec
 }
 
 // Albedo of the compensation lobe alone at N.V = mu_o: its cosine-weighted integral over L,
-// (1 - E(mu_o)) / (pi (1 - E_avg)) 2 pi integral_0^1 (1 - E(mu)) mu dmu, by quadrature over the
-// fitted E (which makes it 1 - E(mu_o) up to the fit's error).
+// (1 - E(mu_o)) / (pi (1 - E_avg)) 2 pi integral_0^1 (1 - E(mu)) mu dmu, the integral made once per
+// material by quadrature over the fitted E (which makes this 1 - E(mu_o) up to the fit's error).
 template <class T>
 T compensation_albedo(const energy_material<T>& mat, T mu_o) {
-  if (!(mat.compensation_scale > T(0))) return T(0);
-  auto loss = [&](T mu) { return nonnegative(T(1) - base_albedo(mat, mu)) * mu; };
-  const T integral = integrate(loss, T(0), T(1), T(0), T(1e-10), 400, quadrature_mode::adaptive).value;
-  return nonnegative(T(1) - base_albedo(mat, mu_o)) * mat.compensation_scale * T(2) * pi_v<T> * integral;
+  return nonnegative(T(1) - base_albedo(mat, mu_o)) * mat.compensation_albedo_factor;
 }
 
 // Directional albedo of the material at incidence theta_i (radians): the form's by quadrature

@@ -49,25 +49,30 @@ template <class T>
 inline constexpr T neumann_min_cosine = T(1) / T(4096);
 
 // The factor a form multiplies the plain BRDF by: 1 (plain) or 1 / max(N.L, N.V, floor) (neumann).
-// A form outside the list is plain.
+// A form outside the list is plain. Finite for any input: a NaN or negative max reads as the floor
+// (detail::greater_than, which stays NaN-safe under -ffast-math).
 template <class T>
 SBRDF_FUNC T form_scale(energy_form form, T NoL, T NoV) {
   check_floating<T>();
   T m = NoL > NoV ? NoL : NoV;
-  m = m > neumann_min_cosine<T> ? m : neumann_min_cosine<T>;
+  m = detail::greater_than(m, neumann_min_cosine<T>) ? m : neumann_min_cosine<T>;
   return form == energy_form::neumann ? T(1) / m : T(1);
 }
 
 // BRDF of model m in energy form `form` from the three cosines; plain is brdf(m, ...) bit for bit.
+// The product is selected away below the horizon, where the plain BRDF is 0 and a NaN cosine
+// could otherwise reach it through the factor (0 * NaN).
 template <class T>
 SBRDF_FUNC T brdf(model m, energy_form form, T NoL, T NoV, T LoV, T n, T coef) {
-  return brdf(m, NoL, NoV, LoV, n, coef) * form_scale(form, NoL, NoV);
+  const T f = brdf(m, NoL, NoV, LoV, n, coef) * form_scale(form, NoL, NoV);
+  return above_horizon(NoL, NoV) ? f : T(0);
 }
 
 // Compile-time model.
 template <model M, class T>
 SBRDF_FUNC T brdf(energy_form form, T NoL, T NoV, T LoV, T n, T coef) {
-  return model_traits<M>::brdf(NoL, NoV, LoV, n, coef) * form_scale(form, NoL, NoV);
+  const T f = model_traits<M>::brdf(NoL, NoV, LoV, n, coef) * form_scale(form, NoL, NoV);
+  return above_horizon(NoL, NoV) ? f : T(0);
 }
 
 // From directions (unit vectors pointing away from the surface, as brdf(m, N, L, V, ...)).

@@ -63,7 +63,7 @@ T runtime_models() {
       acc += sb::brdf(mi.id, form, T(0.8), T(0.8), T(0.28), n, T(1)) + sb::brdf(mi.id, form, N, L, V, n, T(1));
       acc += sb::directional_albedo(mi.id, form, n, T(1), T(0.5), T(1e-4)).value;
       acc += sb::max_albedo(mi.id, form, n, T(1), T(1e-3)).albedo + sb::conserving_norm(mi.id, form, n);
-      acc += sb::fitted_albedo(sb::make_albedo_fit(mi.id, form, n), T(0.5));
+      acc += sb::fitted_albedo(sb::make_albedo_fit(mi.id, form, n), T(0.5)) + sb::fitted_average(sb::make_albedo_fit(mi.id, form, n));
       const sb::energy_material<T> mat = sb::make_energy_material(mi.id, n, sb::energy_options{form, true, true});
       acc += sb::brdf(mat, T(0.8), T(0.8), T(0.28)) + sb::brdf(mat, N, L, V) + sb::pdf(mat, N, V, L);
       acc += sb::sample(mat, N, V, T(0.3), T(0.7)).weight + sb::material_albedo(mat, T(0.5), T(1e-4)).value;
