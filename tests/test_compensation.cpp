@@ -7,6 +7,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdint>
+#include <cstdlib>
 #include <iterator>
 #include <limits>
 #include <string>
@@ -24,6 +25,16 @@
 namespace sb = schlickbrdf;
 
 namespace {
+
+// SCHLICKBRDF_STATISTICS_MODEL_STRIDE=k (the sanitizer preset sets 3) runs the statistical and
+// sweeping cases below on every k-th model only (ids 0, k, 2k, ...; with 3 both lobe cosines and
+// four lobes): under the sanitizers they check memory and undefined behaviour, which a quarter
+// of the models exercises as well as all of them, at a quarter of the cost. Unset: every model.
+bool statistics_model(sb::model m) {
+  const char* v = std::getenv("SCHLICKBRDF_STATISTICS_MODEL_STRIDE");
+  const int stride = v != nullptr && std::atoi(v) > 1 ? std::atoi(v) : 1;
+  return int(m) % stride == 0;
+}
 
 // The issue's bound on the compensated furnace albedo; its goal, 1e-4, is what the fit aims at
 // (albedo_fit.hpp: 1.05e-4 measured by the tool), and the test prints the worst deviation.
@@ -77,6 +88,7 @@ TEST_CASE("energy: a compensated material on a conserving base reflects all the 
   for (const sb::model_info& mi : sb::model_table)
     for (sb::energy_form form : all_forms)
       for (double n : off_node_specularities()) {
+        if (!statistics_model(mi.id)) continue;
         const auto mat = sb::make_energy_material(mi.id, n, sb::energy_options{form, true, true});
         for (double deg : furnace_incidences_deg) {
           const double albedo = material_albedo(mat, deg);
@@ -96,6 +108,7 @@ TEST_CASE("energy: with the conserving normalization no albedo exceeds 1 at any 
   for (const sb::model_info& mi : sb::model_table)
     for (sb::energy_form form : all_forms)
       for (double n : off_node_specularities()) {
+        if (!statistics_model(mi.id)) continue;
         const double coef = sb::conserving_norm(mi.id, form, n);
         const auto peak = sb::max_albedo(mi.id, form, n, coef, quadrature_rel_tol);
         INFO(describe(mi.id, form, n) << ": max albedo " << peak.albedo << " at " << peak.theta_deg << " deg");
@@ -256,6 +269,7 @@ TEST_CASE("sampling: compensated samples follow the mixture pdf (chi-square) and
   std::uint64_t seed = 900;
   for (const sb::model_info& mi : sb::model_table)
     for (std::size_t ni = 0; ni < std::size(sampling_specularities); ++ni) {
+      if (!statistics_model(mi.id)) continue;
       const double n = sampling_specularities[ni], ti = chi2_incidences_deg[ni];
       const sb::energy_form form = chi2_forms[ni];
       const auto mat = compensated_material(mi.id, form, n);
@@ -302,6 +316,7 @@ TEST_CASE("sampling: the white furnace of every new sampler agrees with the mate
     for (double n : sampling_specularities)
       for (double ti : sampling_incidences_deg)
         for (int variant = 0; variant < 3; ++variant) {
+          if (!statistics_model(mi.id)) continue;
           const sb::energy_form form = variant == 1 ? sb::energy_form::plain : sb::energy_form::neumann;
           const bool compensated = variant != 0;
           const auto mat = sb::make_energy_material(mi.id, n, sb::energy_options{form, compensated, compensated});

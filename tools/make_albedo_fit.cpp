@@ -124,31 +124,22 @@ bool refined(double x, double y) { return incidence_deg(x, y) <= refine_max_deg;
 // used (the conserving scale is at most 1 / E there), and this bounds the error of that E.
 double fit_error(double fitted, double exact) { return std::abs(fitted - exact) / std::max(1.0, exact); }
 
-// Midpoints of the x intervals whose interpolation error exceeds the target at some y node.
-std::vector<double> x_splits(const fit_job& job) {
+// Midpoints of the intervals of one coordinate (x when along_x, else y) whose interpolation error
+// exceeds the target at some node of the other coordinate.
+std::vector<double> axis_splits(const fit_job& job, bool along_x) {
   const fit_grid& g = job.grid;
+  const std::vector<double>& nodes = along_x ? g.x : g.y;
+  const std::vector<double>& others = along_x ? g.y : g.x;
   std::vector<double> splits;
-  for (std::size_t i = 0; i + 1 < g.x.size(); ++i) {
-    const double x = stored(0.5 * (g.x[i] + g.x[i + 1]));
-    for (double y : g.y)
+  for (std::size_t i = 0; i + 1 < nodes.size(); ++i) {
+    const double mid = stored(0.5 * (nodes[i] + nodes[i + 1]));
+    for (double other : others) {
+      const double x = along_x ? mid : other, y = along_x ? other : mid;
       if (refined(x, y) && fit_error(fitted_at(g, x, y), exact_at(job, x, y)) > refine_target) {
-        splits.push_back(x);
+        splits.push_back(mid);
         break;
       }
-  }
-  return splits;
-}
-
-std::vector<double> y_splits(const fit_job& job) {
-  const fit_grid& g = job.grid;
-  std::vector<double> splits;
-  for (std::size_t k = 0; k + 1 < g.y.size(); ++k) {
-    const double y = stored(0.5 * (g.y[k] + g.y[k + 1]));
-    for (double x : g.x)
-      if (refined(x, y) && fit_error(fitted_at(g, x, y), exact_at(job, x, y)) > refine_target) {
-        splits.push_back(y);
-        break;
-      }
+    }
   }
   return splits;
 }
@@ -202,7 +193,7 @@ void refine(fit_job& job) {
   for (int k = 0; k <= 8; ++k) g.y.push_back(k / 8.0);
   fill_values(job);
   for (;;) {
-    std::vector<double> sx = x_splits(job), sy = y_splits(job);
+    std::vector<double> sx = axis_splits(job, true), sy = axis_splits(job, false);
     centre_splits(job, sx, sy);
     if (sx.empty() && sy.empty()) break;
     insert_sorted(g.x, sx);
