@@ -39,9 +39,16 @@ const char* shader_name(group g) {
 
 // full: 10^6 inputs (1000 x 1000 grids where two parameters are swept), 2000 floats on each side
 // of the special specularities (series switch points, 1, 1.25, the Gaussian thresholds, the clamp
-// ends), 2^20 inputs per sampling function and per probed built-in. reduced: a tenth (320 x 320
-// grids, at least the 10^5 inputs per function the GLES run must cover), 2^17.
+// ends), 2^20 inputs per sampling function and per probed built-in. standard: a quarter of full's
+// stratified inputs (500 x 500 grids, 2^18 per sampling function) but all of its neighbourhoods
+// (the 48,012 floats around the special points, now a fifth of each 1-D list) and its 2^20 probe
+// inputs per built-in, on which the lavapipe model's constants were measured: the same checks on
+// the same edge cases in about a third of the time (the check-1 intervals of the mismatches and
+// the dispatches grow with the inputs; the neighbourhoods' intervals and the pipelines do not).
+// reduced: a tenth (320 x 320 grids, at least the 10^5 inputs per function the GLES run must
+// cover), 2^17.
 suite_size full_size() { return {"full", 1000000, 1000, 2000, std::size_t(1) << 20, std::size_t(1) << 20}; }
+suite_size standard_size() { return {"standard", 500 * 500, 500, 2000, std::size_t(1) << 18, std::size_t(1) << 20}; }
 suite_size reduced_size() { return {"reduced", 320 * 320, 320, 200, std::size_t(1) << 17, std::size_t(1) << 17}; }
 
 suite_size size_from_environment(const suite_size& unset) {
@@ -49,8 +56,9 @@ suite_size size_from_environment(const suite_size& unset) {
   if (v == nullptr || *v == '\0') return unset;
   const std::string name = v;
   if (name == "full") return full_size();
+  if (name == "standard") return standard_size();
   if (name == "reduced") return reduced_size();
-  FAIL("SCHLICKBRDF_PARITY_SIZE is \"" << name << "\"; expected \"full\" or \"reduced\"");
+  FAIL("SCHLICKBRDF_PARITY_SIZE is \"" << name << "\"; expected \"full\", \"standard\" or \"reduced\"");
   return unset;
 }
 

@@ -72,10 +72,12 @@ class backend {
   virtual std::vector<std::string> messages() const = 0;
 };
 
-// Inputs per function. full: 10^6 (the Vulkan suite's record, docs/parity.md); reduced: 10^5
-// (the GLES runner, and the Vulkan runner in the sanitizer stage, where SCHLICKBRDF_PARITY_SIZE=
-// reduced: the sanitizers look at the harness and the twins, and the Release stage gives the full
-// coverage).
+// Inputs per function. full: 10^6 (the Vulkan suite's record, docs/parity.md, with
+// SCHLICKBRDF_PARITY_SIZE=full); standard: 2.5 10^5 with every special-point neighbourhood and
+// probe input of full (the Vulkan GLSL runner's default: the Release stage of scripts/test.sh);
+// reduced: 10^5 (the GLES and HLSL runners, and the Vulkan runner in the sanitizer stage, where
+// SCHLICKBRDF_PARITY_SIZE=reduced: the sanitizers look at the harness and the twins, and the
+// Release stage gives the numerical coverage).
 struct suite_size {
   const char* name;
   std::size_t inputs;           // 1-D lists: grid_side^2
@@ -85,8 +87,10 @@ struct suite_size {
   std::size_t probe_inputs;     // per built-in of the driver probe
 };
 suite_size full_size();
+suite_size standard_size();
 suite_size reduced_size();
-// SCHLICKBRDF_PARITY_SIZE: "full" (or unset) or "reduced"; anything else fails the test cases.
+// SCHLICKBRDF_PARITY_SIZE: "full", "standard" or "reduced" (unset: the runner's default `unset`);
+// anything else fails the test cases.
 suite_size size_from_environment(const suite_size& unset);
 
 using input_set = std::shared_ptr<const std::vector<float>>;

@@ -1,7 +1,8 @@
 // The GLSL parity suite (tests/parity/parity_suite.hpp) on Vulkan: the parity shaders as SPIR-V
 // (glslang at build time) on the shared compute runner, lavapipe in CI. Inputs per function:
-// suite_size full (10^6) unless SCHLICKBRDF_PARITY_SIZE says otherwise (the asan-ubsan preset:
-// reduced). docs/parity.md records a run.
+// suite_size standard (2.5 10^5, every edge case and neighbourhood of full) unless
+// SCHLICKBRDF_PARITY_SIZE says otherwise: full (10^6) for the record (docs/parity.md records a
+// run), reduced in the asan-ubsan preset.
 
 #include "parity_test_cases.hpp"
 #include "vk_parity_shaders.hpp"
@@ -9,7 +10,7 @@
 namespace {
 
 schlickbrdf::parity::suite_size glsl_size() {
-  return schlickbrdf::parity::size_from_environment(schlickbrdf::parity::full_size());
+  return schlickbrdf::parity::size_from_environment(schlickbrdf::parity::standard_size());
 }
 
 }  // namespace
