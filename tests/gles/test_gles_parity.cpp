@@ -179,4 +179,5 @@ bool skipped() { return g_skipped; }
   }                                                                                                         \
   ::schlickbrdf::gles_test::gles_backend& name = *name##_ptr
 
-SBRDF_PARITY_TEST_CASES("GLES", "[parity][gles]", SBRDF_GLES_PARITY_DEVICE, ::schlickbrdf::gles_test::gles_size)
+SBRDF_PARITY_TEST_CASES("GLES", "[parity][gles]", SBRDF_GLES_PARITY_DEVICE, SBRDF_PARITY_NO_TWIN,
+                        ::schlickbrdf::gles_test::gles_size)

@@ -455,21 +455,6 @@ void check_no_device_messages(const backend& device) {
 
 }  // namespace
 
-void run_cases(backend& device, const std::vector<function_case>& cases) {
-  run_timing t;
-  const std::clock_t c0 = std::clock();
-  const std::vector<std::vector<float>> gpu = run_group(device, cases, t);
-  const double gpu_cpu_ms = 1000.0 * double(std::clock() - c0) / CLOCKS_PER_SEC;
-  std::printf("parity: group of %zu functions: GPU %.0f ms (pipeline creation %.0f, upload %.0f, dispatch %.0f, "
-              "download %.0f), %.0f ms of process CPU time\n",
-              cases.size(), t.total_ms, t.pipeline_ms, t.upload_ms, t.dispatch_ms, t.download_ms, gpu_cpu_ms);
-  std::printf("parity: | function | inputs | max ulp vs C++ float | max rel vs C++ float | not bit-identical | "
-              "check-1 bound | lavapipe model | inputs with intervals | Vulkan-allowed rel (median / max) | outside | "
-              "subnormal log arg | ambiguous | unbounded | max rel vs double | cpu time |\n");
-  for (std::size_t j = 0; j < cases.size(); ++j) check_function(cases[j], gpu[j]);
-  check_no_device_messages(device);
-}
-
 namespace {
 
 // A float to 9 significant digits (its round trip).
@@ -480,12 +465,11 @@ std::string float_text(float v) {
   return o.str();
 }
 
-}  // namespace
-
-void check_same_results(backend& first, backend& second, const std::vector<function_case>& cases) {
-  run_timing t;
-  const std::vector<std::vector<float>> a = run_group(first, cases, t);
-  const std::vector<std::vector<float>> b = run_group(second, cases, t);
+// Prints per function how many results of two devices are not bit-identical (+0 and -0 count as
+// different; NaN equals NaN) and checks that there are none for the functions made only of
+// + - * / sqrt and selects (a: the device, b: its twin).
+void compare_results(const std::vector<function_case>& cases, const std::vector<std::vector<float>>& a,
+                     const std::vector<std::vector<float>>& b) {
   std::printf("parity: | function | results | not bit-identical | max ulp |\n");
   for (std::size_t j = 0; j < cases.size(); ++j) {
     const function_case& f = cases[j];
@@ -509,8 +493,33 @@ void check_same_results(backend& first, backend& second, const std::vector<funct
     // C++ (run_cases); here their differences are counted (an optimizer may simplify exp(log x)).
     if (f.bound.driver_functions == nullptr) CHECK(differ == 0);
   }
-  check_no_device_messages(first);
-  check_no_device_messages(second);
+}
+
+}  // namespace
+
+void run_cases(backend& device, const std::vector<function_case>& cases, backend* twin) {
+  run_timing t;
+  const std::clock_t c0 = std::clock();
+  const std::vector<std::vector<float>> gpu = run_group(device, cases, t);
+  const double gpu_cpu_ms = 1000.0 * double(std::clock() - c0) / CLOCKS_PER_SEC;
+  std::printf("parity: group of %zu functions: GPU %.0f ms (pipeline creation %.0f, upload %.0f, dispatch %.0f, "
+              "download %.0f), %.0f ms of process CPU time\n",
+              cases.size(), t.total_ms, t.pipeline_ms, t.upload_ms, t.dispatch_ms, t.download_ms, gpu_cpu_ms);
+  std::printf("parity: | function | inputs | max ulp vs C++ float | max rel vs C++ float | not bit-identical | "
+              "check-1 bound | lavapipe model | inputs with intervals | Vulkan-allowed rel (median / max) | outside | "
+              "subnormal log arg | ambiguous | unbounded | max rel vs double | cpu time |\n");
+  for (std::size_t j = 0; j < cases.size(); ++j) check_function(cases[j], gpu[j]);
+  check_no_device_messages(device);
+  if (twin == nullptr) return;
+  // The twin on the same inputs: the device's results are reused, so comparing the two sources
+  // costs one more dispatch of the group instead of two (the separate comparison test case ran
+  // every group on both devices again).
+  run_timing tt;
+  const std::vector<std::vector<float>> other = run_group(*twin, cases, tt);
+  std::printf("parity: the same group on the twin: GPU %.0f ms (pipeline creation %.0f, dispatch %.0f)\n", tt.total_ms,
+              tt.pipeline_ms, tt.dispatch_ms);
+  compare_results(cases, gpu, other);
+  check_no_device_messages(*twin);
 }
 
 namespace {

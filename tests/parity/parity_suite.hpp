@@ -130,11 +130,11 @@ std::vector<function_case> sampling_cases(const suite_size& z);
 
 // Runs one group's cases on the device (one dispatch, or a few where the inputs exceed a buffer),
 // prints the table rows ("parity: | ...") and checks each function (Catch2 CHECKs).
-void run_cases(backend& device, const std::vector<function_case>& cases);
-// Runs the cases on two devices (e.g. the GLSL and the HLSL twins on one driver), prints per
-// function how many results are not bit-identical (+0 and -0 count as different; NaN equals NaN),
-// and checks that there are none for the functions made only of + - * / sqrt and selects.
-void check_same_results(backend& first, backend& second, const std::vector<function_case>& cases);
+// With a `twin` (the same functions from another source on the same driver: the GLSL twins beside
+// the HLSL ones), the cases run there too, and per function the results not bit-identical between
+// the two are printed (+0 and -0 count as different; NaN equals NaN) and checked to be none for
+// the functions made only of + - * / sqrt and selects.
+void run_cases(backend& device, const std::vector<function_case>& cases, backend* twin = nullptr);
 // The constants and the GLSL expansion of the model list against the C++ ones, bit for bit.
 void check_constants(backend& device);
 // The driver's exp, exp2, log, log2, pow, sin, cos against the lavapipe model behind check 1

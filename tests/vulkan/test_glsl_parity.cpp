@@ -17,4 +17,4 @@ schlickbrdf::parity::suite_size glsl_size() {
 
 #define SBRDF_GLSL_DEVICE(name) SBRDF_VK_PARITY_DEVICE(name, ::schlickbrdf::gpu::test::glsl_parity_shader)
 
-SBRDF_PARITY_TEST_CASES("GLSL", "[parity][vulkan]", SBRDF_GLSL_DEVICE, glsl_size)
+SBRDF_PARITY_TEST_CASES("GLSL", "[parity][vulkan]", SBRDF_GLSL_DEVICE, SBRDF_PARITY_NO_TWIN, glsl_size)
