@@ -231,6 +231,9 @@ TEST_CASE("bad input: unnormalized and degenerate vectors give finite BRDFs", "[
     for (int i = 0; i < 20000; ++i) {
       glm::dvec3 N(uni(rng), uni(rng), uni(rng)), L(uni(rng), uni(rng), uni(rng)), V(uni(rng), uni(rng), uni(rng));
       double f = sb::brdf(mi.id, N, L, V, 50.0, coef);
+      // Catch2 formats a CAPTURE's values on every pass: formatting the 10 values of these 240,000
+      // inputs was nearly all of the test's 12 s. Only a failing input gets them.
+      if (std::isfinite(f) && f >= 0) continue;
       CAPTURE(N.x, N.y, N.z, L.x, L.y, L.z, V.x, V.y, V.z, f);
       REQUIRE(std::isfinite(f));
       REQUIRE(f >= 0);

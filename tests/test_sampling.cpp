@@ -403,25 +403,31 @@ TEST_CASE("sampling: sample() pdf and weight agree with pdf() and brdf() at the 
           sb::sample_result<double> s = sb::sample<M>(g.N, g.V, n, coef, xi1, xi2);
           double p = sb::pdf<M>(g.N, g.V, s.L, n);
           double w = recomputed_weight<M>(g, s.L, n, coef);
-          INFO("model " << sb::info(M).name << ", n = " << n << ", theta_i = " << ti << " deg, xi = " << xi1 << ", "
-                        << xi2 << ": pdf " << s.pdf << " vs " << p << ", weight " << s.weight << " vs " << w
-                        << ", valid " << s.valid << ", N.L " << glm::dot(g.N, s.L));
-          REQUIRE(std::isfinite(s.pdf));
-          REQUIRE(std::isfinite(s.weight));
-          REQUIRE(std::fabs(glm::length(s.L) - 1) < 1e-12);
           double ep = std::fabs(s.pdf - p) / p;
           const double LoV = glm::dot(s.L, g.V);
           const double cond = sb::info(M).param == sb::parametrization::half
                                   ? consistency_conditioning_eps / std::max(1 + LoV, 1e-300)
                                   : 0.0;
           if (cond < consistency_rel_tol) worst_pdf = std::max(worst_pdf, ep);
+          const double ew = s.valid ? std::fabs(s.weight - w) / w : 0.0;
+          if (s.valid) worst_weight = std::max(worst_weight, ew);
+          // The checks below, evaluated without Catch2 first: its INFO formats the message on every
+          // pass, which over these 900,000 samples took most of the test's time. A failing sample
+          // gets the message and the REQUIRE that names what failed.
+          // Invalid means no contribution, and brdf() agrees that there is none.
+          if (std::isfinite(s.pdf) && std::isfinite(s.weight) && std::fabs(glm::length(s.L) - 1) < 1e-12 &&
+              ep <= consistency_rel_tol + cond && (s.valid ? ew <= consistency_rel_tol : s.weight == 0 && w == 0))
+            continue;
+          INFO("model " << sb::info(M).name << ", n = " << n << ", theta_i = " << ti << " deg, xi = " << xi1 << ", "
+                        << xi2 << ": pdf " << s.pdf << " vs " << p << ", weight " << s.weight << " vs " << w
+                        << ", valid " << s.valid << ", N.L " << glm::dot(g.N, s.L));
+          REQUIRE(std::isfinite(s.pdf));
+          REQUIRE(std::isfinite(s.weight));
+          REQUIRE(std::fabs(glm::length(s.L) - 1) < 1e-12);
           REQUIRE(ep <= consistency_rel_tol + cond);
           if (s.valid) {
-            double ew = std::fabs(s.weight - w) / w;
-            worst_weight = std::max(worst_weight, ew);
             REQUIRE(ew <= consistency_rel_tol);
           } else {
-            // Invalid means no contribution, and brdf() agrees that there is none.
             REQUIRE(s.weight == 0);
             REQUIRE(w == 0);
           }
@@ -429,6 +435,9 @@ TEST_CASE("sampling: sample() pdf and weight agree with pdf() and brdf() at the 
       }
     }
   });
+  // Every sample passed the REQUIREs above; the worst errors, as assertions the run records.
+  CHECK(worst_pdf <= consistency_rel_tol);
+  CHECK(worst_weight <= consistency_rel_tol);
   WARN("consistency: max relative error pdf " << worst_pdf << ", weight " << worst_weight);
 }
 
@@ -586,6 +595,12 @@ TEST_CASE("sampling: results are finite for hostile input and invalid samples we
             sb::sample_result<float> sf = sb::sample<M>(glm::vec3(N), glm::vec3(V), nf, 1.0f, static_cast<float>(xi1),
                                                         static_cast<float>(xi2));
             double p = sb::pdf<M>(N, V, s.L, n);
+            // As in the consistency test: Catch2's message only for a failing input (193,536 of them).
+            if (std::isfinite(s.pdf) && std::isfinite(s.weight) && std::isfinite(p) &&
+                std::isfinite(s.L.x + s.L.y + s.L.z) && std::isfinite(sf.pdf) && std::isfinite(sf.weight) &&
+                std::isfinite(sf.L.x + sf.L.y + sf.L.z) && s.weight >= 0 && sf.weight >= 0 && (s.valid || s.weight == 0) &&
+                (sf.valid || sf.weight == 0) && (!s.valid || glm::dot(N, s.L) > 0))
+              continue;
             INFO("model " << sb::info(M).name << ", n = " << n << ", V = " << V.x << " " << V.y << " " << V.z
                           << ", xi = " << xi1 << ", " << xi2 << ": pdf " << s.pdf << ", weight " << s.weight
                           << ", float pdf " << sf.pdf << ", weight " << sf.weight);
@@ -696,6 +711,8 @@ TEST_CASE("sampling: sample_lobe cosines stay in the unit interval", "[sampling]
           constexpr sb::model M = decltype(tag)::value;
           if (!first_model_of_its_lobe(M)) return;
           const sb::lobe_sample<T> d = sb::sample_lobe<M>(xi, n);
+          // Catch2's message only for a failing draw (as in the consistency test).
+          if (d.cos_theta >= T(0) && d.cos_theta <= T(1) && d.sin_theta >= T(0) && d.sin_theta <= T(1)) return;
           INFO("lobe of " << sb::info(M).name << " xi " << xi << " n " << n << ": u " << d.cos_theta << " sin " << d.sin_theta);
           REQUIRE(d.cos_theta >= T(0));
           REQUIRE(d.cos_theta <= T(1));
