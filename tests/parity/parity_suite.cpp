@@ -39,9 +39,16 @@ const char* shader_name(group g) {
 
 // full: 10^6 inputs (1000 x 1000 grids where two parameters are swept), 2000 floats on each side
 // of the special specularities (series switch points, 1, 1.25, the Gaussian thresholds, the clamp
-// ends), 2^20 inputs per sampling function and per probed built-in. reduced: a tenth (320 x 320
-// grids, at least the 10^5 inputs per function the GLES run must cover), 2^17.
+// ends), 2^20 inputs per sampling function and per probed built-in. standard: a quarter of full's
+// stratified inputs (500 x 500 grids, 2^18 per sampling function) but all of its neighbourhoods
+// (the 48,012 floats around the special points, now a fifth of each 1-D list) and its 2^20 probe
+// inputs per built-in, on which the lavapipe model's constants were measured: the same checks on
+// the same edge cases in about a third of the time (the check-1 intervals of the mismatches and
+// the dispatches grow with the inputs; the neighbourhoods' intervals and the pipelines do not).
+// reduced: a tenth (320 x 320 grids, at least the 10^5 inputs per function the GLES run must
+// cover), 2^17.
 suite_size full_size() { return {"full", 1000000, 1000, 2000, std::size_t(1) << 20, std::size_t(1) << 20}; }
+suite_size standard_size() { return {"standard", 500 * 500, 500, 2000, std::size_t(1) << 18, std::size_t(1) << 20}; }
 suite_size reduced_size() { return {"reduced", 320 * 320, 320, 200, std::size_t(1) << 17, std::size_t(1) << 17}; }
 
 suite_size size_from_environment(const suite_size& unset) {
@@ -49,8 +56,9 @@ suite_size size_from_environment(const suite_size& unset) {
   if (v == nullptr || *v == '\0') return unset;
   const std::string name = v;
   if (name == "full") return full_size();
+  if (name == "standard") return standard_size();
   if (name == "reduced") return reduced_size();
-  FAIL("SCHLICKBRDF_PARITY_SIZE is \"" << name << "\"; expected \"full\" or \"reduced\"");
+  FAIL("SCHLICKBRDF_PARITY_SIZE is \"" << name << "\"; expected \"full\", \"standard\" or \"reduced\"");
   return unset;
 }
 
@@ -447,21 +455,6 @@ void check_no_device_messages(const backend& device) {
 
 }  // namespace
 
-void run_cases(backend& device, const std::vector<function_case>& cases) {
-  run_timing t;
-  const std::clock_t c0 = std::clock();
-  const std::vector<std::vector<float>> gpu = run_group(device, cases, t);
-  const double gpu_cpu_ms = 1000.0 * double(std::clock() - c0) / CLOCKS_PER_SEC;
-  std::printf("parity: group of %zu functions: GPU %.0f ms (pipeline creation %.0f, upload %.0f, dispatch %.0f, "
-              "download %.0f), %.0f ms of process CPU time\n",
-              cases.size(), t.total_ms, t.pipeline_ms, t.upload_ms, t.dispatch_ms, t.download_ms, gpu_cpu_ms);
-  std::printf("parity: | function | inputs | max ulp vs C++ float | max rel vs C++ float | not bit-identical | "
-              "check-1 bound | lavapipe model | inputs with intervals | Vulkan-allowed rel (median / max) | outside | "
-              "subnormal log arg | ambiguous | unbounded | max rel vs double | cpu time |\n");
-  for (std::size_t j = 0; j < cases.size(); ++j) check_function(cases[j], gpu[j]);
-  check_no_device_messages(device);
-}
-
 namespace {
 
 // A float to 9 significant digits (its round trip).
@@ -472,12 +465,11 @@ std::string float_text(float v) {
   return o.str();
 }
 
-}  // namespace
-
-void check_same_results(backend& first, backend& second, const std::vector<function_case>& cases) {
-  run_timing t;
-  const std::vector<std::vector<float>> a = run_group(first, cases, t);
-  const std::vector<std::vector<float>> b = run_group(second, cases, t);
+// Prints per function how many results of two devices are not bit-identical (+0 and -0 count as
+// different; NaN equals NaN) and checks that there are none for the functions made only of
+// + - * / sqrt and selects (a: the device, b: its twin).
+void compare_results(const std::vector<function_case>& cases, const std::vector<std::vector<float>>& a,
+                     const std::vector<std::vector<float>>& b) {
   std::printf("parity: | function | results | not bit-identical | max ulp |\n");
   for (std::size_t j = 0; j < cases.size(); ++j) {
     const function_case& f = cases[j];
@@ -501,8 +493,33 @@ void check_same_results(backend& first, backend& second, const std::vector<funct
     // C++ (run_cases); here their differences are counted (an optimizer may simplify exp(log x)).
     if (f.bound.driver_functions == nullptr) CHECK(differ == 0);
   }
-  check_no_device_messages(first);
-  check_no_device_messages(second);
+}
+
+}  // namespace
+
+void run_cases(backend& device, const std::vector<function_case>& cases, backend* twin) {
+  run_timing t;
+  const std::clock_t c0 = std::clock();
+  const std::vector<std::vector<float>> gpu = run_group(device, cases, t);
+  const double gpu_cpu_ms = 1000.0 * double(std::clock() - c0) / CLOCKS_PER_SEC;
+  std::printf("parity: group of %zu functions: GPU %.0f ms (pipeline creation %.0f, upload %.0f, dispatch %.0f, "
+              "download %.0f), %.0f ms of process CPU time\n",
+              cases.size(), t.total_ms, t.pipeline_ms, t.upload_ms, t.dispatch_ms, t.download_ms, gpu_cpu_ms);
+  std::printf("parity: | function | inputs | max ulp vs C++ float | max rel vs C++ float | not bit-identical | "
+              "check-1 bound | lavapipe model | inputs with intervals | Vulkan-allowed rel (median / max) | outside | "
+              "subnormal log arg | ambiguous | unbounded | max rel vs double | cpu time |\n");
+  for (std::size_t j = 0; j < cases.size(); ++j) check_function(cases[j], gpu[j]);
+  check_no_device_messages(device);
+  if (twin == nullptr) return;
+  // The twin on the same inputs: the device's results are reused, so comparing the two sources
+  // costs one more dispatch of the group instead of two (the separate comparison test case ran
+  // every group on both devices again).
+  run_timing tt;
+  const std::vector<std::vector<float>> other = run_group(*twin, cases, tt);
+  std::printf("parity: the same group on the twin: GPU %.0f ms (pipeline creation %.0f, dispatch %.0f)\n", tt.total_ms,
+              tt.pipeline_ms, tt.dispatch_ms);
+  compare_results(cases, gpu, other);
+  check_no_device_messages(*twin);
 }
 
 namespace {

@@ -72,10 +72,12 @@ class backend {
   virtual std::vector<std::string> messages() const = 0;
 };
 
-// Inputs per function. full: 10^6 (the Vulkan suite's record, docs/parity.md); reduced: 10^5
-// (the GLES runner, and the Vulkan runner in the sanitizer stage, where SCHLICKBRDF_PARITY_SIZE=
-// reduced: the sanitizers look at the harness and the twins, and the Release stage gives the full
-// coverage).
+// Inputs per function. full: 10^6 (the Vulkan suite's record, docs/parity.md, with
+// SCHLICKBRDF_PARITY_SIZE=full); standard: 2.5 10^5 with every special-point neighbourhood and
+// probe input of full (the Vulkan GLSL runner's default: the Release stage of scripts/test.sh);
+// reduced: 10^5 (the GLES and HLSL runners, and the Vulkan runner in the sanitizer stage, where
+// SCHLICKBRDF_PARITY_SIZE=reduced: the sanitizers look at the harness and the twins, and the
+// Release stage gives the numerical coverage).
 struct suite_size {
   const char* name;
   std::size_t inputs;           // 1-D lists: grid_side^2
@@ -85,8 +87,10 @@ struct suite_size {
   std::size_t probe_inputs;     // per built-in of the driver probe
 };
 suite_size full_size();
+suite_size standard_size();
 suite_size reduced_size();
-// SCHLICKBRDF_PARITY_SIZE: "full" (or unset) or "reduced"; anything else fails the test cases.
+// SCHLICKBRDF_PARITY_SIZE: "full", "standard" or "reduced" (unset: the runner's default `unset`);
+// anything else fails the test cases.
 suite_size size_from_environment(const suite_size& unset);
 
 using input_set = std::shared_ptr<const std::vector<float>>;
@@ -126,11 +130,11 @@ std::vector<function_case> sampling_cases(const suite_size& z);
 
 // Runs one group's cases on the device (one dispatch, or a few where the inputs exceed a buffer),
 // prints the table rows ("parity: | ...") and checks each function (Catch2 CHECKs).
-void run_cases(backend& device, const std::vector<function_case>& cases);
-// Runs the cases on two devices (e.g. the GLSL and the HLSL twins on one driver), prints per
-// function how many results are not bit-identical (+0 and -0 count as different; NaN equals NaN),
-// and checks that there are none for the functions made only of + - * / sqrt and selects.
-void check_same_results(backend& first, backend& second, const std::vector<function_case>& cases);
+// With a `twin` (the same functions from another source on the same driver: the GLSL twins beside
+// the HLSL ones), the cases run there too, and per function the results not bit-identical between
+// the two are printed (+0 and -0 count as different; NaN equals NaN) and checked to be none for
+// the functions made only of + - * / sqrt and selects.
+void run_cases(backend& device, const std::vector<function_case>& cases, backend* twin = nullptr);
 // The constants and the GLSL expansion of the model list against the C++ ones, bit for bit.
 void check_constants(backend& device);
 // The driver's exp, exp2, log, log2, pow, sin, cos against the lavapipe model behind check 1
