@@ -158,7 +158,7 @@ gles_backend* shared_device(std::string& why_not) {
   return device;
 }
 
-parity::suite_size gles_size() { return parity::size_from_environment(parity::reduced_size()); }
+parity::suite_size gles_size() { return parity::size_from_environment("GLES", parity::reduced_size()); }
 
 }  // namespace
 

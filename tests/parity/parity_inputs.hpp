@@ -156,13 +156,14 @@ inline std::vector<cosine_triple> cosine_triples(std::size_t total, std::uint32_
                  float(2.4 * unit_random(gen) - 1.2)});
   // Stratified physical directions: cos(theta_l), cos(theta_v) over [-0.1, 1], dphi over [0, pi],
   // with a quarter of the budget concentrated near the peak (dphi near pi, equal angles).
-  const std::size_t peak = (total - v.size()) / 4;
+  // (A total below the edge configurations, the smoke size's 128, keeps edges only: no underflow.)
+  const std::size_t peak = v.size() < total ? (total - v.size()) / 4 : 0;
   for (std::size_t i = 0; i < peak; ++i) {
     const double c = 1.0 - std::pow(10.0, -6.0 * unit_random(gen));
     const double d = std::pow(10.0, -4.0 * unit_random(gen) - 1.0);
     v.push_back(physical(c, std::fmin(1.0, c + d * (unit_random(gen) - 0.5)), pi - d * unit_random(gen)));
   }
-  const std::size_t rest = total - v.size();
+  const std::size_t rest = v.size() < total ? total - v.size() : 0;
   const int side = int(std::cbrt(double(rest))) + 1;
   for (int a = 0; a < side && v.size() < total; ++a)
     for (int b = 0; b < side && v.size() < total; ++b)

@@ -46,19 +46,28 @@ const char* shader_name(group g) {
 // the same edge cases in about a third of the time (the check-1 intervals of the mismatches and
 // the dispatches grow with the inputs; the neighbourhoods' intervals and the pipelines do not).
 // reduced: a tenth (320 x 320 grids, at least the 10^5 inputs per function the GLES run must
-// cover), 2^17.
+// cover), 2^17. smoke: 128 x 128 grids, 50 floats, 2^14 (the sampling lists' fixed 256
+// specularities times 64 draws, the first 32 of the cosine lists their edge cases), for the
+// sanitizer stage's HLSL and GLES runs (parity_suite.hpp).
 suite_size full_size() { return {"full", 1000000, 1000, 2000, std::size_t(1) << 20, std::size_t(1) << 20}; }
 suite_size standard_size() { return {"standard", 500 * 500, 500, 2000, std::size_t(1) << 18, std::size_t(1) << 20}; }
 suite_size reduced_size() { return {"reduced", 320 * 320, 320, 200, std::size_t(1) << 17, std::size_t(1) << 17}; }
+suite_size smoke_size() { return {"smoke", 128 * 128, 128, 50, std::size_t(1) << 14, std::size_t(1) << 14}; }
 
-suite_size size_from_environment(const suite_size& unset) {
-  const char* v = std::getenv("SCHLICKBRDF_PARITY_SIZE");
+suite_size size_from_environment(const char* runner, const suite_size& unset) {
+  std::string variable = std::string("SCHLICKBRDF_PARITY_SIZE_") + runner;
+  const char* v = std::getenv(variable.c_str());
+  if (v == nullptr || *v == '\0') {
+    variable = "SCHLICKBRDF_PARITY_SIZE";
+    v = std::getenv(variable.c_str());
+  }
   if (v == nullptr || *v == '\0') return unset;
   const std::string name = v;
   if (name == "full") return full_size();
   if (name == "standard") return standard_size();
   if (name == "reduced") return reduced_size();
-  FAIL("SCHLICKBRDF_PARITY_SIZE is \"" << name << "\"; expected \"full\", \"standard\" or \"reduced\"");
+  if (name == "smoke") return smoke_size();
+  FAIL(variable << " is \"" << name << "\"; expected \"full\", \"standard\", \"reduced\" or \"smoke\"");
   return unset;
 }
 

@@ -75,9 +75,12 @@ class backend {
 // Inputs per function. full: 10^6 (the Vulkan suite's record, docs/parity.md, with
 // SCHLICKBRDF_PARITY_SIZE=full); standard: 2.5 10^5 with every special-point neighbourhood and
 // probe input of full (the Vulkan GLSL runner's default: the Release stage of scripts/test.sh);
-// reduced: 10^5 (the GLES and HLSL runners, and the Vulkan runner in the sanitizer stage, where
-// SCHLICKBRDF_PARITY_SIZE=reduced: the sanitizers look at the harness and the twins, and the
-// Release stage gives the numerical coverage).
+// reduced: 10^5 (the GLES and HLSL runners, and the Vulkan GLSL runner in the sanitizer stage,
+// where SCHLICKBRDF_PARITY_SIZE=reduced: the sanitizers look at the harness and the twins, and the
+// Release stage gives the numerical coverage); smoke: 1.6 10^4, every edge case with fewer
+// neighbours (the HLSL and GLES runners in the sanitizer stage: the Release stage checks their
+// numbers at reduced size, and the C++ side is the GLSL runner's, so the sanitizers only need
+// every path of their host code).
 struct suite_size {
   const char* name;
   std::size_t inputs;           // 1-D lists: grid_side^2
@@ -89,9 +92,11 @@ struct suite_size {
 suite_size full_size();
 suite_size standard_size();
 suite_size reduced_size();
-// SCHLICKBRDF_PARITY_SIZE: "full", "standard" or "reduced" (unset: the runner's default `unset`);
-// anything else fails the test cases.
-suite_size size_from_environment(const suite_size& unset);
+suite_size smoke_size();
+// SCHLICKBRDF_PARITY_SIZE_<runner> (runner "GLSL", "HLSL" or "GLES"), else SCHLICKBRDF_PARITY_SIZE:
+// "full", "standard", "reduced" or "smoke" (both unset: the runner's default `unset`); anything
+// else fails the test cases.
+suite_size size_from_environment(const char* runner, const suite_size& unset);
 
 using input_set = std::shared_ptr<const std::vector<float>>;
 

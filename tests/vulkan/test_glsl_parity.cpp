@@ -10,7 +10,7 @@
 namespace {
 
 schlickbrdf::parity::suite_size glsl_size() {
-  return schlickbrdf::parity::size_from_environment(schlickbrdf::parity::standard_size());
+  return schlickbrdf::parity::size_from_environment("GLSL", schlickbrdf::parity::standard_size());
 }
 
 }  // namespace

@@ -12,7 +12,7 @@ namespace {
 
 namespace parity = schlickbrdf::parity;
 
-parity::suite_size hlsl_size() { return parity::size_from_environment(parity::reduced_size()); }
+parity::suite_size hlsl_size() { return parity::size_from_environment("HLSL", parity::reduced_size()); }
 
 }  // namespace
 
