@@ -2,9 +2,11 @@
 // Statistical checks of importance samplers shared by the sampling tests (test_sampling.cpp,
 // test_compensation.cpp): the chi-square goodness of fit of sampled directions against a pdf on
 // a grid around the mirror direction (PBRT-v4's chiSquareTest), the cell integrals of the pdf that
-// give its expected counts, and the Sidak-corrected furnace bound.
+// give its expected counts, the Sidak-corrected furnace bound, and the sanitizer stage's model
+// stride.
 #include <algorithm>
 #include <cmath>
+#include <cstdlib>
 #include <vector>
 
 #include <glm/geometric.hpp>
@@ -15,6 +17,18 @@
 namespace sbrdf_test {
 
 namespace sb = schlickbrdf;
+
+// SCHLICKBRDF_STATISTICS_MODEL_STRIDE=k (the sanitizer preset sets 3) runs the statistical and
+// sweeping cases of the sampling tests on every k-th model only (ids 0, k, 2k, ...; with 3 both
+// lobe cosines and four lobes): under the sanitizers they check memory and undefined behaviour,
+// which a quarter of the models exercises as well as all of them, at a quarter of the cost.
+// Unset: every model. The per-case levels stay those of the whole family (stricter for fewer
+// cases), and each case keeps its seed.
+inline bool statistics_model(sb::model m) {
+  const char* v = std::getenv("SCHLICKBRDF_STATISTICS_MODEL_STRIDE");
+  const int stride = v != nullptr && std::atoi(v) > 1 ? std::atoi(v) : 1;
+  return int(m) % stride == 0;
+}
 
 // Grid over the sphere in the frame of the mirror direction R: 20 rows in z = cos(theta') x 40
 // columns in phi' (PBRT-v4's 20 x 40). The rows are [-1, 0] and then 19 rows geometric in 1 - z

@@ -7,7 +7,6 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdint>
-#include <cstdlib>
 #include <iterator>
 #include <limits>
 #include <string>
@@ -26,15 +25,9 @@ namespace sb = schlickbrdf;
 
 namespace {
 
-// SCHLICKBRDF_STATISTICS_MODEL_STRIDE=k (the sanitizer preset sets 3) runs the statistical and
-// sweeping cases below on every k-th model only (ids 0, k, 2k, ...; with 3 both lobe cosines and
-// four lobes): under the sanitizers they check memory and undefined behaviour, which a quarter
-// of the models exercises as well as all of them, at a quarter of the cost. Unset: every model.
-bool statistics_model(sb::model m) {
-  const char* v = std::getenv("SCHLICKBRDF_STATISTICS_MODEL_STRIDE");
-  const int stride = v != nullptr && std::atoi(v) > 1 ? std::atoi(v) : 1;
-  return int(m) % stride == 0;
-}
+// SCHLICKBRDF_STATISTICS_MODEL_STRIDE (sampling_checks.hpp' statistics_model) thins the
+// statistical and sweeping cases below to every k-th model under the sanitizer preset.
+using sbrdf_test::statistics_model;
 
 // The bound on the compensated furnace albedo; its goal, 1e-4, is what the fit aims at
 // (albedo_fit.hpp: 1.05e-4 measured by the tool), and the test prints the worst deviation.

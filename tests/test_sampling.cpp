@@ -10,6 +10,7 @@
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
+#include <iterator>
 #include <limits>
 #include <map>
 #include <string>
@@ -34,6 +35,7 @@ using sbrdf_test::chi2_outcome;
 using sbrdf_test::chi_square;
 using sbrdf_test::furnace_sigmas;
 using sbrdf_test::geometry;
+using sbrdf_test::statistics_model;
 using sbrdf_test::z_edges;
 
 // Significance of the whole chi-square family (all models, n and incidences together), as in
@@ -131,9 +133,14 @@ TEST_CASE("sampling: chi-square goodness of fit of the samples against pdf", "[s
   const double case_significance = 1 - std::pow(1 - chi2_family_significance, 1.0 / chi2_case_count);
   double min_p = 1;
   std::string min_case;
+  int cases = 0;
   std::uint64_t seed = 1;
   sb::for_each_model([&](auto tag) {
     constexpr sb::model M = decltype(tag)::value;
+    if (!statistics_model(M)) {  // the sanitizer stage's stride; the other models keep their seeds
+      seed += std::size(specularities) * std::size(incidences_deg);
+      return;
+    }
     for (double n : specularities) {
       for (double ti : incidences_deg) {
         const geometry g(deg(ti));
@@ -148,6 +155,7 @@ TEST_CASE("sampling: chi-square goodness of fit of the samples against pdf", "[s
           observed[g.cell(sb::sample<M>(g.N, g.V, n, coef, xi1, xi2).L, edges)] += 1;
         }
         chi2_outcome o = chi_square(expected, observed);
+        ++cases;
         const std::string name = std::string(sb::info(M).name) + "_n" + std::to_string(n) + "_theta" + std::to_string(ti);
         if (o.p_value < min_p) {
           min_p = o.p_value;
@@ -161,7 +169,7 @@ TEST_CASE("sampling: chi-square goodness of fit of the samples against pdf", "[s
       }
     }
   });
-  WARN("chi-square: smallest p-value " << min_p << " (" << min_case << ") over " << chi2_case_count
+  WARN("chi-square: smallest p-value " << min_p << " (" << min_case << ") over " << cases
                                        << " cases, per-case level " << case_significance);
 }
 
@@ -366,6 +374,10 @@ TEST_CASE("sampling: the white furnace estimate agrees with the quadrature albed
   std::uint64_t seed = 5000;
   sb::for_each_model([&](auto tag) {
     constexpr sb::model M = decltype(tag)::value;
+    if (!statistics_model(M)) {  // as in the chi-square
+      seed += std::size(specularities) * std::size(incidences_deg);
+      return;
+    }
     for (double n : specularities) {
       for (double ti : incidences_deg) {
         const double coef = sb::model_traits<M>::norm(n);
