@@ -3,7 +3,8 @@
 #   1. the Release build (GCC, -Wall -Wextra -Wpedantic -Werror on our targets): the whole suite,
 #      with a 5-second contract-fuzzer run;
 #   2. the asan-ubsan preset (Clang, AddressSanitizer + UndefinedBehaviorSanitizer, -Werror): the
-#      whole suite again, plus the 30-second libFuzzer run on the CLI.
+#      whole suite again but the shader compile tests (label glslang: glslangValidator on the same
+#      files as in stage 1), plus the 30-second libFuzzer run on the CLI.
 # Both stages also build the consumer projects (tests/consumer), the -ffast-math edge tests
 # (tests/fast_math) and the CUDA compile tests (tests/cuda, nvcc from PyPI: scripts/cuda.sh), each
 # with that stage's compiler.

@@ -83,3 +83,10 @@ add_test(NAME version_glsl
          COMMAND "${SBRDF_GLSLANG_VALIDATOR}" -V --target-env vulkan1.1 "-I${SCHLICKBRDF_SHADER_DIR}"
                  "-DSBRDF_EXPECTED_VERSION=${_sbrdf_expected_version}"
                  -o "${CMAKE_CURRENT_BINARY_DIR}/version.spv" "${CMAKE_CURRENT_SOURCE_DIR}/version.comp")
+
+# Every test here runs only glslangValidator (or a CMake script) on the staged shaders, which are
+# the same files in every build: label glslang, which the asan-ubsan test preset leaves out (its
+# stage would repeat the Release stage's runs of the same tool on the same files; the HLSL
+# compiles alone took 20 s there).
+get_property(_sbrdf_glsl_tests DIRECTORY PROPERTY TESTS)
+set_tests_properties(${_sbrdf_glsl_tests} PROPERTIES LABELS glslang)
