@@ -39,10 +39,13 @@ using sbrdf_test::statistics_model;
 using sbrdf_test::z_edges;
 
 // Significance of the whole chi-square family (all models, n and incidences together), as in
-// PBRT-v4's and Mitsuba 3's tests; each case is tested at the Sidak-corrected level.
+// PBRT-v4's and Mitsuba 3's tests; each case is tested at the Sidak-corrected level. Under
+// SCHLICKBRDF_STATISTICS_MODEL_STRIDE (statistics_model) fewer cases run at the same per-case
+// level, which only makes the family stricter; the skipped models' seeds are stepped over so a
+// case draws the same numbers in every stage.
 constexpr double chi2_family_significance = 0.01;
 // Samples per chi-square case: enough that the cells with the lobe's tail carry counts >= 5, small
-// enough that the 120 cases run in a few seconds.
+// enough that the model_count x 5 n x 3 incidences cases (180) run in a few seconds.
 constexpr std::size_t chi2_samples = 200000;
 
 // Per-cell integrals of the pdf: 1e-8 relative (abs 1e-10 per cell, 8e-8 over the sphere)
