@@ -4,20 +4,22 @@
 # row, at configure time, into SCHLICKBRDF_SHADER_DIR.
 #
 #   schlickbrdf_read_model_list(<model_list.inc>)
-#       reads the four lists into variables of the caller (SBRDF_LIST_MODELS, SBRDF_LIST_LOBES,
-#       SBRDF_LIST_PARAMETRIZATIONS, SBRDF_LIST_METHODS: the names in row order; per entry
-#       SBRDF_<KIND>_<name>_<COLUMN>, see below).
+#       reads the five lists into variables of the caller (SBRDF_LIST_MODELS, SBRDF_LIST_LOBES,
+#       SBRDF_LIST_PARAMETRIZATIONS, SBRDF_LIST_METHODS, SBRDF_LIST_ENERGY_FORMS: the names in row
+#       order; per entry SBRDF_<KIND>_<name>_<COLUMN>, see below).
 #   schlickbrdf_expand_glsl_template(<template> <output>)
 #       writes <output> (only when its text changes).
 #
-# Template blocks: a line `// @models` (or `// @lobes`, `// @parametrizations`, `// @methods`),
+# Template blocks: a line `// @models` (or `// @lobes`, `// @parametrizations`, `// @methods`,
+# `// @energy_forms`),
 # the lines to repeat, and a line `// @end`. `// @models <method>` repeats only for the models that
 # have that normalization method (e.g. `// @models fast`). In a repeated line:
 #   @name@ @NAME@ @id@                   the entry's name (lower and upper case) and id
 #   @lobe@ @LOBE@ @param@ @PARAM@        a model's lobe and parametrization
 #   @methods@                            a model's method bits, sum of 1 << method id
 #   @default@ @DEFAULT@                  a model's default (accurate) method
-# Anywhere: @model_count@ @lobe_count@ @parametrization_count@ @method_count@, and
+# Anywhere: @model_count@ @lobe_count@ @parametrization_count@ @method_count@
+# @energy_form_count@, and
 # @last_model@ @last_lobe@ @last_param@ and @LAST_MODEL@ @LAST_LOBE@ @LAST_PARAM@ (the last row
 # of each list: C++ maps an id outside a list to it, and the GLSL dispatchers do the same), and
 # @last_model_lobe@ @LAST_MODEL_LOBE@ @LAST_MODEL_PARAM@ (the last model's lobe and parametrization).
@@ -70,7 +72,7 @@ endfunction()
 
 macro(schlickbrdf_read_model_list file)
   file(READ "${file}" _sbrdf_text)
-  foreach(_kind METHOD PARAMETRIZATION LOBE)
+  foreach(_kind METHOD PARAMETRIZATION LOBE ENERGY_FORM)
     if(_kind STREQUAL "METHOD")
       _sbrdf_list_rows("${_sbrdf_text}" NORM_METHOD _sbrdf_rows)
     else()
@@ -106,7 +108,7 @@ macro(schlickbrdf_read_model_list file)
     set(SBRDF_MODEL_${_name}_METHODS ${_bits})
     list(APPEND SBRDF_LIST_MODELS "${_name}")
   endforeach()
-  foreach(_kind MODEL LOBE PARAMETRIZATION METHOD)
+  foreach(_kind MODEL LOBE PARAMETRIZATION METHOD ENERGY_FORM)
     list(LENGTH SBRDF_LIST_${_kind}S SBRDF_LIST_${_kind}_COUNT)
     list(GET SBRDF_LIST_${_kind}S -1 SBRDF_LIST_${_kind}_LAST)
   endforeach()
@@ -135,7 +137,7 @@ endfunction()
 
 # The tokens that do not depend on a row.
 function(_sbrdf_substitute_globals line out)
-  foreach(kind MODEL LOBE PARAMETRIZATION METHOD)
+  foreach(kind MODEL LOBE PARAMETRIZATION METHOD ENERGY_FORM)
     string(TOLOWER "${kind}" lower)
     string(REPLACE "@${lower}_count@" "${SBRDF_LIST_${kind}_COUNT}" line "${line}")
   endforeach()
@@ -170,7 +172,7 @@ function(schlickbrdf_expand_glsl_template template output)
   string(APPEND result "// cmake/SchlickbrdfGlslTemplates.cmake: edit those, not this file.\n")
   set(block_kind "")
   foreach(line IN LISTS lines)
-    if(block_kind STREQUAL "" AND line MATCHES "^[ ]*// @(models|lobes|parametrizations|methods)( ([a-z0-9_]+))?[ ]*$")
+    if(block_kind STREQUAL "" AND line MATCHES "^[ ]*// @(models|lobes|parametrizations|methods|energy_forms)( ([a-z0-9_]+))?[ ]*$")
       set(block_filter "${CMAKE_MATCH_3}")  # before string(REGEX) resets CMAKE_MATCH_*
       string(TOUPPER "${CMAKE_MATCH_1}" block_kind)
       string(REGEX REPLACE "S$" "" block_kind "${block_kind}")

@@ -17,6 +17,7 @@
 #include "schlickbrdf/lobes.glsl"
 #include "schlickbrdf/fast_norm.glsl"
 #include "schlickbrdf/models.glsl"
+#include "schlickbrdf/energy_form.glsl"
 #include "schlickbrdf/sampling.glsl"
 #include "schlickbrdf/ggx.glsl"
 #include "schlickbrdf/conversion.glsl"

@@ -11,7 +11,7 @@
 //            the compensation of compensation.hpp take care of.
 // Both forms are exactly 0 when L or V is not strictly above the horizon, like <model>_brdf, and
 // finite for finite input: the divisor is floored at neumann_min_cosine.
-// No GLSL twin yet (docs/energy-forms.md says what is left).
+// GLSL twin: shaders/schlickbrdf/energy_form.glsl.in (the HLSL and GLSL ES twins are the same file).
 
 #include <glm/vec3.hpp>
 
@@ -44,9 +44,10 @@ SBRDF_FUNC constexpr const char* energy_form_name(energy_form f) {
 // Floor of the Neumann divisor max(N.L, N.V): 2^-12, so that f <= 4096 coef lobe stays finite when
 // both directions graze the horizon (the reflect lobes peak at L = -V there). It changes the form
 // only where both cosines are below 2^-12, i.e. both directions within 0.014 degrees of the
-// horizon; the albedo at any incidence below 89.98 degrees is unaffected.
+// horizon; the albedo at any incidence below 89.98 degrees is unaffected. Written as the exact
+// decimal of 2^-12, the same literal as the GLSL twin's.
 template <class T>
-inline constexpr T neumann_min_cosine = T(1) / T(4096);
+inline constexpr T neumann_min_cosine = T(0.000244140625);
 
 // The factor a form multiplies the plain BRDF by: 1 (plain) or 1 / max(N.L, N.V, floor) (neumann).
 // A form outside the list is plain. Finite for any input: a NaN or negative max reads as the floor

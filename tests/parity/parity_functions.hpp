@@ -38,6 +38,7 @@ gk15_result<basic_vk_float<R>> gauss_kronrod15(F&& f, basic_vk_float<R> a, basic
 #include "schlickbrdf/lobes.hpp"
 #include "schlickbrdf/models.hpp"
 #include "schlickbrdf/vector.hpp"
+#include "schlickbrdf/energy_form.hpp"
 #include "schlickbrdf/sampling.hpp"
 #include "schlickbrdf/fast_norm.hpp"  // the forms the fast normalizations share
 #include "schlickbrdf/ggx.hpp"
@@ -149,6 +150,13 @@ T parity_eval_brdf(int fn, const float* a) {
     SBRDF_MODEL_LIST(SBRDF_X)
 #undef SBRDF_X
     case SBRDF_PARITY_BRDF: return brdf(static_cast<model>(as_int(a[5])), NoL, NoV, LoV, n, coef);
+#define SBRDF_X(name, id, ...) \
+  case SBRDF_PARITY_BRDF_FORM_OF(id): return brdf<model::name>(static_cast<energy_form>(as_int(a[5])), NoL, NoV, LoV, n, coef);
+    SBRDF_MODEL_LIST(SBRDF_X)
+#undef SBRDF_X
+    case SBRDF_PARITY_FORM_SCALE: return form_scale(static_cast<energy_form>(as_int(a[5])), NoL, NoV);
+    case SBRDF_PARITY_BRDF_FORM:
+      return brdf(static_cast<model>(as_int(a[6])), static_cast<energy_form>(as_int(a[5])), NoL, NoV, LoV, n, coef);
     case SBRDF_PARITY_GGX_DISTRIBUTION: return ggx_distribution(NoL, n);
     case SBRDF_PARITY_GGX_VISIBILITY: return ggx_visibility(NoL, NoV, n);
     case SBRDF_PARITY_GGX_BRDF: return ggx_brdf(NoL, NoV, LoV, n);
@@ -164,6 +172,8 @@ T parity_eval_vec(int fn, const float* a) {
   const T n = as_input<T>(a[9]), coef = as_input<T>(a[10]);
   switch (fn) {
     case SBRDF_PARITY_BRDF_VEC: return brdf(static_cast<model>(as_int(a[11])), N, L, V, n, coef);
+    case SBRDF_PARITY_BRDF_FORM_VEC:
+      return brdf(static_cast<model>(as_int(a[11])), static_cast<energy_form>(as_int(a[12])), N, L, V, n, coef);
 #define SBRDF_X(name, id, ...) \
   case SBRDF_PARITY_BRDF_VEC_OF(id): return brdf<model::name>(N, L, V, n, coef);
     SBRDF_MODEL_LIST(SBRDF_X)

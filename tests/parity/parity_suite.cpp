@@ -618,6 +618,23 @@ std::vector<float> brdf_inputs(const suite_size& z, bool with_model) {
   return out;
 }
 
+// brdf_inputs with the energy form appended after the coefficient (before the model id when
+// with_model): plain and neumann alternating, and every eighth row a form outside the list (read
+// as plain by both twins).
+std::vector<float> brdf_form_inputs(const suite_size& z, bool with_model) {
+  const std::vector<float> plain = brdf_inputs(z, with_model);
+  const std::size_t arity = with_model ? 6 : 5;
+  std::vector<float> out;
+  out.reserve(plain.size() / arity * (arity + 1));
+  for (std::size_t i = 0; i * arity < plain.size(); ++i) {
+    const float* row = plain.data() + i * arity;
+    out.insert(out.end(), row, row + 5);
+    out.push_back(float(i % 8 == 7 ? energy_form_count : int(i % 2)));
+    if (with_model) out.push_back(row[5]);
+  }
+  return out;
+}
+
 // (NoL, NoV, LoV, alpha, unused) for GGX: the grid triples x alphas, geometric over
 // [ggx_alpha_min, 1] (a GGX alpha a is the exponent 2 / a^2 - 2 of a specularity list) plus the
 // clamp's edges and hostile values (0, negative, above 1, NaN, +inf).
@@ -674,6 +691,18 @@ std::vector<float> vec_inputs(const suite_size& z, bool with_model, bool mirror_
     out.push_back(nlist[i % z.grid_side]);
     out.push_back(coefficient_for(i / z.grid_side));
     if (with_model) out.push_back(float(i % model_count));
+  }
+  return out;
+}
+
+// vec_inputs with the model id and then the energy form, as brdf_form_inputs.
+std::vector<float> vec_form_inputs(const suite_size& z) {
+  const std::vector<float> plain = vec_inputs(z, true, false);
+  std::vector<float> out;
+  out.reserve(plain.size() / 12 * 13);
+  for (std::size_t i = 0; i * 12 < plain.size(); ++i) {
+    out.insert(out.end(), plain.data() + i * 12, plain.data() + i * 12 + 12);
+    out.push_back(float(i % 8 == 7 ? energy_form_count : int(i % 2)));
   }
   return out;
 }
@@ -866,6 +895,14 @@ std::vector<function_case> brdf_cases(const suite_size& z) {
     cases.push_back(make_case(SBRDF_PARITY_BRDF_OF(int(mi.id)), std::string(mi.name) + "_brdf", group::brdf, 5, in,
                               parity_of(mi.id).lobe));
   cases.push_back(make_case(SBRDF_PARITY_BRDF, "brdf(model, ...)", group::brdf, 6, share(brdf_inputs(z, true)), kAll));
+  // Energy forms: the plain BRDF times 1 / max(N.L, N.V) (a select, a division, a product).
+  const input_set f = share(brdf_form_inputs(z, false));
+  cases.push_back(make_case(SBRDF_PARITY_FORM_SCALE, "form_scale(form, NoL, NoV)", group::brdf, 6, f, kExact));
+  for (const model_info& mi : model_table)
+    cases.push_back(make_case(SBRDF_PARITY_BRDF_FORM_OF(int(mi.id)), "brdf<" + std::string(mi.name) + ">(form, ...)",
+                              group::brdf, 6, f, parity_of(mi.id).lobe));
+  cases.push_back(
+      make_case(SBRDF_PARITY_BRDF_FORM, "brdf(model, form, ...)", group::brdf, 7, share(brdf_form_inputs(z, true)), kAll));
   // GGX (ggx.glsl): + - * / sqrt and selects only.
   const input_set g = share(ggx_inputs(z));
   cases.push_back(make_case(SBRDF_PARITY_GGX_DISTRIBUTION, "ggx_distribution", group::brdf, 5, g, kExact));
@@ -878,6 +915,8 @@ std::vector<function_case> vec_cases(const suite_size& z) {
   const input_set in = share(vec_inputs(z, false, false));
   std::vector<function_case> cases = {
       make_case(SBRDF_PARITY_BRDF_VEC, "brdf(model, N, L, V, ...)", group::vec, 12, share(vec_inputs(z, true, false)), kAll),
+      make_case(SBRDF_PARITY_BRDF_FORM_VEC, "brdf(model, form, N, L, V, ...)", group::vec, 13, share(vec_form_inputs(z)),
+                kAll),
       make_case(SBRDF_PARITY_MIRROR, "mirror(N, L)", group::vec, 6, share(vec_inputs(z, false, true)), kExact, 1, 0, 3),
   };
   for (const model_info& mi : model_table)
@@ -1098,10 +1137,12 @@ void check_constants(backend& device) {
   };
   for (int i = 0; i < 8; ++i) expected.push_back({"gk15_table::xgk", table.xgk[i]});
   for (int i = 0; i < 8; ++i) expected.push_back({"gk15_table::wgk", table.wgk[i]});
+  expected.push_back({"neumann_min_cosine", neumann_min_cosine<float>});
+  expected.push_back({"energy_form::neumann", float(int(energy_form::neumann))});
   // The sizes of the lists, then per model id (one past the end: the last model, as visit_model)
   // the lobe and parametrization, the supports table and the method bits: the GLSL expansion of
   // model_list.inc (cmake/SchlickbrdfGlslTemplates.cmake) against the C++ one (models.hpp).
-  for (int count : {model_count, lobe_count, parametrization_count, norm_method_count})
+  for (int count : {model_count, lobe_count, parametrization_count, norm_method_count, energy_form_count})
     expected.push_back({"list size", float(count)});
   auto row = [](int m) { return info(model(m < model_count ? m : model_count - 1)); };
   for (int m = 0; m <= model_count; ++m) expected.push_back({"model lobe", float(int(row(m).lobe))});

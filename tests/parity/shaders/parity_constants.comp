@@ -1,8 +1,8 @@
 #version 450
-// GLSL parity suite, group "constants": every named constant of the GLSL twins, the sizes of the
-// lists they were expanded from (model_list.inc), and per model id (one past the end included)
-// the lobe and parametrization the GLSL dispatch picks, sbrdf_supports over all (model, method)
-// pairs and sbrdf_method_bit, written to the results in the order check_constants()
+// GLSL parity suite, group "constants": every named constant of the GLSL twins (the energy-form
+// id neumann among them), the sizes of the lists they were expanded from (model_list.inc), and
+// per model id (one past the end included) the lobe and parametrization the GLSL dispatch picks,
+// sbrdf_supports over all (model, method) pairs and sbrdf_method_bit, written to the results in the order check_constants()
 // (tests/parity/parity_suite.cpp) expects, which compares them bit for bit with the C++ expansion
 // of the same list.
 #extension GL_GOOGLE_include_directive : require
@@ -10,8 +10,8 @@
 #include "schlickbrdf.glsl"
 #include "parity_io.glsl"
 
-#define PARITY_CONSTANTS 30u
-#define PARITY_COUNTS 4u
+#define PARITY_CONSTANTS 32u
+#define PARITY_COUNTS 5u
 #define PARITY_PER_MODEL (uint(SBRDF_MODEL_COUNT) + 1u)  // every id and one past the end
 #define PARITY_SUPPORTS (uint(SBRDF_MODEL_COUNT) * uint(SBRDF_NORM_METHOD_COUNT))
 
@@ -24,7 +24,8 @@ float constant_value(uint i) {
       sbrdf_gk15_xgk[0], sbrdf_gk15_xgk[1], sbrdf_gk15_xgk[2], sbrdf_gk15_xgk[3],
       sbrdf_gk15_xgk[4], sbrdf_gk15_xgk[5], sbrdf_gk15_xgk[6], sbrdf_gk15_xgk[7],
       sbrdf_gk15_wgk[0], sbrdf_gk15_wgk[1], sbrdf_gk15_wgk[2], sbrdf_gk15_wgk[3],
-      sbrdf_gk15_wgk[4], sbrdf_gk15_wgk[5], sbrdf_gk15_wgk[6], sbrdf_gk15_wgk[7] SBRDF_ARRAY_END;
+      sbrdf_gk15_wgk[4], sbrdf_gk15_wgk[5], sbrdf_gk15_wgk[6], sbrdf_gk15_wgk[7],
+      sbrdf_neumann_min_cosine, float(SBRDF_ENERGY_FORM_NEUMANN) SBRDF_ARRAY_END;
   return t[i];
 }
 
@@ -36,7 +37,7 @@ void main() {
   if (k < PARITY_CONSTANTS) {
     v = constant_value(k);
   } else if ((k -= PARITY_CONSTANTS) < PARITY_COUNTS) {
-    int counts[4] = SBRDF_ARRAY_BEGIN(int, 4) SBRDF_MODEL_COUNT, SBRDF_LOBE_COUNT, SBRDF_PARAMETRIZATION_COUNT, SBRDF_NORM_METHOD_COUNT SBRDF_ARRAY_END;
+    int counts[5] = SBRDF_ARRAY_BEGIN(int, 5) SBRDF_MODEL_COUNT, SBRDF_LOBE_COUNT, SBRDF_PARAMETRIZATION_COUNT, SBRDF_NORM_METHOD_COUNT, SBRDF_ENERGY_FORM_COUNT SBRDF_ARRAY_END;
     v = float(counts[k]);
   } else if ((k -= PARITY_COUNTS) < PARITY_PER_MODEL) {
     v = float(sbrdf_model_lobe(int(k)));

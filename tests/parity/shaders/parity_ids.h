@@ -44,9 +44,14 @@
 #define SBRDF_PARITY_GGX_DISTRIBUTION 80
 #define SBRDF_PARITY_GGX_VISIBILITY 81
 #define SBRDF_PARITY_GGX_BRDF 82
+// Energy forms (energy_form.hpp / energy_form.glsl): inputs NoL, NoV, LoV, n, coef, form (then the
+// model id for SBRDF_PARITY_BRDF_FORM); form_scale reads form, NoL and NoV of the same rows.
+#define SBRDF_PARITY_FORM_SCALE 83
+#define SBRDF_PARITY_BRDF_FORM 84
 
 // Vector wrappers (vector.hpp / models.glsl): parity_vec.comp
 #define SBRDF_PARITY_BRDF_VEC 90
+#define SBRDF_PARITY_BRDF_FORM_VEC 91  // brdf(model, form, N, L, V, n, coef)
 #define SBRDF_PARITY_MIRROR 99
 
 // Fast normalizations (fast_norm.hpp / fast_norm.glsl) and the fitted conversions
@@ -81,6 +86,7 @@
 #define SBRDF_PARITY_BRDF_VEC_OF(m) (620 + (m))     // <model>_brdf_vec: parity_vec.comp
 #define SBRDF_PARITY_SAMPLE_OF(m) (660 + (m))       // <model>_sample: parity_sampling.comp
 #define SBRDF_PARITY_PDF_OF(m) (700 + (m))          // <model>_pdf: parity_sampling.comp
+#define SBRDF_PARITY_BRDF_FORM_OF(m) (740 + (m))    // <model>_brdf(form, ...): parity_brdf.comp
 
 // The driver's built-in transcendental functions alone (parity_probe.comp): measured against
 // double to check the driver model that check 1 uses (parity_interval.hpp, lavapipe_rules).
