@@ -2,6 +2,7 @@
 // GLSL `precise` code in shaders/spheres.frag only when no a*b+c is fused.
 #include "scene.hpp"
 
+#include <schlickbrdf/albedo_fit.hpp>
 #include <schlickbrdf/validate.hpp>
 #include <schlickbrdf/vector.hpp>
 
@@ -30,7 +31,7 @@ grid_layout make_layout(int width, int height, int rows, int cols) {
 }
 
 std::vector<gpu_cell> make_cells(const grid_layout& layout, const std::vector<sb::model>& models,
-                                 const std::vector<float>& ns) {
+                                 const std::vector<float>& ns, sb::energy_form form, bool conserving) {
   std::vector<gpu_cell> cells;
   for (int r = 0; r < layout.rows; ++r)
     for (int c = 0; c < layout.cols; ++c) {
@@ -40,6 +41,11 @@ std::vector<gpu_cell> make_cells(const grid_layout& layout, const std::vector<sb
       cell.radius = layout.radius;
       cell.model = static_cast<std::int32_t>(models[static_cast<std::size_t>(r)]);
       cell.n = ns[static_cast<std::size_t>(c)];
+      cell.form = static_cast<std::int32_t>(form);
+      // The scale at the float n the GPU reads, computed in double as conserving_norm does.
+      const sb::model m = models[static_cast<std::size_t>(r)];
+      cell.coef_scale = conserving ? static_cast<float>(sb::make_albedo_fit(m, form, static_cast<double>(cell.n)).conserving)
+                                   : 1.0f;
       cells.push_back(cell);
     }
   return cells;
@@ -61,6 +67,14 @@ gpu_scene make_gpu_scene(const glm::vec3& unit_light, float exposure, int width,
 }
 
 template <class T>
+T cell_coef(const gpu_cell& c) {
+  return T(c.coef_scale) * sb::norm(static_cast<sb::model>(c.model), T(c.n));
+}
+
+template float cell_coef<float>(const gpu_cell&);
+template double cell_coef<double>(const gpu_cell&);
+
+template <class T>
 shaded<T> shade(const gpu_cell& c, T coef, const glm::vec3& unit_light, float exposure, int px, int py) {
   shaded<T> out;
   // gl_FragCoord.xy is the pixel centre; the shader divides the vec2 difference by the radius.
@@ -75,7 +89,7 @@ shaded<T> shade(const gpu_cell& c, T coef, const glm::vec3& unit_light, float ex
   const vec N(x, y, std::sqrt(T(1) - out.rr));
   const vec V(T(0), T(0), T(1));
   const vec L(T(unit_light.x), T(unit_light.y), T(unit_light.z));
-  const T f = sb::brdf(static_cast<sb::model>(c.model), N, L, V, T(c.n), coef);
+  const T f = sb::brdf(static_cast<sb::model>(c.model), static_cast<sb::energy_form>(c.form), N, L, V, T(c.n), coef);
   T NoL = glm::dot(N, L);
   NoL = NoL > T(0) ? NoL : T(0);
   for (int i = 0; i < 3; ++i) {

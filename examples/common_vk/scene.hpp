@@ -9,15 +9,18 @@
 // Per pixel (shaders/spheres.frag is the GPU twin of shade()):
 //   d        = (pixel centre - sphere centre) / radius, y flipped to point up
 //   N        = (d.x, d.y, sqrt(1 - d.x^2 - d.y^2)),  V = (0, 0, 1),  L = the light direction
-//   radiance = light_color * brdf(model, N, L, V, n, coef) * max(N.L, 0) + ambient
+//   radiance = light_color * brdf(model, form, N, L, V, n, coef) * max(N.L, 0) + ambient
 //   colour   = srgb_encode(reinhard(exposure * radiance)),  reinhard(x) = x / (1 + x) per channel
-// coef = norm(model, n) (the accurate normalization), in the vertex shader on the GPU.
+// coef = coef_scale * norm(model, n), norm (the accurate normalization) in the vertex shader on the
+// GPU; coef_scale is 1, or with --norm conserving the fitted albedo's conserving scale
+// (albedo_fit.hpp, host only), so that coef is conserving_norm(model, form, n).
 //
 // Exposure: a normalized lobe peaks at coef * lobe(1), from ~0.6 (n = 2) to ~130 (modified
 // Schlick, n = 1000) and ~320 (Gaussian, n = 1000). Reinhard maps that whole range below 1
 // without clipping: a peak of 0.6 shows as sRGB 0.646 (165/255), 130 as 0.997 (254/255); so with
 // exposure 1 every column is visible and the size of the bright spot shows n.
 
+#include <schlickbrdf/energy_form.hpp>
 #include <schlickbrdf/models.hpp>
 
 #include <glm/vec3.hpp>
@@ -39,6 +42,8 @@ struct scene_settings {
   glm::vec3 light{-0.5f, 0.6f, 1.0f};             // towards the light; normalized by normalize_light()
   float exposure = 1.0f;
   bool labels = true;
+  sb::energy_form form = sb::energy_form::plain;  // --form
+  bool conserving = false;                        // --norm conserving
 };
 
 // Unit light direction (what the GPU gets and the checker uses); throws std::invalid_argument for
@@ -55,12 +60,21 @@ struct gpu_cell {
   float radius;
   std::int32_t model;  // int(schlickbrdf::model) = SBRDF_MODEL_*
   float n;
-  float pad[3];
+  std::int32_t form;   // int(schlickbrdf::energy_form) = SBRDF_ENERGY_FORM_*
+  float coef_scale;    // coef = coef_scale * norm(model, n)
+  float pad;
 };
 static_assert(sizeof(gpu_cell) == 32, "gpu_cell must match std430 struct Cell");
 
+// The cells of the grid, rows = models, columns = ns, every one in `form` and, when `conserving`,
+// with the conserving scale of its (model, form, n).
 std::vector<gpu_cell> make_cells(const grid_layout& layout, const std::vector<sb::model>& models,
-                                 const std::vector<float>& ns);
+                                 const std::vector<float>& ns, sb::energy_form form, bool conserving);
+
+// The coefficient the vertex shader computes, coef_scale * norm(model, n): in float the CPU twin
+// of spheres.vert, in double the reference.
+template <class T>
+T cell_coef(const gpu_cell& c);
 
 // Push constants of spheres.vert / spheres.frag (block Scene; offsets in the shader).
 struct gpu_scene {
@@ -83,7 +97,7 @@ struct shaded {
 
 // The CPU twin of spheres.frag for pixel (px, py) (integer pixel indices, centres at +0.5).
 // float: the same operations in the same order as the shader (build with -ffp-contract=off);
-// double: the reference. coef is the model's normalization at c.n.
+// double: the reference. coef is cell_coef<T>(c).
 template <class T>
 shaded<T> shade(const gpu_cell& c, T coef, const glm::vec3& unit_light, float exposure, int px, int py);
 

@@ -1,6 +1,7 @@
 // See scene_cli.hpp.
 #include "scene_cli.hpp"
 
+#include <schlickbrdf/compensation.hpp>
 #include <schlickbrdf/validate.hpp>
 
 #include <cerrno>
@@ -67,6 +68,11 @@ void add_scene_options(CLI::App& app, scene_cli& raw, const scene_settings& d) {
   std::snprintf(buf, sizeof buf, "Exposure: radiance scale before the Reinhard tone map (default %g)",
                 static_cast<double>(d.exposure));
   app.add_option("--exposure", raw.exposure, buf);
+  app.add_option("--form", raw.form, "Energy form: " + sb::energy_form_names() + " (default plain)");
+  app.add_option("--norm", raw.norm,
+                 std::string("Normalization: ") + sb::conserving_method_name +
+                     " (coef scaled so that no directional albedo exceeds 1 in the form; default: each model's "
+                     "accurate normalization)");
 }
 
 scene_settings finish_scene(const scene_cli& raw, scene_settings s) {
@@ -113,6 +119,18 @@ scene_settings finish_scene(const scene_cli& raw, scene_settings s) {
     const double e = parse_number("--exposure", raw.exposure);
     if (!(e > 0) || e > 1e6) throw std::invalid_argument("--exposure '" + raw.exposure + "' must be in (0, 1e6]");
     s.exposure = static_cast<float>(e);
+  }
+  if (!raw.form.empty()) {
+    const auto f = sb::find_energy_form(raw.form);
+    if (!f) throw std::invalid_argument("unknown energy form '" + raw.form + "' (known: " + sb::energy_form_names() + ")");
+    s.form = *f;
+  }
+  if (!raw.norm.empty()) {
+    // The shaders compute the accurate normalization; the conserving scale comes from the host.
+    if (raw.norm != sb::conserving_method_name)
+      throw std::invalid_argument("--norm '" + raw.norm + "': the GPU scene takes only " + sb::conserving_method_name +
+                                  " (default: each model's accurate normalization)");
+    s.conserving = true;
   }
   return s;
 }

@@ -105,7 +105,7 @@ int run(int argc, char** argv) {
   std::vector<std::string> forms;
   for (int i = 0; i < sb::energy_form_count; ++i) forms.push_back(sb::energy_form_name(static_cast<sb::energy_form>(i)));
   std::string form = "plain";
-  app.add_option("--form", form, "Furnace: energy form, " + sb::energy_form_names() + " (default plain)")
+  app.add_option("--form", form, "Energy form, " + sb::energy_form_names() + " (default plain)")
       ->check(CLI::IsMember(forms));
   app.add_flag("--compensated", o.energy.compensated, "Furnace: add the Kulla-Conty compensation lobe");
   app.add_option("--spp", o.spp, "Furnace: samples per pixel (default 256)");
@@ -167,9 +167,9 @@ int run(int argc, char** argv) {
   o.energy.conserving = method == sb::conserving_method_name;
   o.method = o.energy.conserving ? sb::norm_method::exact : *sb::find_method(method);
   o.energy.form = *sb::find_energy_form(form);
-  if (!furnace && cpu_render::uses_energy_options(o))
-    throw bad_input{"--form, --compensated and --norm conserving need --scene furnace (the spheres scene is "
-                    "render_spheres' picture, whose GLSL twin has no energy forms yet)"};
+  if (!furnace && o.energy.compensated)
+    throw bad_input{"--compensated needs --scene furnace (the spheres scene is render_spheres' picture, and the "
+                    "fitted albedo behind the compensation has no GLSL twin yet)"};
   o.sampler = sampler == "brdf" ? cpu_render::sampling::brdf
               : sampler == "mis" ? cpu_render::sampling::mis
                                  : cpu_render::sampling::cosine;

@@ -83,11 +83,14 @@ label caption_label(const grid_layout& g, const std::string& text, const label_s
   return {text, static_cast<float>(4 * g.text_scale), static_cast<float>(g.height - g.bottom + 3 * g.text_scale), s};
 }
 
-std::string scene_caption(const glm::vec3& l, float exposure) {
-  char buf[160];
-  std::snprintf(buf, sizeof buf, "light (%.2f, %.2f, %.2f), exposure %g, Reinhard x/(1+x), sRGB",
+std::string scene_caption(const glm::vec3& l, float exposure, sb::energy_form form, bool conserving) {
+  std::string material;
+  if (form != sb::energy_form::plain) material += ", " + std::string(sb::energy_form_name(form)) + " form";
+  if (conserving) material += ", conserving";
+  char buf[200];
+  std::snprintf(buf, sizeof buf, "light (%.2f, %.2f, %.2f), exposure %g%s, Reinhard x/(1+x), sRGB",
                 static_cast<double>(l.x), static_cast<double>(l.y), static_cast<double>(l.z),
-                static_cast<double>(exposure));
+                static_cast<double>(exposure), material.c_str());
   return buf;
 }
 

@@ -312,10 +312,10 @@ void create_swapchain(const ex::vk_context& ctx, VkSurfaceKHR surface, GLFWwindo
   create_image_targets(ctx, fmt.format, pass, sc);
 }
 
-std::string coef_text(int model, float n) {
+// The coefficient of the one sphere shown (conserving_norm with --norm conserving).
+std::string coef_text(const ex::gpu_cell& c) {
   char buf[64];
-  std::snprintf(buf, sizeof buf, "coef=%.6g", sb::norm(sb::model_table[static_cast<std::size_t>(model)].id,
-                                                       static_cast<double>(n)));
+  std::snprintf(buf, sizeof buf, "coef=%.6g", ex::cell_coef<double>(c));
   return buf;
 }
 
@@ -325,7 +325,8 @@ void upload(view_state& s, ex::sphere_renderer& r, VkExtent2D extent) {
   const auto cols = s.cols();
   s.layout = ex::make_layout(static_cast<int>(extent.width), static_cast<int>(extent.height),
                              static_cast<int>(rows.size()), static_cast<int>(cols.size()));
-  r.set_cells(ex::make_cells(s.layout, rows, cols));
+  const std::vector<ex::gpu_cell> cells = ex::make_cells(s.layout, rows, cols, s.grid.form, s.grid.conserving);
+  r.set_cells(cells);
   std::vector<ex::label> labels = ex::grid_labels(s.layout, rows, cols);
   // The top-left corner holds coef (or "grid"), the bottom margin the light, exposure and keys;
   // each at the layout's text scale where it fits, else at scale 1, so that no text ever covers a
@@ -336,7 +337,7 @@ void upload(view_state& s, ex::sphere_renderer& r, VkExtent2D extent) {
     labels.push_back({text, x, y, scale});
   };
   const float x = static_cast<float>(4 * ts);
-  fit(s.show_grid ? std::string("grid") : coef_text(s.model, s.n), x, static_cast<float>(4 * ts), s.layout.left);
+  fit(s.show_grid ? std::string("grid") : coef_text(cells.front()), x, static_cast<float>(4 * ts), s.layout.left);
   char state[96];
   std::snprintf(state, sizeof state, "L=%.2f,%.2f,%.2f exposure=%.3g | ", static_cast<double>(s.light.x),
                 static_cast<double>(s.light.y), static_cast<double>(s.light.z), static_cast<double>(s.exposure));

@@ -7,6 +7,7 @@ flat in float v_radius;
 flat in int v_model;
 flat in float v_n;
 flat in float v_coef;
+flat in int v_form;
 
 uniform vec3 u_light_dir;    // unit, towards the light
 uniform vec4 u_light_color;  // rgb: irradiance scale; w: exposure
@@ -30,7 +31,7 @@ void main() {
   if (!(rr < 1.0)) discard;
   vec3 N = vec3(x, y, sqrt(1.0 - rr));
   vec3 V = vec3(0.0, 0.0, 1.0);
-  float f = sbrdf_brdf_vec(v_model, N, u_light_dir, V, v_n, v_coef);
+  float f = sbrdf_brdf_vec(v_model, v_form, N, u_light_dir, V, v_n, v_coef);
   float NoL = max(sbrdf_dot3(N, u_light_dir), 0.0);
   vec3 radiance = u_light_color.rgb * (f * NoL) + u_ambient;
   vec3 e = u_light_color.w * radiance;

@@ -33,18 +33,19 @@ function program(gl, vs, fs) {
   return p;
 }
 
-// Per-instance attributes: center (2), radius, model, n.
+// Per-instance attributes: center (2), radius, model, n, form, coef_scale (floats; the ids exact).
 function instances(gl, prog, cells) {
-  const data = new Float32Array(cells.length * 5);
-  cells.forEach((c, i) => data.set([c.center[0], c.center[1], c.radius, c.model, c.n], 5 * i));
+  const data = new Float32Array(cells.length * 7);
+  cells.forEach((c, i) => data.set([c.center[0], c.center[1], c.radius, c.model, c.n, c.form, c.coef_scale], 7 * i));
   const buf = gl.createBuffer();
   gl.bindBuffer(gl.ARRAY_BUFFER, buf);
   gl.bufferData(gl.ARRAY_BUFFER, data, gl.STATIC_DRAW);
-  const attrs = [["a_center", 2, 0], ["a_radius", 1, 2], ["a_model", 1, 3], ["a_n", 1, 4]];
+  const attrs = [["a_center", 2, 0], ["a_radius", 1, 2], ["a_model", 1, 3], ["a_n", 1, 4], ["a_form", 1, 5],
+    ["a_coef_scale", 1, 6]];
   for (const [name, size, offset] of attrs) {
     const loc = gl.getAttribLocation(prog, name);
     gl.enableVertexAttribArray(loc);
-    gl.vertexAttribPointer(loc, size, gl.FLOAT, false, 20, 4 * offset);
+    gl.vertexAttribPointer(loc, size, gl.FLOAT, false, 28, 4 * offset);
     gl.vertexAttribDivisor(loc, 1);
   }
 }

@@ -1,11 +1,13 @@
 // Vertex shader of the WebGL2 page (GLSL ES 3.00 body: spheres.js puts `#version 300 es`, the
 // precision defaults and schlickbrdf_all.glsl in front). The twin of
 // examples/common_vk/shaders/spheres.vert: one instanced quad per sphere, just covering its disc;
-// coef = sbrdf_norm(model, n) is evaluated here, once per vertex, never per pixel.
+// coef = coef_scale * sbrdf_norm(model, n) is evaluated here, once per vertex, never per pixel.
 in vec2 a_center;  // per instance: pixel coordinates, y down (as render_spheres)
 in float a_radius;
 in float a_model;  // SBRDF_MODEL_* as an exact float
 in float a_n;
+in float a_form;        // SBRDF_ENERGY_FORM_* as an exact float
+in float a_coef_scale;  // 1, or the conserving scale the host computed
 uniform vec2 u_viewport;  // canvas size in pixels
 
 flat out vec2 v_center;
@@ -13,6 +15,7 @@ flat out float v_radius;
 flat out int v_model;
 flat out float v_n;
 flat out float v_coef;
+flat out int v_form;
 
 void main() {
   // The quad's corners from gl_VertexID (two triangles), one pixel more than the radius so that
@@ -26,5 +29,6 @@ void main() {
   v_radius = a_radius;
   v_model = int(a_model);
   v_n = a_n;
-  v_coef = sbrdf_norm(v_model, a_n);
+  v_coef = a_coef_scale * sbrdf_norm(v_model, a_n);
+  v_form = int(a_form);
 }

@@ -26,8 +26,13 @@ nlohmann::json scene_json(const ex::scene_settings& s) {
   const ex::grid_layout g = ex::make_layout(s.width, s.height, static_cast<int>(s.models.size()),
                                             static_cast<int>(s.ns.size()));
   nlohmann::json cells = nlohmann::json::array();
-  for (const ex::gpu_cell& c : ex::make_cells(g, s.models, s.ns))
-    cells.push_back({{"center", {c.center[0], c.center[1]}}, {"radius", c.radius}, {"model", c.model}, {"n", c.n}});
+  for (const ex::gpu_cell& c : ex::make_cells(g, s.models, s.ns, s.form, s.conserving))
+    cells.push_back({{"center", {c.center[0], c.center[1]}},
+                     {"radius", c.radius},
+                     {"model", c.model},
+                     {"n", c.n},
+                     {"form", c.form},
+                     {"coef_scale", c.coef_scale}});
   const glm::vec3 l = s.light;  // unit (finish_scene normalizes it)
   return {{"width", s.width},
           {"height", s.height},

@@ -13,6 +13,8 @@ set(_cases
   "--size|100"
   "--size|8x8"
   "--exposure|-1"
+  "--form|cook_torrance"
+  "--norm|exact"
   "--no-such-option")
 if(VIEWER)
   list(APPEND _cases "--screenshot|x.png" "--frames|-1" "--frames|2|--screenshot|x.png|--resize|10x10" "--resize|big")

@@ -105,15 +105,14 @@ int check_pixels(const std::string& path, const ex::scene_settings& s, const pix
   }
   const ex::grid_layout g = ex::make_layout(s.width, s.height, static_cast<int>(s.models.size()),
                                             static_cast<int>(s.ns.size()));
-  const std::vector<ex::gpu_cell> cells = ex::make_cells(g, s.models, s.ns);
+  const std::vector<ex::gpu_cell> cells = ex::make_cells(g, s.models, s.ns, s.form, s.conserving);
   std::array<long, 4> hist{};  // |GPU - float twin| = 0, 1, 2, >2 levels
   long checked = 0, background = 0, background_bad = 0, silhouette = 0, failures = 0;
   int max_twin = 0, max_double = 0;
   for (std::size_t ci = 0; ci < cells.size(); ++ci) {
     const ex::gpu_cell& c = cells[ci];
-    const auto m = static_cast<sb::model>(c.model);
-    const float coef_f = sb::norm(m, c.n);
-    const double coef_d = sb::norm(m, static_cast<double>(c.n));
+    const float coef_f = ex::cell_coef<float>(c);
+    const double coef_d = ex::cell_coef<double>(c);
     const int col = static_cast<int>(ci) % g.cols, row = static_cast<int>(ci) / g.cols;
     const int xa = g.x0 + col * g.cell, ya = g.y0 + row * g.cell;
     long in_this = 0;
@@ -157,7 +156,7 @@ int check_pixels(const std::string& path, const ex::scene_settings& s, const pix
       const ex::shaded<float> f = ex::shade<float>(c, coef_f, s.light, s.exposure, wx, wy);
       const std::uint8_t* p = img.at(wx, wy);
       std::printf("FAIL: %s n=%g: %ld pixels (expected ~%.0f), worst %d levels at (%d,%d): GPU %d %d %d, C++ %d %d %d\n",
-                  sb::info(m).name, double(c.n), in_this, expected, worst, wx, wy, p[0], p[1], p[2],
+                  sb::info(static_cast<sb::model>(c.model)).name, double(c.n), in_this, expected, worst, wx, wy, p[0], p[1], p[2],
                   ex::to_unorm8(f.rgb[0]), ex::to_unorm8(f.rgb[1]), ex::to_unorm8(f.rgb[2]));
     }
   }
@@ -190,7 +189,7 @@ int compare(const std::string& shot_path, const std::string& ref_path, const ex:
   }
   const ex::grid_layout g = ex::make_layout(s.width, s.height, static_cast<int>(s.models.size()),
                                             static_cast<int>(s.ns.size()));
-  const std::vector<ex::gpu_cell> cells = ex::make_cells(g, s.models, s.ns);
+  const std::vector<ex::gpu_cell> cells = ex::make_cells(g, s.models, s.ns, s.form, s.conserving);
   double sum = 0;
   long values = 0;
   int max_diff = 0, mx = 0, my = 0;

@@ -8,10 +8,11 @@ include("${CMAKE_CURRENT_LIST_DIR}/vk_env.cmake")
 file(MAKE_DIRECTORY "${WORK_DIR}")
 
 # 1: every model at the default n and light; 2: three models, a grazing light, a bright exposure,
-#    odd n (non-integer cells and coef values off the defaults).
+#    odd n (non-integer cells and coef values off the defaults), the Neumann form with the
+#    conserving normalization (the form's factor and the host's conserving scale).
 set(_cases
   "--size|320x200"
-  "--size|300x180|--models|modified_schlick,blinn_phong,gaussian_half|--n|1.5,7,33.3,400|--light|1,0.2,0.3|--exposure|4")
+  "--size|300x180|--models|modified_schlick,blinn_phong,gaussian_half|--n|1.5,7,33.3,400|--light|1,0.2,0.3|--exposure|4|--form|neumann|--norm|conserving")
 set(_i 0)
 foreach(_case IN LISTS _cases)
   string(REPLACE "|" ";" _args "${_case}")

@@ -10,10 +10,11 @@ include("${CMAKE_CURRENT_LIST_DIR}/../examples/vk_env.cmake")
 file(MAKE_DIRECTORY "${WORK_DIR}")
 
 # 1: every model at the default n and light; 2: render_spheres' own second case (three models,
-#    a grazing light, a bright exposure, n off the defaults); 3: the default size.
+#    a grazing light, a bright exposure, n off the defaults, the Neumann form with the conserving
+#    normalization); 3: the default size.
 set(_cases
   "--size|320x400"
-  "--size|300x180|--models|modified_schlick,blinn_phong,gaussian_half|--n|1.5,7,33.3,400|--light|1,0.2,0.3|--exposure|4"
+  "--size|300x180|--models|modified_schlick,blinn_phong,gaussian_half|--n|1.5,7,33.3,400|--light|1,0.2,0.3|--exposure|4|--form|neumann|--norm|conserving"
   "")
 set(_i 0)
 foreach(_case IN LISTS _cases)

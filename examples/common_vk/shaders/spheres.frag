@@ -17,6 +17,7 @@ layout(location = 1) flat in float v_radius;
 layout(location = 2) flat in int v_model;
 layout(location = 3) flat in float v_n;
 layout(location = 4) flat in float v_coef;
+layout(location = 5) flat in int v_form;
 
 layout(location = 0) out vec4 out_color;
 
@@ -38,7 +39,7 @@ void main() {
   const vec3 V = vec3(0.0, 0.0, 1.0);
   vec3 L = scene.light_dir.xyz;
 
-  float f = sbrdf_brdf_vec(v_model, N, L, V, v_n, v_coef);
+  float f = sbrdf_brdf_vec(v_model, v_form, N, L, V, v_n, v_coef);
   SBRDF_PRECISE float NoL = dot(N, L);
   NoL = NoL > 0.0 ? NoL : 0.0;
   SBRDF_PRECISE vec3 radiance = scene.light_color.rgb * (f * NoL) + scene.ambient.rgb;

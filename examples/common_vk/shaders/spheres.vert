@@ -2,8 +2,8 @@
 #extension GL_GOOGLE_include_directive : require
 // Vertex shader of render_spheres and viewer: one instanced quad (6 vertices) per sphere, just
 // covering its disc; the fragment shader ray-casts the sphere inside it. The normalization
-// coef = sbrdf_norm(model, n) is evaluated here, per vertex: it loops over series terms or
-// quadrature panels, so it belongs once per material, never per pixel.
+// coef = coef_scale * sbrdf_norm(model, n) is evaluated here, per vertex: it loops over series
+// terms or quadrature panels, so it belongs once per material, never per pixel.
 #include "schlickbrdf.glsl"
 #include "spheres_interface.glsl"
 
@@ -12,6 +12,7 @@ layout(location = 1) flat out float v_radius;
 layout(location = 2) flat out int v_model;
 layout(location = 3) flat out float v_n;
 layout(location = 4) flat out float v_coef;
+layout(location = 5) flat out int v_form;
 
 const vec2 corners[6] = vec2[](vec2(-1.0, -1.0), vec2(1.0, -1.0), vec2(1.0, 1.0),
                                vec2(-1.0, -1.0), vec2(1.0, 1.0), vec2(-1.0, 1.0));
@@ -25,5 +26,6 @@ void main() {
   v_radius = c.radius;
   v_model = c.model;
   v_n = c.n;
-  v_coef = sbrdf_norm(c.model, c.n);
+  v_coef = c.coef_scale * sbrdf_norm(c.model, c.n);
+  v_form = c.form;
 }

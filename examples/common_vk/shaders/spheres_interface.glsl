@@ -1,13 +1,16 @@
 // Shared by spheres.vert and spheres.frag: the per-sphere storage buffer and the push constants.
 // C++ side: struct gpu_cell and struct gpu_scene in examples/common_vk/scene.hpp.
 
-// One sphere: centre and radius in framebuffer pixels (y down), model id, specularity n.
+// One sphere: centre and radius in framebuffer pixels (y down), model id, specularity n, energy
+// form, and the scale of its coefficient (1, or the conserving scale the host computed).
 struct Cell {
   vec2 center;
   float radius;
   int model;  // SBRDF_MODEL_*
   float n;
-  float pad0, pad1, pad2;
+  int form;   // SBRDF_ENERGY_FORM_*
+  float coef_scale;
+  float pad0;
 };
 
 layout(std430, set = 0, binding = 0) readonly buffer Cells {
