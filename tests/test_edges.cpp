@@ -158,6 +158,38 @@ TEMPLATE_TEST_CASE("edges: a BRDF is 0 below the horizon and for NaN cosines", "
   }
 }
 
+TEMPLATE_TEST_CASE("edges: every energy form is 0 below the horizon, finite at grazing, plain outside the list",
+                   "[edges][compensation]", float, double) {
+  using T = TestType;
+  const T inf = std::numeric_limits<T>::infinity(), nan = std::numeric_limits<T>::quiet_NaN();
+  const T tiny = std::numeric_limits<T>::min();  // both directions at the horizon: the divisor's floor
+  const auto outside = static_cast<sb::energy_form>(sb::energy_form_count);
+  for (const sb::model_info& mi : sb::model_table) {
+    const T coef = sb::norm(mi.id, T(10));
+    for (int k = 0; k < sb::energy_form_count; ++k) {
+      const auto form = static_cast<sb::energy_form>(k);
+      CAPTURE(mi.name, sb::energy_form_name(form));
+      for (T below : {T(0), -T(0), T(-0.5), -inf, nan}) {
+        CHECK(sbrdf_test::same(sb::brdf(mi.id, form, below, T(1), T(0), T(10), coef), T(0)));
+        CHECK(sbrdf_test::same(sb::brdf(mi.id, form, T(1), below, T(0), T(10), inf), T(0)));
+      }
+      // L = -V at the horizon, where the reflect lobes peak: the Neumann factor is the floor's 4096.
+      const T plain = sb::brdf(mi.id, tiny, tiny, T(-1), T(10), coef);
+      const T f = sb::brdf(mi.id, form, tiny, tiny, T(-1), T(10), coef);
+      CHECK(sbrdf_test::is_finite(f));
+      CHECK(same_call(f, form == sb::energy_form::neumann ? plain * T(4096) : plain));
+      CHECK(same_call(sb::brdf(mi.id, form, T(0.3), T(0.7), T(-0.2), T(10), coef),
+                      sb::brdf(mi.id, form, T(0.7), T(0.3), T(-0.2), T(10), coef)));
+    }
+    CHECK(same_call(sb::brdf(mi.id, outside, T(0.3), T(0.7), T(0.1), T(10), coef),
+                    sb::brdf(mi.id, T(0.3), T(0.7), T(0.1), T(10), coef)));
+  }
+  CHECK(sbrdf_test::same(sb::form_scale(sb::energy_form::neumann, nan, nan), T(4096)));
+  CHECK(sbrdf_test::same(sb::form_scale(sb::energy_form::neumann, T(-1), T(-2)), T(4096)));
+  CHECK(sbrdf_test::same(sb::form_scale(sb::energy_form::neumann, T(0.5), T(0.25)), T(2)));
+  CHECK(sbrdf_test::same(sb::form_scale(outside, T(0.5), T(0.25)), T(1)));
+}
+
 // Regression (hardening, issue 7): half_cosine floored |L+V|^2 with floor_denominator, which maps
 // NaN to the floor, so L.V = NaN gave u = 2/sqrt(FLT_MIN), saturated to 1: the half-vector models
 // returned their peak where the reflect models (and every other NaN cosine) give 0.
