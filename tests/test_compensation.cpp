@@ -145,6 +145,46 @@ TEST_CASE("albedo fit: known values: the fitted albedo and its average agree wit
   WARN("albedo fit: worst error " << worst << " (E), " << worst_average << " (E_avg)");
 }
 
+// A material's column (the x stencil applied per y node) against the fit itself: the same
+// weights summed in the other order, so they differ by rounding only: the sum of 16 products with
+// weights of magnitude up to ~1.3 (measured: a few eps). 64 eps relative to max(1, E) leaves room
+// for other compilers and catches any indexing slip (an off-by-one row or node is ~1e-3 away).
+template <class T>
+constexpr T column_rounding_tol = T(64) * std::numeric_limits<T>::epsilon();
+
+TEMPLATE_TEST_CASE("albedo fit: known values: a material's albedo column equals the fit up to rounding",
+                   "[albedo_fit][known_values]", float, double) {
+  using T = TestType;
+  T worst = 0;
+  std::uint64_t seed = 31;
+  for (const sb::model_info& mi : sb::model_table)
+    for (sb::energy_form form : all_forms) {
+      sb::detail::splitmix64 rng{seed++};
+      for (int k = 0; k < 40; ++k) {
+        const T n = T(std::pow(10.0, -6 + 16 * rng.uniform()));
+        const auto fit = sb::make_albedo_fit(mi.id, form, n);
+        const sb::albedo_column<T> column = sb::make_albedo_column(fit);
+        REQUIRE(column.count <= sb::albedo_column_capacity);
+        for (int j = 0; j <= 16; ++j) {
+          const T mu = j < 16 ? T(rng.uniform()) : T(1);
+          const T f = sb::fitted_albedo(fit, mu), c = sb::column_albedo(column, mu);
+          const T err = std::fabs(c - f) / std::max(T(1), f);
+          INFO(describe(mi.id, form, double(n)) << ", mu = " << mu << ": fit " << f << ", column " << c);
+          CHECK(err <= column_rounding_tol<T>);
+          worst = std::max(worst, err);
+        }
+        // Hostile cosines read as the fit reads them: NaN and below 0 as grazing, above 1 as 1.
+        for (T mu : {std::numeric_limits<T>::quiet_NaN(), T(-2), T(0), T(3), std::numeric_limits<T>::infinity()}) {
+          const T c = sb::column_albedo(column, mu);
+          INFO(describe(mi.id, form, double(n)) << ", mu = " << mu << ": column " << c);
+          CHECK((sbrdf_test::is_finite(c) && c >= T(0)));
+          CHECK(std::fabs(c - sb::fitted_albedo(fit, mu)) <= column_rounding_tol<T> * std::max(T(1), c));
+        }
+      }
+    }
+  WARN("albedo column: largest relative difference from the fit " << worst << " (" << sizeof(T) * 8 << "-bit)");
+}
+
 TEST_CASE("albedo fit: the Hermite stencil reproduces quadratics exactly on uneven nodes",
           "[albedo_fit][known_values]") {
   const double nodes[] = {0, 0.1, 0.35, 0.4, 0.8, 1.0};

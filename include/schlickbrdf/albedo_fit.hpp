@@ -22,7 +22,8 @@
 // Edges: n is clamped into [specularity_min, specularity_max] and mu into [0, 1] (NaN reads as 0,
 // i.e. grazing); every result is finite. Host code only (the tables are host data; CUDA device
 // code would need them in __constant__ memory).
-// No GLSL twin yet (docs/energy-forms.md says what is left).
+// GLSL twin of the per-material column (albedo_column, column_albedo): shaders/schlickbrdf/albedo_fit.glsl;
+// the table itself stays host data.
 
 #include <cmath>
 #include <cstddef>
@@ -36,6 +37,12 @@
 #include "detail/fp_push.hpp"
 
 namespace schlickbrdf {
+
+// The most y nodes of one (model, form): the size of a material's albedo column (below) and of its
+// GLSL twin's arrays. The shipped table has at most 78 (asserted below, so a regenerated table
+// that needs more fails to compile instead of being cut).
+inline constexpr int albedo_column_capacity = 80;
+
 namespace detail {
 
 // One (model, form) of the fit: the x nodes (log10 n), the y nodes (incidence coordinate), the
@@ -61,12 +68,13 @@ constexpr bool albedo_fit_table_in_list_order() {
     if (int(albedo_fit_table[i].form) != i % energy_form_count) return false;
     if (albedo_fit_table[i].x_count > albedo_fit_max_nodes || albedo_fit_table[i].y_count > albedo_fit_max_nodes)
       return false;
+    if (albedo_fit_table[i].y_count > albedo_column_capacity) return false;
   }
   return true;
 }
 static_assert(albedo_fit_table_in_list_order(),
-              "albedo_fit_data.inc must have one entry per (model, energy form) in model_list.inc order: rerun "
-              "tools/make_albedo_fit.cpp after adding a model or a form");
+              "albedo_fit_data.inc must have one entry per (model, energy form) in model_list.inc order, with at "
+              "most albedo_column_capacity y nodes: rerun tools/make_albedo_fit.cpp after adding a model or a form");
 
 // A model or form outside the list reads as the last row, as visit_model does.
 inline const albedo_fit_entry& albedo_fit_entry_of(model m, energy_form form) {
@@ -79,8 +87,8 @@ inline const albedo_fit_entry& albedo_fit_entry_of(model m, energy_form form) {
 inline int clamp_index(int i, int count) { return i < 0 ? 0 : (i >= count ? count - 1 : i); }
 
 // Sum of w[a] * values[first + a] over the stencil, indices clamped (their weights are 0).
-template <class T>
-T stencil_sum(const hermite_stencil<T>& st, const float* values, int count, int stride) {
+template <class T, class V>
+T stencil_sum(const hermite_stencil<T>& st, const V* values, int count, int stride) {
   T sum = T(0);
   for (int a = 0; a < 4; ++a) sum += st.w[a] * T(values[clamp_index(st.first + a, count) * stride]);
   return sum;
@@ -134,6 +142,45 @@ T fitted_albedo(const albedo_fit<T>& fit, T mu) {
   return nonnegative(sum);
 }
 
+// The fit at one material's n, reduced to the incidence coordinate: the table's y nodes and, at
+// each, the x stencil already applied (e[j] = the fit at (log10 n, y_j)), so that E(mu) reads 4
+// values of one column instead of 16 of the table. This is how a shader gets E without the
+// table: the host makes the column once per material and passes it in a buffer (GLSL twin
+// albedo_fit.glsl: sbrdf_albedo_column, sbrdf_column_albedo; compensation.hpp's
+// gpu_energy_material carries it). column_albedo is fitted_albedo with the sums in the other order
+// (y after x): equal up to rounding (tests/test_compensation.cpp bounds the difference).
+template <class T>
+struct albedo_column {
+  int count;  // y nodes used, at most albedo_column_capacity
+  T width;    // w(n) of the incidence coordinate
+  T y_scale;  // 1 / asinh((pi/2) / w)
+  T y[albedo_column_capacity];
+  T e[albedo_column_capacity];
+};
+
+template <class T>
+albedo_column<T> make_albedo_column(const albedo_fit<T>& fit) {
+  const detail::albedo_fit_entry& en = *fit.entry;
+  albedo_column<T> c{en.y_count, fit.width, fit.y_scale, {}, {}};
+  for (int j = 0; j < en.y_count; ++j) {
+    c.y[j] = T(en.y[j]);
+    c.e[j] = detail::stencil_sum(fit.x, en.value + j, en.x_count, en.y_count);
+  }
+  return c;
+}
+
+// E(mu) from the column: the directional albedo at N.L = mu (>= 0, finite for any mu; NaN reads as
+// 0, i.e. grazing, as in fitted_albedo).
+template <class T>
+T column_albedo(const albedo_column<T>& c, T mu) {
+  const T muc = saturate(mu);
+  const T g = T(0.5) * pi_v<T> - lobe_acos(muc);
+  const T gc = g > T(0) ? g : T(0);
+  const T y = detail::asinh_nonnegative(gc / c.width) * c.y_scale;
+  const detail::hermite_stencil<T> sy = detail::hermite_weights(c.y, c.count, y);
+  return nonnegative(detail::stencil_sum(sy, c.e, c.count, 1));
+}
+
 // Accuracy of fitted_average: far below the fit's own error, and reachable in float.
 template <class T>
 inline constexpr T fitted_average_rel_tol =
@@ -146,6 +193,13 @@ inline constexpr T fitted_average_rel_tol =
 template <class T>
 T fitted_average(const albedo_fit<T>& fit) {
   auto e_mu = [&](T mu) { return T(2) * mu * fitted_albedo(fit, mu); };
+  return integrate(e_mu, T(0), T(1), T(0), fitted_average_rel_tol<T>, 400, quadrature_mode::adaptive).value;
+}
+
+// The same of the column (what a material built on it uses).
+template <class T>
+T column_average(const albedo_column<T>& c) {
+  auto e_mu = [&](T mu) { return T(2) * mu * column_albedo(c, mu); };
   return integrate(e_mu, T(0), T(1), T(0), fitted_average_rel_tol<T>, 400, quadrature_mode::adaptive).value;
 }
 

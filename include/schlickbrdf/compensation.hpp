@@ -23,9 +23,11 @@
 // xi1 picks the branch and is rescaled to [0, 1) for it, so a sample still takes two numbers.
 // The pdf is the mixture's, P pdf_lobe + (1 - P) N.L / pi, and the weight f (N.L) / pdf with f
 // the whole BRDF (base plus f_ms), so the estimator is unbiased whichever branch drew L.
-// Host code only (albedo_fit.hpp's tables). No GLSL twin yet (docs/energy-forms.md says what is left).
+// Host code only (albedo_fit.hpp's tables). GLSL twin of the BRDF part: shaders/schlickbrdf/compensation.glsl,
+// on the material gpu_material() packs (below); the mixture sampler has no twin yet.
 
 #include <cmath>
+#include <cstdint>
 
 #include <glm/vec3.hpp>
 
@@ -66,7 +68,8 @@ struct energy_material {
   T coef;
   energy_options options;
   albedo_fit<T> fit;
-  T albedo_scale;        // coef / <model>_norm(n): the base's E(mu) is albedo_scale * fitted_albedo(fit, mu)
+  albedo_column<T> column;  // the fit at n (what base_albedo reads; a shader gets it in gpu_energy_material)
+  T albedo_scale;        // coef / <model>_norm(n): the base's E(mu) is albedo_scale * column_albedo(column, mu)
   T compensation_scale;  // 1 / (pi (1 - E_avg)) of the base; 0 without compensation or where E_avg >= 1
   // compensation_scale 2 pi integral_0^1 max(1 - E(mu), 0) mu dmu: the compensation lobe's albedo
   // at N.V = mu_o is this times 1 - E(mu_o); 1 up to quadrature rounding where E <= 1 everywhere.
@@ -87,10 +90,10 @@ T compensation_scale_of(T average) {
   return loss > compensation_min_loss<T> ? T(1) / (pi_v<T> * loss) : T(0);
 }
 
-// integral_0^1 max(1 - E(mu), 0) mu dmu of a base with E(mu) = albedo_scale * fitted_albedo(fit, mu).
+// integral_0^1 max(1 - E(mu), 0) mu dmu of a base with E(mu) = albedo_scale * column_albedo(column, mu).
 template <class T>
-T loss_integral(const albedo_fit<T>& fit, T albedo_scale) {
-  auto loss = [&](T mu) { return nonnegative(T(1) - albedo_scale * fitted_albedo(fit, mu)) * mu; };
+T loss_integral(const albedo_column<T>& column, T albedo_scale) {
+  auto loss = [&](T mu) { return nonnegative(T(1) - albedo_scale * column_albedo(column, mu)) * mu; };
   return integrate(loss, T(0), T(1), T(0), fitted_average_rel_tol<T>, 400, quadrature_mode::adaptive).value;
 }
 
@@ -101,13 +104,14 @@ template <class T>
 energy_material<T> make_energy_material(model m, T n, T coef, energy_options options) {
   check_floating<T>();
   const T nc = clamp_specularity(n);
-  energy_material<T> mat{m, nc, coef, options, make_albedo_fit(m, options.form, nc), T(0), T(0), T(0)};
+  const albedo_fit<T> fit = make_albedo_fit(m, options.form, nc);
+  energy_material<T> mat{m, nc, coef, options, fit, make_albedo_column(fit), T(0), T(0), T(0)};
   mat.albedo_scale = coef / norm(m, nc);
   if (!options.compensated) return mat;
-  mat.compensation_scale = detail::compensation_scale_of(mat.albedo_scale * fitted_average(mat.fit));
+  mat.compensation_scale = detail::compensation_scale_of(mat.albedo_scale * column_average(mat.column));
   if (mat.compensation_scale > T(0))
     mat.compensation_albedo_factor =
-        mat.compensation_scale * T(2) * pi_v<T> * detail::loss_integral(mat.fit, mat.albedo_scale);
+        mat.compensation_scale * T(2) * pi_v<T> * detail::loss_integral(mat.column, mat.albedo_scale);
   return mat;
 }
 
@@ -119,14 +123,55 @@ energy_material<T> make_energy_material(model m, T n, energy_options options) {
   return make_energy_material(m, nc, coef, options);
 }
 
+// A material as a shader reads it: the std430 layout of compensation.glsl's sbrdf_energy_material
+// (every member 4 bytes, in order; 680 bytes, so an array of them has that stride too). Made on
+// the host with gpu_material() and uploaded in a storage buffer.
+struct gpu_energy_material {
+  std::int32_t model;        // int(model) = SBRDF_MODEL_*
+  std::int32_t form;         // int(energy_form) = SBRDF_ENERGY_FORM_*
+  std::int32_t compensated;  // 0 or 1
+  float n;
+  float coef;
+  float albedo_scale;
+  float compensation_scale;
+  std::int32_t count;  // albedo_column<float>, member for member
+  float width;
+  float y_scale;
+  float y[albedo_column_capacity];
+  float e[albedo_column_capacity];
+};
+static_assert(sizeof(gpu_energy_material) == 4 * (10 + 2 * albedo_column_capacity),
+              "gpu_energy_material must match the std430 layout of sbrdf_energy_material");
+
+// The shader's copy of a float material (what brdf(mat, ...) in C++ float computes, the shader's
+// sbrdf_brdf(mat, ...) computes from this).
+inline gpu_energy_material gpu_material(const energy_material<float>& mat) {
+  gpu_energy_material g{};
+  g.model = static_cast<std::int32_t>(mat.m);
+  g.form = static_cast<std::int32_t>(mat.options.form);
+  g.compensated = mat.options.compensated ? 1 : 0;
+  g.n = mat.n;
+  g.coef = mat.coef;
+  g.albedo_scale = mat.albedo_scale;
+  g.compensation_scale = mat.compensation_scale;
+  g.count = mat.column.count;
+  g.width = mat.column.width;
+  g.y_scale = mat.column.y_scale;
+  for (int j = 0; j < albedo_column_capacity; ++j) {
+    g.y[j] = mat.column.y[j];
+    g.e[j] = mat.column.e[j];
+  }
+  return g;
+}
+
 // The name the command line and the programs give the conserving normalization beside the
 // norm_method names ("--method conserving"): it is not a norm_method, since it depends on the form.
 inline constexpr const char* conserving_method_name = "conserving";
 
-// The base's directional albedo E(mu) (from the fit).
+// The base's directional albedo E(mu) (from the fit's column at n).
 template <class T>
 T base_albedo(const energy_material<T>& mat, T mu) {
-  return mat.albedo_scale * fitted_albedo(mat.fit, mu);
+  return mat.albedo_scale * column_albedo(mat.column, mu);
 }
 
 // The Kulla-Conty lobe alone (0 without compensation and below the horizon).

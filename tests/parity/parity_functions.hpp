@@ -39,6 +39,7 @@ gk15_result<basic_vk_float<R>> gauss_kronrod15(F&& f, basic_vk_float<R> a, basic
 #include "schlickbrdf/models.hpp"
 #include "schlickbrdf/vector.hpp"
 #include "schlickbrdf/energy_form.hpp"
+#include "schlickbrdf/compensation.hpp"
 #include "schlickbrdf/sampling.hpp"
 #include "schlickbrdf/fast_norm.hpp"  // the forms the fast normalizations share
 #include "schlickbrdf/ggx.hpp"
@@ -139,6 +140,32 @@ T parity_eval_norms(int fn, const float* a) {
   return T(std::numeric_limits<double>::quiet_NaN());
 }
 
+// An albedo column and a material from a row's floats (parity_io.glsl's parity_column and
+// parity_material): the layouts of albedo_column<float> and gpu_energy_material.
+template <class T>
+albedo_column<T> parity_column(const float* a) {
+  albedo_column<T> c{as_int(a[0]), as_input<T>(a[1]), as_input<T>(a[2]), {}, {}};
+  for (int j = 0; j < albedo_column_capacity; ++j) {
+    c.y[j] = as_input<T>(a[3 + j]);
+    c.e[j] = as_input<T>(a[3 + albedo_column_capacity + j]);
+  }
+  return c;
+}
+
+// The material's fields that its BRDF reads (the fit itself is host data: left empty).
+template <class T>
+energy_material<T> parity_material(const float* a) {
+  energy_material<T> m{};
+  m.m = static_cast<model>(as_int(a[0]));
+  m.options = energy_options{static_cast<energy_form>(as_int(a[1])), false, as_int(a[2]) != 0};
+  m.n = as_input<T>(a[3]);
+  m.coef = as_input<T>(a[4]);
+  m.albedo_scale = as_input<T>(a[5]);
+  m.compensation_scale = as_input<T>(a[6]);
+  m.column = parity_column<T>(a + 7);
+  return m;
+}
+
 // Twin of parity_brdf.comp.
 template <class T>
 T parity_eval_brdf(int fn, const float* a) {
@@ -178,6 +205,20 @@ T parity_eval_vec(int fn, const float* a) {
   case SBRDF_PARITY_BRDF_VEC_OF(id): return brdf<model::name>(N, L, V, n, coef);
     SBRDF_MODEL_LIST(SBRDF_X)
 #undef SBRDF_X
+    default: break;
+  }
+  return T(std::numeric_limits<double>::quiet_NaN());
+}
+
+// Twin of parity_materials.comp.
+template <class T>
+T parity_eval_materials(int fn, const float* a) {
+  const T NoL = as_input<T>(a[0]), NoV = as_input<T>(a[1]), LoV = as_input<T>(a[2]);
+  switch (fn) {
+    case SBRDF_PARITY_COLUMN_ALBEDO: return column_albedo(parity_column<T>(a + 1), NoL);
+    case SBRDF_PARITY_COMPENSATION_BRDF: return compensation_brdf(parity_material<T>(a + 3), NoL, NoV);
+    case SBRDF_PARITY_MATERIAL_BRDF: return brdf(parity_material<T>(a + 3), NoL, NoV, LoV);
+    case SBRDF_PARITY_MATERIAL_BRDF_VEC: return brdf(parity_material<T>(a + 9), as_vec3<T>(a), as_vec3<T>(a + 3), as_vec3<T>(a + 6));
     default: break;
   }
   return T(std::numeric_limits<double>::quiet_NaN());

@@ -31,6 +31,7 @@ const char* shader_name(group g) {
     case group::vec: return "vec";
     case group::fast_norm: return "fast_norm";
     case group::sampling: return "sampling";
+    case group::materials: return "materials";
     case group::constants: return "constants";
     case group::probe: return "probe";
   }
@@ -89,6 +90,12 @@ constexpr int kMaxPaths = 1024;
 constexpr std::size_t kMomentStride = 8;
 constexpr std::size_t kGaussianStride = 64;
 constexpr std::size_t kDispatchStride = 16;
+// 1 in kMaterialStride for the materials: the binary search over the column's nodes makes every
+// comparison near a node ambiguous, so an interval takes about 1 ms (tens of paths through
+// locate_interval and the lobe); the first kMaterialEdges rows (the cosine lists' edge cases) are
+// all checked.
+constexpr std::size_t kMaterialStride = 32;
+constexpr std::size_t kMaterialEdges = 64;
 // Threads for the CPU side (float, double, intervals): the 2 cores of the CI machine.
 constexpr unsigned kThreads = 2;
 // Floats per storage buffer of one dispatch: 96 MiB, within lavapipe's maxStorageBufferRange (the runner checks
@@ -129,6 +136,8 @@ T eval_component(group g, int fn, int c, const float* a) {
       return parity_eval_fast_norm<T>(fn, a);
     case group::sampling:
       return parity_eval_sampling<T>(fn, c, a);
+    case group::materials:
+      return parity_eval_materials<T>(fn, a);
     case group::constants:
     case group::probe: break;  // checked by check_constants and check_driver_model
   }
@@ -635,6 +644,67 @@ std::vector<float> brdf_form_inputs(const suite_size& z, bool with_model) {
   return out;
 }
 
+// The materials of the material rows, made by the library in float as a renderer's host makes
+// them: every model and form at n from the ends of the range through the middle, compensated on
+// the conserving coefficient (the recommended material), compensated on the exact one (where the
+// form gains, 1 - E is clamped at 0 and E_avg may exceed 1) and plain. Made once per process.
+const std::vector<gpu_energy_material>& parity_materials() {
+  static const std::vector<gpu_energy_material> materials = [] {
+    std::vector<gpu_energy_material> out;
+    for (const model_info& mi : model_table)
+      for (int f = 0; f < energy_form_count; ++f)
+        for (float n : {1e-6f, 0.05f, 0.7f, 3.0f, 50.0f, 2000.0f, 1e7f, 1e10f})
+          for (const energy_options o : {energy_options{energy_form(f), true, true}, energy_options{energy_form(f), false, true},
+                                         energy_options{energy_form(f), false, false}})
+            out.push_back(gpu_material(make_energy_material<float>(mi.id, n, o)));
+    return out;
+  }();
+  return materials;
+}
+
+void append_column(std::vector<float>& out, const gpu_energy_material& g) {
+  out.insert(out.end(), {float(g.count), g.width, g.y_scale});
+  out.insert(out.end(), g.y, g.y + albedo_column_capacity);
+  out.insert(out.end(), g.e, g.e + albedo_column_capacity);
+}
+
+void append_material(std::vector<float>& out, const gpu_energy_material& g) {
+  out.insert(out.end(), {float(g.model), float(g.form), float(g.compensated), g.n, g.coef, g.albedo_scale,
+                         g.compensation_scale});
+  append_column(out, g);
+}
+
+constexpr int kColumnArity = 3 + 2 * albedo_column_capacity;
+constexpr int kMaterialArity = 7 + kColumnArity;
+
+// Material rows: a sixteenth of the inputs (a row carries 170 floats of material), the materials
+// cycling over the cosines so that every material meets edge cases and stratified directions.
+std::size_t material_rows(const suite_size& z) { return z.inputs / 16; }
+
+// (mu, column) rows: mu from the cosine list (edges, NaN and values outside [0, 1] first).
+std::vector<float> column_inputs(const suite_size& z) {
+  const std::vector<gpu_energy_material>& mats = parity_materials();
+  const std::vector<float> mu = cosine_list(material_rows(z), kSeed + 70);
+  std::vector<float> out;
+  for (std::size_t i = 0; i < mu.size(); ++i) {
+    out.push_back(mu[i]);
+    append_column(out, mats[i % mats.size()]);
+  }
+  return out;
+}
+
+// (NoL, NoV, LoV, material) rows on the cosine triples.
+std::vector<float> material_inputs(const suite_size& z) {
+  const std::vector<gpu_energy_material>& mats = parity_materials();
+  const std::vector<cosine_triple> t = cosine_triples(material_rows(z), kSeed + 71);
+  std::vector<float> out;
+  for (std::size_t i = 0; i < t.size(); ++i) {
+    out.insert(out.end(), {t[i].NoL, t[i].NoV, t[i].LoV});
+    append_material(out, mats[i % mats.size()]);
+  }
+  return out;
+}
+
 // (NoL, NoV, LoV, alpha, unused) for GGX: the grid triples x alphas, geometric over
 // [ggx_alpha_min, 1] (a GGX alpha a is the exponent 2 / a^2 - 2 of a specularity list) plus the
 // clamp's edges and hostile values (0, negative, above 1, NaN, +inf).
@@ -703,6 +773,18 @@ std::vector<float> vec_form_inputs(const suite_size& z) {
   for (std::size_t i = 0; i * 12 < plain.size(); ++i) {
     out.insert(out.end(), plain.data() + i * 12, plain.data() + i * 12 + 12);
     out.push_back(float(i % 8 == 7 ? energy_form_count : int(i % 2)));
+  }
+  return out;
+}
+
+// (N, L, V, material) rows: vec_inputs' directions with the materials cycling.
+std::vector<float> vec_material_inputs(const suite_size& z) {
+  const std::vector<gpu_energy_material>& mats = parity_materials();
+  const std::vector<float> dirs = vec_inputs(z, false, false);
+  std::vector<float> out;
+  for (std::size_t i = 0; i < material_rows(z); ++i) {
+    out.insert(out.end(), dirs.data() + i * 11, dirs.data() + i * 11 + 9);
+    append_material(out, mats[i % mats.size()]);
   }
   return out;
 }
@@ -909,6 +991,22 @@ std::vector<function_case> brdf_cases(const suite_size& z) {
   cases.push_back(make_case(SBRDF_PARITY_GGX_VISIBILITY, "ggx_visibility", group::brdf, 5, g, kExact));
   cases.push_back(make_case(SBRDF_PARITY_GGX_BRDF, "ggx_brdf", group::brdf, 5, g, kExact));
   return cases;
+}
+
+// The fitted albedo's column (log, sqrt, acos_poly) and the compensation on top of every model's
+// form, from the cosines and from directions.
+std::vector<function_case> material_cases(const suite_size& z) {
+  const input_set mats = share(material_inputs(z));
+  return {
+      make_case(SBRDF_PARITY_COLUMN_ALBEDO, "column_albedo(column, mu)", group::materials, 1 + kColumnArity,
+                share(column_inputs(z)), kLog, kMaterialStride, kMaterialEdges),
+      make_case(SBRDF_PARITY_COMPENSATION_BRDF, "compensation_brdf(material, NoL, NoV)", group::materials,
+                3 + kMaterialArity, mats, kLog, kMaterialStride, kMaterialEdges),
+      make_case(SBRDF_PARITY_MATERIAL_BRDF, "brdf(material, NoL, NoV, LoV)", group::materials, 3 + kMaterialArity, mats,
+                kAll, kMaterialStride, kMaterialEdges),
+      make_case(SBRDF_PARITY_MATERIAL_BRDF_VEC, "brdf(material, N, L, V)", group::materials, 9 + kMaterialArity,
+                share(vec_material_inputs(z)), kAll, kMaterialStride, kMaterialEdges),
+  };
 }
 
 std::vector<function_case> vec_cases(const suite_size& z) {
@@ -1139,6 +1237,7 @@ void check_constants(backend& device) {
   for (int i = 0; i < 8; ++i) expected.push_back({"gk15_table::wgk", table.wgk[i]});
   expected.push_back({"neumann_min_cosine", neumann_min_cosine<float>});
   expected.push_back({"energy_form::neumann", float(int(energy_form::neumann))});
+  expected.push_back({"albedo_column_capacity", float(albedo_column_capacity)});
   // The sizes of the lists, then per model id (one past the end: the last model, as visit_model)
   // the lobe and parametrization, the supports table and the method bits: the GLSL expansion of
   // model_list.inc (cmake/SchlickbrdfGlslTemplates.cmake) against the C++ one (models.hpp).

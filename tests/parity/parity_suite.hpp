@@ -46,7 +46,7 @@ static_assert(sizeof(parity_job) == 32, "parity_job must match the std430 layout
 
 // The parity shaders (shaders/parity_<name>.comp): one per group of functions, plus the
 // constants and the built-in probe.
-enum class group { common, lobes, norms, brdf, vec, fast_norm, sampling, constants, probe };
+enum class group { common, lobes, norms, brdf, vec, fast_norm, sampling, materials, constants, probe };
 const char* shader_name(group g);  // "common" for shaders/parity_common.comp, ...
 
 // Milliseconds spent by one run of a backend.
@@ -132,6 +132,9 @@ std::vector<function_case> brdf_cases(const suite_size& z);
 std::vector<function_case> vec_cases(const suite_size& z);
 std::vector<function_case> fast_norm_cases(const suite_size& z);
 std::vector<function_case> sampling_cases(const suite_size& z);
+// Energy-correct materials (albedo_fit.glsl's column, compensation.glsl): their own shader, whose
+// 680-byte material locals would slow every other case of a shared one on lavapipe (4x for brdf).
+std::vector<function_case> material_cases(const suite_size& z);
 
 // Runs one group's cases on the device (one dispatch, or a few where the inputs exceed a buffer),
 // prints the table rows ("parity: | ...") and checks each function (Catch2 CHECKs).

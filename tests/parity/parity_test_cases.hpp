@@ -29,6 +29,7 @@
   SBRDF_PARITY_GROUP_CASE(LABEL, TAGS, DEVICE, TWIN, SIZE, "vector wrappers", vec_cases)                              \
   SBRDF_PARITY_GROUP_CASE(LABEL, TAGS, DEVICE, TWIN, SIZE, "fast normalizations", fast_norm_cases)                    \
   SBRDF_PARITY_GROUP_CASE(LABEL, TAGS, DEVICE, TWIN, SIZE, "importance sampling", sampling_cases)                     \
+  SBRDF_PARITY_GROUP_CASE(LABEL, TAGS, DEVICE, TWIN, SIZE, "energy-correct materials", material_cases)                \
   TEST_CASE(LABEL " parity: constants and the expansion of the model list agree bit for bit", TAGS) {           \
     DEVICE(device);                                                                                            \
     ::schlickbrdf::parity::check_constants(device);                                                            \

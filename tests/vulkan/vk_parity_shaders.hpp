@@ -13,6 +13,8 @@
 #include "parity_fast_norm_comp_hlsl_spv.h"
 #include "parity_fast_norm_comp_spv.h"
 #include "parity_lobes_comp_hlsl_spv.h"
+#include "parity_materials_comp_hlsl_spv.h"
+#include "parity_materials_comp_spv.h"
 #include "parity_lobes_comp_spv.h"
 #include "parity_norms_comp_hlsl_spv.h"
 #include "parity_norms_comp_spv.h"
@@ -40,6 +42,7 @@ inline spirv_code parity_shader(parity::group g, bool hlsl) {
     SBRDF_PARITY_SPIRV_ROW(vec, parity_vec)
     SBRDF_PARITY_SPIRV_ROW(fast_norm, parity_fast_norm)
     SBRDF_PARITY_SPIRV_ROW(sampling, parity_sampling)
+    SBRDF_PARITY_SPIRV_ROW(materials, parity_materials)
     SBRDF_PARITY_SPIRV_ROW(constants, parity_constants)
     SBRDF_PARITY_SPIRV_ROW(probe, parity_probe)
   }

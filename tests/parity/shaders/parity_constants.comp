@@ -10,7 +10,7 @@
 #include "schlickbrdf.glsl"
 #include "parity_io.glsl"
 
-#define PARITY_CONSTANTS 32u
+#define PARITY_CONSTANTS 33u
 #define PARITY_COUNTS 5u
 #define PARITY_PER_MODEL (uint(SBRDF_MODEL_COUNT) + 1u)  // every id and one past the end
 #define PARITY_SUPPORTS (uint(SBRDF_MODEL_COUNT) * uint(SBRDF_NORM_METHOD_COUNT))
@@ -25,7 +25,7 @@ float constant_value(uint i) {
       sbrdf_gk15_xgk[4], sbrdf_gk15_xgk[5], sbrdf_gk15_xgk[6], sbrdf_gk15_xgk[7],
       sbrdf_gk15_wgk[0], sbrdf_gk15_wgk[1], sbrdf_gk15_wgk[2], sbrdf_gk15_wgk[3],
       sbrdf_gk15_wgk[4], sbrdf_gk15_wgk[5], sbrdf_gk15_wgk[6], sbrdf_gk15_wgk[7],
-      sbrdf_neumann_min_cosine, float(SBRDF_ENERGY_FORM_NEUMANN) SBRDF_ARRAY_END;
+      sbrdf_neumann_min_cosine, float(SBRDF_ENERGY_FORM_NEUMANN), float(SBRDF_ALBEDO_COLUMN_CAPACITY) SBRDF_ARRAY_END;
   return t[i];
 }
 

@@ -48,6 +48,15 @@
 // model id for SBRDF_PARITY_BRDF_FORM); form_scale reads form, NoL and NoV of the same rows.
 #define SBRDF_PARITY_FORM_SCALE 83
 #define SBRDF_PARITY_BRDF_FORM 84
+// Materials (albedo_fit.hpp's column, compensation.hpp / albedo_fit.glsl, compensation.glsl):
+// parity_materials.comp. A row
+// is the cosine (mu) and an albedo column (count, width, y_scale, y[80], e[80]), or the three
+// cosines and a gpu_energy_material (model, form, compensated, n, coef, albedo_scale,
+// compensation_scale, then the column), every field as a float.
+#define SBRDF_PARITY_COLUMN_ALBEDO 85
+#define SBRDF_PARITY_COMPENSATION_BRDF 86
+#define SBRDF_PARITY_MATERIAL_BRDF 87
+#define SBRDF_PARITY_MATERIAL_BRDF_VEC 88  // brdf(material, N, L, V): N, L, V, then the material
 
 // Vector wrappers (vector.hpp / models.glsl): parity_vec.comp
 #define SBRDF_PARITY_BRDF_VEC 90

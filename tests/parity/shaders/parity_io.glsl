@@ -90,6 +90,36 @@ float arg(uint i, uint k) { return parity_args[parity_job.arg_offset + i * parit
 int iarg(uint i, uint k) { return int(arg(i, k)); }
 vec3 varg(uint i, uint k) { return vec3(arg(i, k), arg(i, k + 1u), arg(i, k + 2u)); }
 
+// An albedo column and a material from the floats of input i from k on (the layouts of C++
+// albedo_column<float> and gpu_energy_material, ids and counts as exact floats); for the shaders
+// that include compensation.glsl (through schlickbrdf.glsl).
+#ifdef SBRDF_COMPENSATION_GLSL
+sbrdf_albedo_column parity_column(uint i, uint k) {
+  sbrdf_albedo_column c;
+  c.count = iarg(i, k);
+  c.width = arg(i, k + 1u);
+  c.y_scale = arg(i, k + 2u);
+  for (uint j = 0u; j < uint(SBRDF_ALBEDO_COLUMN_CAPACITY); ++j) {
+    c.y[j] = arg(i, k + 3u + j);
+    c.e[j] = arg(i, k + 3u + uint(SBRDF_ALBEDO_COLUMN_CAPACITY) + j);
+  }
+  return c;
+}
+
+sbrdf_energy_material parity_material(uint i, uint k) {
+  sbrdf_energy_material m;
+  m.model = iarg(i, k);
+  m.form = iarg(i, k + 1u);
+  m.compensated = iarg(i, k + 2u);
+  m.n = arg(i, k + 3u);
+  m.coef = arg(i, k + 4u);
+  m.albedo_scale = arg(i, k + 5u);
+  m.compensation_scale = arg(i, k + 6u);
+  m.column = parity_column(i, k + 7u);
+  return m;
+}
+#endif
+
 // Loads the job of this workgroup row; false when this invocation has no input.
 // The subgroup broadcast makes the job provably uniform (a subgroup never spans two workgroups
 // here), so the driver branches on the function id instead of running every case under a mask:
