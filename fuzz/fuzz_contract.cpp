@@ -464,7 +464,7 @@ void check_sampling(generator<T>& g, stats& s) {
 
 // Energy forms and materials (energy_form.hpp, albedo_fit.hpp, compensation.hpp): for finite
 // cosines every form's BRDF is finite, >= 0, reciprocal bit for bit and 0 below the horizon; the
-// fitted albedo is finite and >= 0 for any mu; a compensated conserving material's BRDF, sample
+// fitted albedo and a material's albedo column are finite and >= 0 for any mu; a compensated conserving material's BRDF, sample
 // and pdf are finite and >= 0, for any n (the material clamps it). Materials cost a quadrature of
 // the fit (E_avg), so they are made every 64th round.
 template <class T>
@@ -478,13 +478,19 @@ void check_forms(generator<T>& g, stats& s, std::uint64_t round) {
       const auto form = static_cast<sb::energy_form>(k);
       const T coef = sb::norm(mi.id, n);
       const T f = sb::brdf(mi.id, form, NoL, NoV, LoV, n, coef), r = sb::brdf(mi.id, form, NoV, NoL, LoV, n, coef);
-      const T e = sb::fitted_albedo(sb::make_albedo_fit(mi.id, form, n), mu);
+      const auto fit = sb::make_albedo_fit(mi.id, form, n);
+      const T e = sb::fitted_albedo(fit, mu);
       s.inputs += 3;
       if (finite_in && (!sbrdf_test::is_finite(f) || f < 0)) fail(s, "form brdf not finite or negative", mi.name, NoL, NoV, LoV, n, f);
       if (finite_in && !same(f, r)) fail(s, "form brdf not reciprocal", mi.name, NoL, NoV, LoV, n, f - r);
       if ((!sbrdf_test::positive(NoL) || !sbrdf_test::positive(NoV)) && !same(f, T(0)))
         fail(s, "form brdf not 0 below the horizon", mi.name, NoL, NoV, LoV, n, f);
       if (!sbrdf_test::is_finite(e) || e < 0) fail(s, "fitted albedo not finite or negative", mi.name, mu, n, T(k), T(0), e);
+      if (round % 8 == 0) {  // the column (what materials and shaders read): 160 values per make
+        const T ec = sb::column_albedo(sb::make_albedo_column(fit), mu);
+        s.inputs += 1;
+        if (!sbrdf_test::is_finite(ec) || ec < 0) fail(s, "albedo column not finite or negative", mi.name, mu, n, T(k), T(0), ec);
+      }
       if (round % 64 != 0) continue;
       const sb::energy_material<T> mat = sb::make_energy_material(mi.id, n, sb::energy_options{form, true, true});
       const vec N = direction(g), V = direction(g);

@@ -68,6 +68,11 @@ T runtime_models() {
       acc += sb::brdf(mat, T(0.8), T(0.8), T(0.28)) + sb::brdf(mat, N, L, V) + sb::pdf(mat, N, V, L);
       acc += sb::sample(mat, N, V, T(0.3), T(0.7)).weight + sb::material_albedo(mat, T(0.5), T(1e-4)).value;
       acc += sb::base_albedo(mat, T(0.5)) + sb::compensation_brdf(mat, T(0.8), T(0.8));
+      const sb::albedo_column<T> column = sb::make_albedo_column(sb::make_albedo_fit(mi.id, form, n));
+      acc += sb::column_albedo(column, T(0.5)) + sb::column_average(column);
+      const sb::energy_material<float> fmat =
+          sb::make_energy_material(mi.id, static_cast<float>(n), sb::energy_options{form, false, true});
+      acc += static_cast<T>(sb::gpu_material(fmat).e[0]);
     }
   }
   return acc;
