@@ -31,7 +31,7 @@ grid_layout make_layout(int width, int height, int rows, int cols) {
 }
 
 std::vector<gpu_cell> make_cells(const grid_layout& layout, const std::vector<sb::model>& models,
-                                 const std::vector<float>& ns, sb::energy_form form, bool conserving) {
+                                 const std::vector<float>& ns, const sb::energy_options& energy) {
   std::vector<gpu_cell> cells;
   for (int r = 0; r < layout.rows; ++r)
     for (int c = 0; c < layout.cols; ++c) {
@@ -41,11 +41,13 @@ std::vector<gpu_cell> make_cells(const grid_layout& layout, const std::vector<sb
       cell.radius = layout.radius;
       cell.model = static_cast<std::int32_t>(models[static_cast<std::size_t>(r)]);
       cell.n = ns[static_cast<std::size_t>(c)];
-      cell.form = static_cast<std::int32_t>(form);
+      cell.form = static_cast<std::int32_t>(energy.form);
+      cell.compensated = energy.compensated ? 1 : 0;
       // The scale at the float n the GPU reads, computed in double as conserving_norm does.
       const sb::model m = models[static_cast<std::size_t>(r)];
-      cell.coef_scale = conserving ? static_cast<float>(sb::make_albedo_fit(m, form, static_cast<double>(cell.n)).conserving)
-                                   : 1.0f;
+      cell.coef_scale = energy.conserving
+                            ? static_cast<float>(sb::make_albedo_fit(m, energy.form, static_cast<double>(cell.n)).conserving)
+                            : 1.0f;
       cells.push_back(cell);
     }
   return cells;
@@ -66,6 +68,21 @@ gpu_scene make_gpu_scene(const glm::vec3& unit_light, float exposure, int width,
   return s;
 }
 
+std::vector<sb::gpu_energy_material> make_materials(const std::vector<gpu_cell>& cells, const sb::energy_options& energy) {
+  std::vector<sb::gpu_energy_material> out;
+  if (!energy.compensated) return out;
+  for (const gpu_cell& c : cells) out.push_back(sb::gpu_material(cell_material<float>(c, energy)));
+  return out;
+}
+
+template <class T>
+sb::energy_material<T> cell_material(const gpu_cell& c, const sb::energy_options& energy) {
+  return sb::make_energy_material(static_cast<sb::model>(c.model), T(c.n), energy);
+}
+
+template sb::energy_material<float> cell_material<float>(const gpu_cell&, const sb::energy_options&);
+template sb::energy_material<double> cell_material<double>(const gpu_cell&, const sb::energy_options&);
+
 template <class T>
 T cell_coef(const gpu_cell& c) {
   return T(c.coef_scale) * sb::norm(static_cast<sb::model>(c.model), T(c.n));
@@ -75,7 +92,8 @@ template float cell_coef<float>(const gpu_cell&);
 template double cell_coef<double>(const gpu_cell&);
 
 template <class T>
-shaded<T> shade(const gpu_cell& c, T coef, const glm::vec3& unit_light, float exposure, int px, int py) {
+shaded<T> shade(const gpu_cell& c, T coef, const sb::energy_material<T>* material, const glm::vec3& unit_light,
+                float exposure, int px, int py) {
   shaded<T> out;
   // gl_FragCoord.xy is the pixel centre; the shader divides the vec2 difference by the radius.
   const T fx = static_cast<T>(px) + T(0.5), fy = static_cast<T>(py) + T(0.5);
@@ -89,7 +107,9 @@ shaded<T> shade(const gpu_cell& c, T coef, const glm::vec3& unit_light, float ex
   const vec N(x, y, std::sqrt(T(1) - out.rr));
   const vec V(T(0), T(0), T(1));
   const vec L(T(unit_light.x), T(unit_light.y), T(unit_light.z));
-  const T f = sb::brdf(static_cast<sb::model>(c.model), static_cast<sb::energy_form>(c.form), N, L, V, T(c.n), coef);
+  const T f = material != nullptr
+                  ? sb::brdf(*material, N, L, V)
+                  : sb::brdf(static_cast<sb::model>(c.model), static_cast<sb::energy_form>(c.form), N, L, V, T(c.n), coef);
   T NoL = glm::dot(N, L);
   NoL = NoL > T(0) ? NoL : T(0);
   for (int i = 0; i < 3; ++i) {
@@ -100,8 +120,10 @@ shaded<T> shade(const gpu_cell& c, T coef, const glm::vec3& unit_light, float ex
   return out;
 }
 
-template shaded<float> shade<float>(const gpu_cell&, float, const glm::vec3&, float, int, int);
-template shaded<double> shade<double>(const gpu_cell&, double, const glm::vec3&, float, int, int);
+template shaded<float> shade<float>(const gpu_cell&, float, const sb::energy_material<float>*, const glm::vec3&, float,
+                                    int, int);
+template shaded<double> shade<double>(const gpu_cell&, double, const sb::energy_material<double>*, const glm::vec3&,
+                                      float, int, int);
 
 sb::model parse_model(const std::string& name) {
   if (auto m = sb::find_model(name)) return *m;

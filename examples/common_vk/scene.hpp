@@ -20,7 +20,7 @@
 // without clipping: a peak of 0.6 shows as sRGB 0.646 (165/255), 130 as 0.997 (254/255); so with
 // exposure 1 every column is visible and the size of the bright spot shows n.
 
-#include <schlickbrdf/energy_form.hpp>
+#include <schlickbrdf/compensation.hpp>
 #include <schlickbrdf/models.hpp>
 
 #include <glm/vec3.hpp>
@@ -42,8 +42,7 @@ struct scene_settings {
   glm::vec3 light{-0.5f, 0.6f, 1.0f};             // towards the light; normalized by normalize_light()
   float exposure = 1.0f;
   bool labels = true;
-  sb::energy_form form = sb::energy_form::plain;  // --form
-  bool conserving = false;                        // --norm conserving
+  sb::energy_options energy{};  // --form, --norm conserving, --compensated
 };
 
 // Unit light direction (what the GPU gets and the checker uses); throws std::invalid_argument for
@@ -62,14 +61,22 @@ struct gpu_cell {
   float n;
   std::int32_t form;   // int(schlickbrdf::energy_form) = SBRDF_ENERGY_FORM_*
   float coef_scale;    // coef = coef_scale * norm(model, n)
-  float pad;
+  std::int32_t compensated;  // 1: shade with the cell's material (make_materials), coef from the host
 };
 static_assert(sizeof(gpu_cell) == 32, "gpu_cell must match std430 struct Cell");
 
-// The cells of the grid, rows = models, columns = ns, every one in `form` and, when `conserving`,
-// with the conserving scale of its (model, form, n).
+// The cells of the grid, rows = models, columns = ns, every one in energy.form and, with
+// energy.conserving, the conserving scale of its (model, form, n).
 std::vector<gpu_cell> make_cells(const grid_layout& layout, const std::vector<sb::model>& models,
-                                 const std::vector<float>& ns, sb::energy_form form, bool conserving);
+                                 const std::vector<float>& ns, const sb::energy_options& energy);
+
+// With energy.compensated, the material of every cell, in cell order, as the fragment shader reads
+// it (binding 1); otherwise none.
+std::vector<sb::gpu_energy_material> make_materials(const std::vector<gpu_cell>& cells, const sb::energy_options& energy);
+
+// The float or double material of a compensated cell: the float one is what make_materials packs.
+template <class T>
+sb::energy_material<T> cell_material(const gpu_cell& c, const sb::energy_options& energy);
 
 // The coefficient the vertex shader computes, coef_scale * norm(model, n): in float the CPU twin
 // of spheres.vert, in double the reference.
@@ -97,9 +104,11 @@ struct shaded {
 
 // The CPU twin of spheres.frag for pixel (px, py) (integer pixel indices, centres at +0.5).
 // float: the same operations in the same order as the shader (build with -ffp-contract=off);
-// double: the reference. coef is cell_coef<T>(c).
+// double: the reference. coef is cell_coef<T>(c); material is the cell's (cell_material) when
+// it is compensated, else nullptr.
 template <class T>
-shaded<T> shade(const gpu_cell& c, T coef, const glm::vec3& unit_light, float exposure, int px, int py);
+shaded<T> shade(const gpu_cell& c, T coef, const sb::energy_material<T>* material, const glm::vec3& unit_light,
+                float exposure, int px, int py);
 
 // The parser of a model name (throws std::invalid_argument listing the valid names).
 sb::model parse_model(const std::string& name);

@@ -73,6 +73,8 @@ void add_scene_options(CLI::App& app, scene_cli& raw, const scene_settings& d) {
                  std::string("Normalization: ") + sb::conserving_method_name +
                      " (coef scaled so that no directional albedo exceeds 1 in the form; default: each model's "
                      "accurate normalization)");
+  app.add_flag("--compensated", raw.compensated,
+               "Add the Kulla-Conty compensation lobe (the material from the host's fitted albedo)");
 }
 
 scene_settings finish_scene(const scene_cli& raw, scene_settings s) {
@@ -123,15 +125,16 @@ scene_settings finish_scene(const scene_cli& raw, scene_settings s) {
   if (!raw.form.empty()) {
     const auto f = sb::find_energy_form(raw.form);
     if (!f) throw std::invalid_argument("unknown energy form '" + raw.form + "' (known: " + sb::energy_form_names() + ")");
-    s.form = *f;
+    s.energy.form = *f;
   }
   if (!raw.norm.empty()) {
     // The shaders compute the accurate normalization; the conserving scale comes from the host.
     if (raw.norm != sb::conserving_method_name)
       throw std::invalid_argument("--norm '" + raw.norm + "': the GPU scene takes only " + sb::conserving_method_name +
                                   " (default: each model's accurate normalization)");
-    s.conserving = true;
+    s.energy.conserving = true;
   }
+  s.energy.compensated = raw.compensated;
   return s;
 }
 

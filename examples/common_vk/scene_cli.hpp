@@ -1,7 +1,7 @@
 #pragma once
 // The command-line options both programs share (CLI11), so "the same settings" is literally the
 // same flags:  --size WxH  --models a,b  --n 2,10  --light x,y,z  --exposure E  --form F
-// --norm conserving
+// --norm conserving  --compensated
 // Bad input prints "<program>: <one line>" on stderr and exits with exit_usage (2), like the
 // schlickbrdf CLI.
 
@@ -23,10 +23,11 @@ struct scene_cli {
   std::string exposure;
   std::string form;
   std::string norm;
+  bool compensated = false;
 };
 
-// Adds --size, --models, --n, --light, --exposure, --form, --norm; the help shows the defaults of
-// `defaults`.
+// Adds --size, --models, --n, --light, --exposure, --form, --norm, --compensated; the help shows
+// the defaults of `defaults`.
 void add_scene_options(CLI::App& app, scene_cli& raw, const scene_settings& defaults);
 // Validates the raw strings into settings (unset options keep the defaults; models default to all
 // in table order). Throws std::invalid_argument with a one-line message.

@@ -132,15 +132,18 @@ sphere_renderer::sphere_renderer(const vk_context& ctx, VkFormat format, VkImage
   rp.pDependencies = deps;
   vk_check(vkCreateRenderPass(dev, &rp, nullptr, &render_pass_), "vkCreateRenderPass");
 
-  VkDescriptorSetLayoutBinding binding{};
-  binding.binding = 0;
-  binding.descriptorType = VK_DESCRIPTOR_TYPE_STORAGE_BUFFER;
-  binding.descriptorCount = 1;
-  binding.stageFlags = VK_SHADER_STAGE_VERTEX_BIT;
+  // Binding 0: the cells (vertex stage); binding 1: the compensated cells' materials (fragment).
+  VkDescriptorSetLayoutBinding bindings[2] = {};
+  for (uint32_t b = 0; b < 2; ++b) {
+    bindings[b].binding = b;
+    bindings[b].descriptorType = VK_DESCRIPTOR_TYPE_STORAGE_BUFFER;
+    bindings[b].descriptorCount = 1;
+    bindings[b].stageFlags = b == 0 ? VK_SHADER_STAGE_VERTEX_BIT : VK_SHADER_STAGE_FRAGMENT_BIT;
+  }
   VkDescriptorSetLayoutCreateInfo sl{};
   sl.sType = VK_STRUCTURE_TYPE_DESCRIPTOR_SET_LAYOUT_CREATE_INFO;
-  sl.bindingCount = 1;
-  sl.pBindings = &binding;
+  sl.bindingCount = 2;
+  sl.pBindings = bindings;
   vk_check(vkCreateDescriptorSetLayout(dev, &sl, nullptr, &set_layout_), "vkCreateDescriptorSetLayout");
   VkPushConstantRange range{VK_SHADER_STAGE_VERTEX_BIT | VK_SHADER_STAGE_FRAGMENT_BIT, 0, sizeof(gpu_scene)};
   VkPipelineLayoutCreateInfo pl{};
@@ -178,7 +181,7 @@ sphere_renderer::sphere_renderer(const vk_context& ctx, VkFormat format, VkImage
   }
   for (VkShaderModule m : {sv, sf, tv, tf}) vkDestroyShaderModule(dev, m, nullptr);
 
-  VkDescriptorPoolSize ps{VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, 1};
+  VkDescriptorPoolSize ps{VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, 2};
   VkDescriptorPoolCreateInfo dp{};
   dp.sType = VK_STRUCTURE_TYPE_DESCRIPTOR_POOL_CREATE_INFO;
   dp.maxSets = 1;
@@ -196,6 +199,7 @@ sphere_renderer::sphere_renderer(const vk_context& ctx, VkFormat format, VkImage
 sphere_renderer::~sphere_renderer() {
   VkDevice dev = ctx_.device();
   ctx_.destroy(cells_);
+  ctx_.destroy(materials_);
   ctx_.destroy(text_);
   if (pool_) vkDestroyDescriptorPool(dev, pool_, nullptr);
   if (text_pipeline_) vkDestroyPipeline(dev, text_pipeline_, nullptr);
@@ -205,22 +209,28 @@ sphere_renderer::~sphere_renderer() {
   if (render_pass_) vkDestroyRenderPass(dev, render_pass_, nullptr);
 }
 
-void sphere_renderer::set_cells(const std::vector<gpu_cell>& cells) {
-  const VkDeviceSize bytes = std::max<VkDeviceSize>(1, cells.size()) * sizeof(gpu_cell);
-  if (!cells_.buffer || cells_.size < bytes) {
-    ctx_.destroy(cells_);
-    cells_ = ctx_.make_buffer(bytes, VK_BUFFER_USAGE_STORAGE_BUFFER_BIT, true);
-    VkDescriptorBufferInfo bi{cells_.buffer, 0, VK_WHOLE_SIZE};
+void sphere_renderer::upload(vk_buffer& buffer, uint32_t binding, const void* data, VkDeviceSize bytes) {
+  // At least one element's worth, so that the binding is valid also when nothing uses it.
+  const VkDeviceSize size = std::max<VkDeviceSize>(bytes, sizeof(sb::gpu_energy_material));
+  if (!buffer.buffer || buffer.size < size) {
+    ctx_.destroy(buffer);
+    buffer = ctx_.make_buffer(size, VK_BUFFER_USAGE_STORAGE_BUFFER_BIT, true);
+    VkDescriptorBufferInfo bi{buffer.buffer, 0, VK_WHOLE_SIZE};
     VkWriteDescriptorSet w{};
     w.sType = VK_STRUCTURE_TYPE_WRITE_DESCRIPTOR_SET;
     w.dstSet = set_;
-    w.dstBinding = 0;
+    w.dstBinding = binding;
     w.descriptorCount = 1;
     w.descriptorType = VK_DESCRIPTOR_TYPE_STORAGE_BUFFER;
     w.pBufferInfo = &bi;
     vkUpdateDescriptorSets(ctx_.device(), 1, &w, 0, nullptr);
   }
-  if (!cells.empty()) std::memcpy(cells_.mapped, cells.data(), cells.size() * sizeof(gpu_cell));
+  if (bytes > 0) std::memcpy(buffer.mapped, data, static_cast<std::size_t>(bytes));
+}
+
+void sphere_renderer::set_cells(const std::vector<gpu_cell>& cells, const std::vector<sb::gpu_energy_material>& materials) {
+  upload(cells_, 0, cells.data(), cells.size() * sizeof(gpu_cell));
+  upload(materials_, 1, materials.data(), materials.size() * sizeof(sb::gpu_energy_material));
   cell_count_ = static_cast<uint32_t>(cells.size());
 }
 

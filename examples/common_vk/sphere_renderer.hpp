@@ -23,9 +23,10 @@ class sphere_renderer {
   VkRenderPass render_pass() const { return render_pass_; }
   bool encodes_srgb() const { return encode_srgb_; }
 
-  // Uploads the spheres (the buffer grows when needed). Call only while no frame that reads them
-  // is in flight.
-  void set_cells(const std::vector<gpu_cell>& cells);
+  // Uploads the spheres and, for compensated cells, their materials in cell order (make_materials;
+  // empty when no cell is compensated). The buffers grow when needed. Call only while no frame
+  // that reads them is in flight.
+  void set_cells(const std::vector<gpu_cell>& cells, const std::vector<sb::gpu_energy_material>& materials);
   // Replaces the overlay text (drawn after the spheres); same rule as set_cells.
   void set_text(const std::vector<label>& labels, const std::uint8_t rgb[3]);
 
@@ -34,6 +35,9 @@ class sphere_renderer {
               const gpu_scene& scene) const;
 
  private:
+  // Copies bytes into buffer (made or grown as needed, then bound at `binding` of the set).
+  void upload(vk_buffer& buffer, uint32_t binding, const void* data, VkDeviceSize bytes);
+
   const vk_context& ctx_;
   bool encode_srgb_;
   VkRenderPass render_pass_ = VK_NULL_HANDLE;
@@ -44,6 +48,7 @@ class sphere_renderer {
   VkDescriptorPool pool_ = VK_NULL_HANDLE;
   VkDescriptorSet set_ = VK_NULL_HANDLE;
   vk_buffer cells_;
+  vk_buffer materials_;
   uint32_t cell_count_ = 0;
   vk_buffer text_;
   uint32_t text_vertices_ = 0;

@@ -245,10 +245,12 @@ pixel_hit sphere_at(const grid_layout& g, int x, int y) {
   return h;
 }
 
-glm::vec3 direct_radiance(sb::model m, sb::energy_form form, const glm::vec3& N, const glm::vec3& L, float n,
-                          float coef) {
+glm::vec3 direct_radiance(sb::model m, sb::energy_form form, const sb::energy_material<double>* material,
+                          const glm::vec3& N, const glm::vec3& L, float n, float coef) {
   const glm::vec3 V(0.0f, 0.0f, 1.0f);
-  const float f = sb::brdf(m, form, N, L, V, n, coef);
+  const float f = material != nullptr
+                      ? static_cast<float>(sb::brdf(*material, glm::dvec3(N), glm::dvec3(L), glm::dvec3(V)))
+                      : sb::brdf(m, form, N, L, V, n, coef);
   float NoL = glm::dot(N, L);
   NoL = NoL > 0.0f ? NoL : 0.0f;
   const float fNoL = f * NoL;
@@ -291,7 +293,7 @@ namespace {
 
 std::string caption(const options& o, const glm::vec3& L) {
   char buf[200];
-  if (o.kind == scene::spheres) return sbrdf_example::scene_caption(L, o.exposure, o.energy.form, o.energy.conserving);
+  if (o.kind == scene::spheres) return sbrdf_example::scene_caption(L, o.exposure, o.energy);
   if (o.false_color) {
     std::snprintf(buf, sizeof buf, "furnace, %d spp %s: blue loss, red gain, full at %g",
                   o.spp, sampling_name(o.sampler), static_cast<double>(o.false_color_range));
@@ -365,8 +367,8 @@ image render(const options& opts, const std::function<void(int, int)>& progress)
       const std::size_t i = static_cast<std::size_t>(y) * static_cast<std::size_t>(o.width) + static_cast<std::size_t>(x);
       img.inside[i] = 1;
       if (!furnace) {
-        img.radiance[i] = direct_radiance(c.model, o.energy.form, h.N, L, static_cast<float>(c.n),
-                                          static_cast<float>(c.coef));
+        img.radiance[i] = direct_radiance(c.model, o.energy.form, o.energy.compensated ? &c.material : nullptr, h.N, L,
+                                          static_cast<float>(c.n), static_cast<float>(c.coef));
         continue;
       }
       const glm::dvec3 N = furnace_normal(h.N);

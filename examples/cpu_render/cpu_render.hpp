@@ -123,9 +123,9 @@ struct pixel_hit {
 pixel_hit sphere_at(const grid_layout& g, int x, int y);
 
 // Direct-light radiance of the spheres scene in energy form `form`, in float like the GLSL twin
-// (L unit, V = (0, 0, 1)).
-glm::vec3 direct_radiance(sb::model m, sb::energy_form form, const glm::vec3& N, const glm::vec3& L, float n,
-                          float coef);
+// (L unit, V = (0, 0, 1)); with a (compensated) material, its BRDF instead, in double.
+glm::vec3 direct_radiance(sb::model m, sb::energy_form form, const sb::energy_material<double>* material,
+                          const glm::vec3& N, const glm::vec3& L, float n, float coef);
 
 // Monte Carlo estimate of one furnace pixel: mean of the sample weights f (N.L) / pdf and its
 // standard error sqrt(s^2 / spp) (s^2 the unbiased sample variance).

@@ -107,7 +107,7 @@ int run(int argc, char** argv) {
   std::string form = "plain";
   app.add_option("--form", form, "Energy form, " + sb::energy_form_names() + " (default plain)")
       ->check(CLI::IsMember(forms));
-  app.add_flag("--compensated", o.energy.compensated, "Furnace: add the Kulla-Conty compensation lobe");
+  app.add_flag("--compensated", o.energy.compensated, "Add the Kulla-Conty compensation lobe");
   app.add_option("--spp", o.spp, "Furnace: samples per pixel (default 256)");
   app.add_option("--seed", o.seed, "Furnace: seed of the per-pixel generators (default 1)");
   app.add_option("--sampling", sampler,
@@ -167,9 +167,6 @@ int run(int argc, char** argv) {
   o.energy.conserving = method == sb::conserving_method_name;
   o.method = o.energy.conserving ? sb::norm_method::exact : *sb::find_method(method);
   o.energy.form = *sb::find_energy_form(form);
-  if (!furnace && o.energy.compensated)
-    throw bad_input{"--compensated needs --scene furnace (the spheres scene is render_spheres' picture, and the "
-                    "fitted albedo behind the compensation has no GLSL twin yet)"};
   o.sampler = sampler == "brdf" ? cpu_render::sampling::brdf
               : sampler == "mis" ? cpu_render::sampling::mis
                                  : cpu_render::sampling::cosine;

@@ -31,7 +31,8 @@ ex::rgba_image render(const ex::vk_context& ctx, const ex::scene_settings& s, co
   const VkFormat format = VK_FORMAT_R8G8B8A8_UNORM;
   const uint32_t w = static_cast<uint32_t>(s.width), h = static_cast<uint32_t>(s.height);
   ex::sphere_renderer renderer(ctx, format, VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL, true);
-  renderer.set_cells(ex::make_cells(g, s.models, s.ns, s.form, s.conserving));
+  const std::vector<ex::gpu_cell> cells = ex::make_cells(g, s.models, s.ns, s.energy);
+  renderer.set_cells(cells, ex::make_materials(cells, s.energy));
 
   ex::vk_image target =
       ctx.make_image(w, h, format, VK_IMAGE_USAGE_COLOR_ATTACHMENT_BIT | VK_IMAGE_USAGE_TRANSFER_SRC_BIT);
@@ -120,7 +121,7 @@ int main(int argc, char** argv) {
     ex::rgba_image image = render(ctx, s, g);
     if (s.labels) {
       for (const ex::label& l : ex::grid_labels(g, s.models, s.ns)) ex::draw_label(image, l, ex::label_rgb8.data());
-      ex::draw_label(image, ex::caption_label(g, ex::scene_caption(s.light, s.exposure, s.form, s.conserving)), ex::label_rgb8.data());
+      ex::draw_label(image, ex::caption_label(g, ex::scene_caption(s.light, s.exposure, s.energy)), ex::label_rgb8.data());
     }
     ex::write_png(out, image);
     const double ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();

@@ -83,10 +83,11 @@ label caption_label(const grid_layout& g, const std::string& text, const label_s
   return {text, static_cast<float>(4 * g.text_scale), static_cast<float>(g.height - g.bottom + 3 * g.text_scale), s};
 }
 
-std::string scene_caption(const glm::vec3& l, float exposure, sb::energy_form form, bool conserving) {
+std::string scene_caption(const glm::vec3& l, float exposure, const sb::energy_options& energy) {
   std::string material;
-  if (form != sb::energy_form::plain) material += ", " + std::string(sb::energy_form_name(form)) + " form";
-  if (conserving) material += ", conserving";
+  if (energy.form != sb::energy_form::plain) material += ", " + std::string(sb::energy_form_name(energy.form)) + " form";
+  if (energy.conserving) material += ", conserving";
+  if (energy.compensated) material += ", compensated";
   char buf[200];
   std::snprintf(buf, sizeof buf, "light (%.2f, %.2f, %.2f), exposure %g%s, Reinhard x/(1+x), sRGB",
                 static_cast<double>(l.x), static_cast<double>(l.y), static_cast<double>(l.z),

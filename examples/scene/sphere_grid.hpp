@@ -9,7 +9,7 @@
 // Shading lives with each program: spheres.frag and its C++ twin shade() (common_vk/scene.hpp),
 // and cpu_render's direct light and white furnace.
 
-#include <schlickbrdf/energy_form.hpp>
+#include <schlickbrdf/compensation.hpp>
 #include <schlickbrdf/models.hpp>
 
 #include <glm/vec3.hpp>
@@ -80,9 +80,9 @@ std::vector<label> grid_labels(const grid_layout& layout, const std::vector<sb::
                                const std::vector<float>& ns, const label_style& style = {});
 // One line in the bottom margin.
 label caption_label(const grid_layout& layout, const std::string& text, const label_style& style = {});
-// "light (-0.41, 0.49, 0.77), exposure 1, Reinhard x/(1+x), sRGB", with ", neumann form" and
-// ", conserving" after the exposure where the scene uses them.
-std::string scene_caption(const glm::vec3& unit_light, float exposure, sb::energy_form form, bool conserving);
+// "light (-0.41, 0.49, 0.77), exposure 1, Reinhard x/(1+x), sRGB", with ", neumann form",
+// ", conserving" and ", compensated" after the exposure where the scene uses them.
+std::string scene_caption(const glm::vec3& unit_light, float exposure, const sb::energy_options& energy);
 
 // sRGB OETF (IEC 61966-2-1) of a linear value, clamped to [0, 1] (float: the shader's operations).
 template <class T>

@@ -325,8 +325,8 @@ void upload(view_state& s, ex::sphere_renderer& r, VkExtent2D extent) {
   const auto cols = s.cols();
   s.layout = ex::make_layout(static_cast<int>(extent.width), static_cast<int>(extent.height),
                              static_cast<int>(rows.size()), static_cast<int>(cols.size()));
-  const std::vector<ex::gpu_cell> cells = ex::make_cells(s.layout, rows, cols, s.grid.form, s.grid.conserving);
-  r.set_cells(cells);
+  const std::vector<ex::gpu_cell> cells = ex::make_cells(s.layout, rows, cols, s.grid.energy);
+  r.set_cells(cells, ex::make_materials(cells, s.grid.energy));
   std::vector<ex::label> labels = ex::grid_labels(s.layout, rows, cols);
   // The top-left corner holds coef (or "grid"), the bottom margin the light, exposure and keys;
   // each at the layout's text scale where it fits, else at scale 1, so that no text ever covers a

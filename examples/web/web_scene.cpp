@@ -26,7 +26,7 @@ nlohmann::json scene_json(const ex::scene_settings& s) {
   const ex::grid_layout g = ex::make_layout(s.width, s.height, static_cast<int>(s.models.size()),
                                             static_cast<int>(s.ns.size()));
   nlohmann::json cells = nlohmann::json::array();
-  for (const ex::gpu_cell& c : ex::make_cells(g, s.models, s.ns, s.form, s.conserving))
+  for (const ex::gpu_cell& c : ex::make_cells(g, s.models, s.ns, s.energy))
     cells.push_back({{"center", {c.center[0], c.center[1]}},
                      {"radius", c.radius},
                      {"model", c.model},
@@ -58,6 +58,12 @@ int main(int argc, char** argv) {
   ex::scene_settings s;
   try {
     s = ex::finish_scene(raw, defaults);
+    // The compensated material is 680 bytes a sphere, read from a storage buffer, which WebGL2 lacks.
+    if (s.energy.compensated)
+      throw std::invalid_argument("--compensated: the WebGL2 page has no storage buffers for the materials "
+                                  "(render_spheres and the viewer take it)");
+    // The grid must fit (scene_json lays it out): an image too small for it is bad input too.
+    ex::make_layout(s.width, s.height, static_cast<int>(s.models.size()), static_cast<int>(s.ns.size()));
   } catch (const std::invalid_argument& e) {
     std::fprintf(stderr, "sbrdf_web_scene: %s\n", e.what());
     return ex::exit_usage;

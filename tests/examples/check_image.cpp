@@ -19,6 +19,7 @@
 #include <cstdlib>
 #include <exception>
 #include <iostream>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -105,7 +106,7 @@ int check_pixels(const std::string& path, const ex::scene_settings& s, const pix
   }
   const ex::grid_layout g = ex::make_layout(s.width, s.height, static_cast<int>(s.models.size()),
                                             static_cast<int>(s.ns.size()));
-  const std::vector<ex::gpu_cell> cells = ex::make_cells(g, s.models, s.ns, s.form, s.conserving);
+  const std::vector<ex::gpu_cell> cells = ex::make_cells(g, s.models, s.ns, s.energy);
   std::array<long, 4> hist{};  // |GPU - float twin| = 0, 1, 2, >2 levels
   long checked = 0, background = 0, background_bad = 0, silhouette = 0, failures = 0;
   int max_twin = 0, max_double = 0;
@@ -113,6 +114,15 @@ int check_pixels(const std::string& path, const ex::scene_settings& s, const pix
     const ex::gpu_cell& c = cells[ci];
     const float coef_f = ex::cell_coef<float>(c);
     const double coef_d = ex::cell_coef<double>(c);
+    // A compensated cell: the material the GPU got (float) and its double reference.
+    std::optional<sb::energy_material<float>> mat_f;
+    std::optional<sb::energy_material<double>> mat_d;
+    if (c.compensated != 0) {
+      mat_f = ex::cell_material<float>(c, s.energy);
+      mat_d = ex::cell_material<double>(c, s.energy);
+    }
+    const sb::energy_material<float>* pf = mat_f ? &*mat_f : nullptr;
+    const sb::energy_material<double>* pd = mat_d ? &*mat_d : nullptr;
     const int col = static_cast<int>(ci) % g.cols, row = static_cast<int>(ci) / g.cols;
     const int xa = g.x0 + col * g.cell, ya = g.y0 + row * g.cell;
     long in_this = 0;
@@ -120,7 +130,7 @@ int check_pixels(const std::string& path, const ex::scene_settings& s, const pix
     for (int y = ya; y < ya + g.cell; ++y)
       for (int x = xa; x < xa + g.cell; ++x) {
         const std::uint8_t* p = img.at(x, y);
-        const ex::shaded<float> f = ex::shade<float>(c, coef_f, s.light, s.exposure, x, y);
+        const ex::shaded<float> f = ex::shade<float>(c, coef_f, pf, s.light, s.exposure, x, y);
         if (std::abs(static_cast<double>(f.rr) - 1.0) < kSilhouetteBand) {
           ++silhouette;
           continue;
@@ -134,7 +144,7 @@ int check_pixels(const std::string& path, const ex::scene_settings& s, const pix
             }
           continue;
         }
-        const ex::shaded<double> d = ex::shade<double>(c, coef_d, s.light, s.exposure, x, y);
+        const ex::shaded<double> d = ex::shade<double>(c, coef_d, pd, s.light, s.exposure, x, y);
         ++checked;
         ++in_this;
         for (int k = 0; k < 3; ++k) {
@@ -153,7 +163,7 @@ int check_pixels(const std::string& path, const ex::scene_settings& s, const pix
     const double expected = 3.14159265358979 * double(c.radius) * double(c.radius);
     const bool ok = worst <= rules.tolerance_levels && double(in_this) >= kMinCoverage * expected;
     if (!ok && ++failures <= kMaxFailuresShown) {
-      const ex::shaded<float> f = ex::shade<float>(c, coef_f, s.light, s.exposure, wx, wy);
+      const ex::shaded<float> f = ex::shade<float>(c, coef_f, pf, s.light, s.exposure, wx, wy);
       const std::uint8_t* p = img.at(wx, wy);
       std::printf("FAIL: %s n=%g: %ld pixels (expected ~%.0f), worst %d levels at (%d,%d): GPU %d %d %d, C++ %d %d %d\n",
                   sb::info(static_cast<sb::model>(c.model)).name, double(c.n), in_this, expected, worst, wx, wy, p[0], p[1], p[2],
@@ -189,7 +199,7 @@ int compare(const std::string& shot_path, const std::string& ref_path, const ex:
   }
   const ex::grid_layout g = ex::make_layout(s.width, s.height, static_cast<int>(s.models.size()),
                                             static_cast<int>(s.ns.size()));
-  const std::vector<ex::gpu_cell> cells = ex::make_cells(g, s.models, s.ns, s.form, s.conserving);
+  const std::vector<ex::gpu_cell> cells = ex::make_cells(g, s.models, s.ns, s.energy);
   double sum = 0;
   long values = 0;
   int max_diff = 0, mx = 0, my = 0;
@@ -198,7 +208,7 @@ int compare(const std::string& shot_path, const std::string& ref_path, const ex:
     const int y0 = static_cast<int>(c.center[1] - c.radius) - 1, y1 = static_cast<int>(c.center[1] + c.radius) + 1;
     for (int y = std::max(0, y0); y <= std::min(s.height - 1, y1); ++y)
       for (int x = std::max(0, x0); x <= std::min(s.width - 1, x1); ++x) {
-        const ex::shaded<float> f = ex::shade<float>(c, 1.0f, s.light, s.exposure, x, y);
+        const ex::shaded<float> f = ex::shade<float>(c, 1.0f, nullptr, s.light, s.exposure, x, y);
         if (!f.inside || std::abs(double(f.rr) - 1.0) < kSilhouetteBand) continue;
         for (int k = 0; k < 3; ++k) {
           const int d = std::abs(int(shot.at(x, y)[k]) - int(ref.at(x, y)[k]));

@@ -11,10 +11,11 @@ file(MAKE_DIRECTORY "${WORK_DIR}")
 
 # 1: every model at the default n and light; 2: render_spheres' own second case (three models,
 #    a grazing light, a bright exposure, n off the defaults, the Neumann form with the conserving
-#    normalization); 3: the default size.
+#    normalization); 3: compensated conserving materials; 4: the default size.
 set(_cases
   "--size|320x400"
   "--size|300x180|--models|modified_schlick,blinn_phong,gaussian_half|--n|1.5,7,33.3,400|--light|1,0.2,0.3|--exposure|4|--form|neumann|--norm|conserving"
+  "--size|260x160|--models|phong,lyon_half,kuijk_blake|--n|0.3,5,80|--light|-0.2,0.9,0.4|--form|neumann|--norm|conserving|--compensated"
   "")
 set(_i 0)
 foreach(_case IN LISTS _cases)

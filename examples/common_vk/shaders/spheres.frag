@@ -18,6 +18,14 @@ layout(location = 2) flat in int v_model;
 layout(location = 3) flat in float v_n;
 layout(location = 4) flat in float v_coef;
 layout(location = 5) flat in int v_form;
+layout(location = 6) flat in int v_cell;
+layout(location = 7) flat in int v_compensated;
+
+// The compensated cells' materials, one per cell (C++ gpu_energy_material, made by the host:
+// sbrdf_example::make_materials); not read for the other cells.
+layout(std430, set = 0, binding = 1) readonly buffer Materials {
+  sbrdf_energy_material materials[];
+};
 
 layout(location = 0) out vec4 out_color;
 
@@ -39,7 +47,8 @@ void main() {
   const vec3 V = vec3(0.0, 0.0, 1.0);
   vec3 L = scene.light_dir.xyz;
 
-  float f = sbrdf_brdf_vec(v_model, v_form, N, L, V, v_n, v_coef);
+  float f = v_compensated != 0 ? sbrdf_brdf_vec(materials[v_cell], N, L, V)
+                               : sbrdf_brdf_vec(v_model, v_form, N, L, V, v_n, v_coef);
   SBRDF_PRECISE float NoL = dot(N, L);
   NoL = NoL > 0.0 ? NoL : 0.0;
   SBRDF_PRECISE vec3 radiance = scene.light_color.rgb * (f * NoL) + scene.ambient.rgb;

@@ -13,6 +13,8 @@ layout(location = 2) flat out int v_model;
 layout(location = 3) flat out float v_n;
 layout(location = 4) flat out float v_coef;
 layout(location = 5) flat out int v_form;
+layout(location = 6) flat out int v_cell;         // the cell's index: its material in spheres.frag
+layout(location = 7) flat out int v_compensated;
 
 const vec2 corners[6] = vec2[](vec2(-1.0, -1.0), vec2(1.0, -1.0), vec2(1.0, 1.0),
                                vec2(-1.0, -1.0), vec2(1.0, 1.0), vec2(-1.0, 1.0));
@@ -28,4 +30,6 @@ void main() {
   v_n = c.n;
   v_coef = c.coef_scale * sbrdf_norm(c.model, c.n);
   v_form = c.form;
+  v_cell = gl_InstanceIndex;
+  v_compensated = c.compensated;
 }

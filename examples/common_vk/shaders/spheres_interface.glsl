@@ -2,7 +2,8 @@
 // C++ side: struct gpu_cell and struct gpu_scene in examples/common_vk/scene.hpp.
 
 // One sphere: centre and radius in framebuffer pixels (y down), model id, specularity n, energy
-// form, and the scale of its coefficient (1, or the conserving scale the host computed).
+// form, the scale of its coefficient (1, or the conserving scale the host computed), and whether
+// it is shaded with its compensated material (spheres.frag's binding 1, one per cell).
 struct Cell {
   vec2 center;
   float radius;
@@ -10,7 +11,7 @@ struct Cell {
   float n;
   int form;   // SBRDF_ENERGY_FORM_*
   float coef_scale;
-  float pad0;
+  int compensated;
 };
 
 layout(std430, set = 0, binding = 0) readonly buffer Cells {
