@@ -18,9 +18,9 @@
 #include "schlickbrdf/fast_norm.glsl"
 #include "schlickbrdf/models.glsl"
 #include "schlickbrdf/energy_form.glsl"
+#include "schlickbrdf/sampling.glsl"
 #include "schlickbrdf/albedo_fit.glsl"
 #include "schlickbrdf/compensation.glsl"
-#include "schlickbrdf/sampling.glsl"
 #include "schlickbrdf/ggx.glsl"
 #include "schlickbrdf/conversion.glsl"
 

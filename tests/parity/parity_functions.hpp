@@ -215,6 +215,7 @@ template <class T>
 T parity_eval_materials(int fn, const float* a) {
   const T NoL = as_input<T>(a[0]), NoV = as_input<T>(a[1]), LoV = as_input<T>(a[2]);
   switch (fn) {
+    case SBRDF_PARITY_MATERIAL_PDF: return pdf(parity_material<T>(a + 9), as_vec3<T>(a), as_vec3<T>(a + 3), as_vec3<T>(a + 6));
     case SBRDF_PARITY_COLUMN_ALBEDO: return column_albedo(parity_column<T>(a + 1), NoL);
     case SBRDF_PARITY_COMPENSATION_BRDF: return compensation_brdf(parity_material<T>(a + 3), NoL, NoV);
     case SBRDF_PARITY_MATERIAL_BRDF: return brdf(parity_material<T>(a + 3), NoL, NoV, LoV);

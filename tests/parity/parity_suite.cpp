@@ -1006,6 +1006,9 @@ std::vector<function_case> material_cases(const suite_size& z) {
                 kAll, kMaterialStride, kMaterialEdges),
       make_case(SBRDF_PARITY_MATERIAL_BRDF_VEC, "brdf(material, N, L, V)", group::materials, 9 + kMaterialArity,
                 share(vec_material_inputs(z)), kAll, kMaterialStride, kMaterialEdges),
+      make_case(SBRDF_PARITY_MATERIAL_PDF, "pdf(material, N, V, L)", group::materials, 9 + kMaterialArity,
+                share(vec_material_inputs(z)), kSampling, kMaterialStride, kMaterialEdges),
+
   };
 }
 

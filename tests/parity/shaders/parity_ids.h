@@ -57,6 +57,7 @@
 #define SBRDF_PARITY_COMPENSATION_BRDF 86
 #define SBRDF_PARITY_MATERIAL_BRDF 87
 #define SBRDF_PARITY_MATERIAL_BRDF_VEC 88  // brdf(material, N, L, V): N, L, V, then the material
+#define SBRDF_PARITY_MATERIAL_PDF 93       // pdf(material, N, V, L): N, V, L, then the material
 
 // Vector wrappers (vector.hpp / models.glsl): parity_vec.comp
 #define SBRDF_PARITY_BRDF_VEC 90

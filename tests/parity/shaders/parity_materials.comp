@@ -1,7 +1,7 @@
 #version 450
 // GLSL parity suite, group "materials": the albedo column of a material (sbrdf_column_albedo) and
 // the energy-correct material's BRDF (sbrdf_compensation_brdf, sbrdf_brdf(material, ...),
-// sbrdf_brdf_vec(material, ...)). A row: mu and an albedo column, or NoL, NoV, LoV (N, L, V for the
+// sbrdf_brdf_vec(material, ...)) and its sampling density (sbrdf_pdf_vec(material, ...)). A row: mu and an albedo column, or NoL, NoV, LoV (N, L, V for the
 // vector form) and a material (parity_io.glsl's parity_column, parity_material). Its own shader:
 // the material locals (680 bytes) made lavapipe 4x slower on every case of the brdf group's.
 // C++ twin: parity_eval_materials() in tests/parity/parity_functions.hpp.
@@ -16,6 +16,7 @@ float parity_eval(uint fn, uint i) {
     case SBRDF_PARITY_COMPENSATION_BRDF: return sbrdf_compensation_brdf(parity_material(i, 3u), arg(i, 0u), arg(i, 1u));
     case SBRDF_PARITY_MATERIAL_BRDF: return sbrdf_brdf(parity_material(i, 3u), arg(i, 0u), arg(i, 1u), arg(i, 2u));
     case SBRDF_PARITY_MATERIAL_BRDF_VEC: return sbrdf_brdf_vec(parity_material(i, 9u), varg(i, 0u), varg(i, 3u), varg(i, 6u));
+    case SBRDF_PARITY_MATERIAL_PDF: return sbrdf_pdf_vec(parity_material(i, 9u), varg(i, 0u), varg(i, 3u), varg(i, 6u));
     default: break;
   }
   return parity_unknown();
