@@ -33,21 +33,39 @@ function program(gl, vs, fs) {
   return p;
 }
 
-// Per-instance attributes: center (2), radius, model, n, form, coef_scale (floats; the ids exact).
+// Per-instance attributes: center (2), radius, model, n, form, coef_scale, compensated (floats; the
+// ids exact).
 function instances(gl, prog, cells) {
-  const data = new Float32Array(cells.length * 7);
-  cells.forEach((c, i) => data.set([c.center[0], c.center[1], c.radius, c.model, c.n, c.form, c.coef_scale], 7 * i));
+  const data = new Float32Array(cells.length * 8);
+  cells.forEach((c, i) =>
+    data.set([c.center[0], c.center[1], c.radius, c.model, c.n, c.form, c.coef_scale, c.compensated], 8 * i));
   const buf = gl.createBuffer();
   gl.bindBuffer(gl.ARRAY_BUFFER, buf);
   gl.bufferData(gl.ARRAY_BUFFER, data, gl.STATIC_DRAW);
   const attrs = [["a_center", 2, 0], ["a_radius", 1, 2], ["a_model", 1, 3], ["a_n", 1, 4], ["a_form", 1, 5],
-    ["a_coef_scale", 1, 6]];
+    ["a_coef_scale", 1, 6], ["a_compensated", 1, 7]];
   for (const [name, size, offset] of attrs) {
     const loc = gl.getAttribLocation(prog, name);
     gl.enableVertexAttribArray(loc);
-    gl.vertexAttribPointer(loc, size, gl.FLOAT, false, 28, 4 * offset);
+    gl.vertexAttribPointer(loc, size, gl.FLOAT, false, 32, 4 * offset);
     gl.vertexAttribDivisor(loc, 1);
   }
+}
+
+// The compensated cells' materials (scene.json "material": 170 floats) as an RGBA32F texture, one
+// row per cell, read with texelFetch by spheres.frag (a 1 x 1 texture when no cell has one).
+const MATERIAL_TEXELS = 43;  // ceil(170 / 4)
+function materials(gl, prog, cells) {
+  const rows = cells.some((c) => c.material) ? cells.length : 1;
+  const data = new Float32Array(MATERIAL_TEXELS * 4 * rows);
+  cells.forEach((c, i) => { if (c.material) data.set(c.material, MATERIAL_TEXELS * 4 * i); });
+  const tex = gl.createTexture();
+  gl.activeTexture(gl.TEXTURE0);
+  gl.bindTexture(gl.TEXTURE_2D, tex);
+  gl.texParameteri(gl.TEXTURE_2D, gl.TEXTURE_MIN_FILTER, gl.NEAREST);
+  gl.texParameteri(gl.TEXTURE_2D, gl.TEXTURE_MAG_FILTER, gl.NEAREST);
+  gl.texImage2D(gl.TEXTURE_2D, 0, gl.RGBA32F, MATERIAL_TEXELS, rows, 0, gl.RGBA, gl.FLOAT, data);
+  gl.uniform1i(gl.getUniformLocation(prog, "u_materials"), 0);
 }
 
 function draw(gl, prog, scene) {
@@ -63,6 +81,7 @@ function draw(gl, prog, scene) {
   gl.uniform4f(u("u_light_color"), ...scene.light_color, scene.exposure);
   gl.uniform3fv(u("u_ambient"), scene.ambient);
   instances(gl, prog, scene.cells);
+  materials(gl, prog, scene.cells);
   gl.drawArraysInstanced(gl.TRIANGLES, 0, 6, scene.cells.length);
   gl.finish();
 }

@@ -8,6 +8,7 @@ in float a_model;  // SBRDF_MODEL_* as an exact float
 in float a_n;
 in float a_form;        // SBRDF_ENERGY_FORM_* as an exact float
 in float a_coef_scale;  // 1, or the conserving scale the host computed
+in float a_compensated; // 1: shade with the cell's material (spheres.frag's texture row)
 uniform vec2 u_viewport;  // canvas size in pixels
 
 flat out vec2 v_center;
@@ -16,6 +17,8 @@ flat out int v_model;
 flat out float v_n;
 flat out float v_coef;
 flat out int v_form;
+flat out int v_cell;
+flat out int v_compensated;
 
 void main() {
   // The quad's corners from gl_VertexID (two triangles), one pixel more than the radius so that
@@ -31,4 +34,6 @@ void main() {
   v_n = a_n;
   v_coef = a_coef_scale * sbrdf_norm(v_model, a_n);
   v_form = int(a_form);
+  v_cell = gl_InstanceID;
+  v_compensated = int(a_compensated);
 }

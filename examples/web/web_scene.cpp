@@ -3,7 +3,9 @@
 // twins (schlickbrdf_all.glsl), and coef = sbrdf_norm(model, n) is evaluated in its vertex shader.
 //
 //   sbrdf_web_scene --out site/scene.json [--size WxH] [--models a,b] [--n 2,10] [--light x,y,z]
-//                   [--exposure E]
+//                   [--exposure E] [--form F] [--norm conserving] [--compensated]
+// A compensated cell carries its material (gpu_energy_material as 170 floats), which the page
+// puts in a float texture, one row per cell (WebGL2 has no storage buffers).
 // The options are render_spheres' (examples/common_vk/scene_cli.hpp), so the layout and every
 // cell are those render_spheres would draw; no labels (the page draws no text). Exit 0, or 2 with
 // one line on stderr for bad options.
@@ -19,20 +21,38 @@
 #include "scene_cli.hpp"
 
 namespace ex = sbrdf_example;
+namespace sb = schlickbrdf;
 
 namespace {
+
+// A compensated cell's material as the page's texture row holds it: gpu_energy_material's members
+// in order, as floats (the ids and the node count exactly).
+std::vector<float> material_floats(const sb::gpu_energy_material& m) {
+  std::vector<float> v = {float(m.model), float(m.form), float(m.compensated), m.n, m.coef, m.albedo_scale,
+                          m.compensation_scale, float(m.count), m.width, m.y_scale};
+  v.insert(v.end(), m.y, m.y + sb::albedo_column_capacity);
+  v.insert(v.end(), m.e, m.e + sb::albedo_column_capacity);
+  return v;
+}
 
 nlohmann::json scene_json(const ex::scene_settings& s) {
   const ex::grid_layout g = ex::make_layout(s.width, s.height, static_cast<int>(s.models.size()),
                                             static_cast<int>(s.ns.size()));
   nlohmann::json cells = nlohmann::json::array();
-  for (const ex::gpu_cell& c : ex::make_cells(g, s.models, s.ns, s.energy))
-    cells.push_back({{"center", {c.center[0], c.center[1]}},
-                     {"radius", c.radius},
-                     {"model", c.model},
-                     {"n", c.n},
-                     {"form", c.form},
-                     {"coef_scale", c.coef_scale}});
+  const std::vector<ex::gpu_cell> grid = ex::make_cells(g, s.models, s.ns, s.energy);
+  const std::vector<sb::gpu_energy_material> materials = ex::make_materials(grid, s.energy);
+  for (std::size_t i = 0; i < grid.size(); ++i) {
+    const ex::gpu_cell& c = grid[i];
+    nlohmann::json cell = {{"center", {c.center[0], c.center[1]}},
+                           {"radius", c.radius},
+                           {"model", c.model},
+                           {"n", c.n},
+                           {"form", c.form},
+                           {"coef_scale", c.coef_scale},
+                           {"compensated", c.compensated}};
+    if (c.compensated != 0) cell["material"] = material_floats(materials[i]);
+    cells.push_back(cell);
+  }
   const glm::vec3 l = s.light;  // unit (finish_scene normalizes it)
   return {{"width", s.width},
           {"height", s.height},
@@ -58,10 +78,6 @@ int main(int argc, char** argv) {
   ex::scene_settings s;
   try {
     s = ex::finish_scene(raw, defaults);
-    // The compensated material is 680 bytes a sphere, read from a storage buffer, which WebGL2 lacks.
-    if (s.energy.compensated)
-      throw std::invalid_argument("--compensated: the WebGL2 page has no storage buffers for the materials "
-                                  "(render_spheres and the viewer take it)");
     // The grid must fit (scene_json lays it out): an image too small for it is bad input too.
     ex::make_layout(s.width, s.height, static_cast<int>(s.models.size()), static_cast<int>(s.ns.size()));
   } catch (const std::invalid_argument& e) {

@@ -30,11 +30,11 @@ if(TARGET sbrdf_web_scene)
   if(NOT SBRDF_CHROMIUM)
     set(SBRDF_CHROMIUM "")
   endif()
-  set(_cases "all|--size|320x200" "three|--size|300x180|--models|modified_schlick,blinn_phong,gaussian_half|--n|1.5,7,33.3,400|--light|1,0.2,0.3|--exposure|4|--form|neumann|--norm|conserving")
+  set(_cases "all|--size|320x200" "three|--size|300x180|--models|modified_schlick,blinn_phong,gaussian_half|--n|1.5,7,33.3,400|--light|1,0.2,0.3|--exposure|4|--form|neumann|--norm|conserving|--compensated")
   # Its scene tool's bad input (an image too small for the grid aborted it before).
   add_test(NAME examples.web_scene_bad_input
            COMMAND "${CMAKE_COMMAND}" "-DRENDER=$<TARGET_FILE:sbrdf_web_scene>" "-DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/webgl_bad"
-                   -DWEB=1 -P "${CMAKE_CURRENT_SOURCE_DIR}/bad_input.cmake")
+                   -P "${CMAKE_CURRENT_SOURCE_DIR}/bad_input.cmake")
   set_tests_properties(examples.web_scene_bad_input PROPERTIES LABELS examples TIMEOUT 60)
   foreach(_case IN LISTS _cases)
     string(REPLACE "|" ";" _args "${_case}")

@@ -1,8 +1,8 @@
 # ctests examples.render_spheres_bad_input and examples.viewer_bad_input: every bad command line
 # gives exit status 2, one line on stderr and nothing on stdout (no Vulkan and no display needed:
-# options are checked first). VIEWER=1 adds the viewer's own options; WEB=1 checks the WebGL2
-# page's scene tool (sbrdf_web_scene), which also refuses --compensated.
-#   cmake -DRENDER=<program> -DWORK_DIR=... [-DVIEWER=1 | -DWEB=1] -P bad_input.cmake
+# options are checked first). VIEWER=1 adds the viewer's own options; the WebGL2 page's scene
+# tool (sbrdf_web_scene) takes the common ones.
+#   cmake -DRENDER=<program> -DWORK_DIR=... [-DVIEWER=1] -P bad_input.cmake
 cmake_minimum_required(VERSION 3.20)  # script policies (CMP0007: lists keep empty elements)
 set(_cases
   "--models|no_such_model"
@@ -22,9 +22,6 @@ if(VIEWER)
   list(APPEND _cases "--screenshot|x.png" "--frames|-1" "--frames|2|--screenshot|x.png|--resize|10x10" "--resize|big")
 else()
   list(APPEND _cases "--size|200x200|--models|all,all,all,all|--n|1,2,3,4,5,6,7,8,9,10,11,12,13,14,15,16,17,18,19,20")
-endif()
-if(WEB)
-  list(APPEND _cases "--compensated")
 endif()
 foreach(_case IN LISTS _cases)
   string(REPLACE "|" ";" _args "${_case}")
