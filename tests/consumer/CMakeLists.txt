@@ -105,6 +105,11 @@ if(CONSUMER_GLSLANG)
             -o user.frag.spv "${CMAKE_CURRENT_SOURCE_DIR}/user.frag"
     DEPENDS user.frag VERBATIM)
   # [/readme]
+  # An energy-correct material from a storage buffer (README "Energy-correct materials in a shader").
+  add_custom_command(OUTPUT user_material.frag.spv
+    COMMAND "${CONSUMER_GLSLANG}" -V --target-env vulkan1.1 "-I${SCHLICKBRDF_SHADER_DIR}"
+            -o user_material.frag.spv "${CMAKE_CURRENT_SOURCE_DIR}/user_material.frag"
+    DEPENDS user_material.frag VERBATIM)
   # WebGL2 / OpenGL ES 3.00: the amalgamation after the usual mediump default.
   set(es_frag "${CMAKE_CURRENT_BINARY_DIR}/user_es300.frag")
   file(READ "${CMAKE_CURRENT_SOURCE_DIR}/user_es300_body.frag" es_body)
@@ -114,7 +119,7 @@ if(CONSUMER_GLSLANG)
     COMMAND "${CONSUMER_GLSLANG}" -D -V -e main -S frag "-I${SCHLICKBRDF_SHADER_DIR}"
             -o user_ps.spv "${CMAKE_CURRENT_SOURCE_DIR}/user_ps.hlsl"
     DEPENDS user_ps.hlsl VERBATIM)
-  add_custom_target(user_shaders ALL DEPENDS user.frag.spv user_ps.spv
+  add_custom_target(user_shaders ALL DEPENDS user.frag.spv user_material.frag.spv user_ps.spv
     COMMAND "${CONSUMER_GLSLANG}" "${gl_frag}"
     COMMAND "${CONSUMER_GLSLANG}" "${es_frag}" VERBATIM)
 else()

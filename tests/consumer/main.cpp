@@ -20,6 +20,14 @@ int main() {
   std::printf("schlickbrdf %d.%d.%d: coef(2) = %.17g, f(mirror) = %.17g\n", SCHLICKBRDF_VERSION_MAJOR,
               SCHLICKBRDF_VERSION_MINOR, SCHLICKBRDF_VERSION_PATCH, coef, f);
   bool ok = std::fabs(f - coef * 1.024) < 1e-14;
+  // [readme:gpu_material]
+  // Once per material: the physically correct options (conserving, compensated, the Neumann form
+  // for the reflect models) and the copy a shader reads as sbrdf_energy_material.
+  const sb::model m = sb::model::modified_schlick;
+  const sb::energy_material<float> mat = sb::make_energy_material(m, 50.0f, sb::physically_correct(m));
+  const sb::gpu_energy_material gpu = sb::gpu_material(mat);  // std430, 680 bytes: a storage buffer
+  // [/readme]
+  ok = ok && gpu.compensated == 1 && gpu.count == mat.column.count && gpu.coef == mat.coef;
 #if defined(CONSUMER_VENDORED_GLM)
   std::printf("built against the project's own glm::glm target\n");
 #endif
