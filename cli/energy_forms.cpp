@@ -76,7 +76,7 @@ std::vector<energy_form_row> measure_model(const sb::model_info& mi, const std::
           if (v.options.compensated && v.options.conserving) worst = std::max(worst, std::fabs(a - 1));
         }
         if (v.options.compensated)
-          rows[k].compensation_share += (1 - mat.albedo_scale * sb::fitted_average(mat.fit)) / double(ns.size());
+          rows[k].compensation_share += (1 - mat.albedo_scale * sb::column_average(mat.column)) / double(ns.size());
       }
     }
   }

@@ -123,14 +123,25 @@ albedo_fit<T> make_albedo_fit(model m, energy_form form, T n) {
   return fit;
 }
 
+namespace detail {
+
+// The incidence coordinate y of N.L = mu at lobe width `width` (y_scale = 1 / asinh((pi/2) / w)):
+// mu clamped into [0, 1] (NaN reads as 0, i.e. grazing), g = pi/2 - acos(mu) >= 0.
+template <class T>
+T albedo_fit_y_of(T mu, T width, T y_scale) {
+  const T muc = saturate(mu);
+  const T g = T(0.5) * pi_v<T> - lobe_acos(muc);
+  const T gc = g > T(0) ? g : T(0);
+  return asinh_nonnegative(gc / width) * y_scale;
+}
+
+}  // namespace detail
+
 // E(mu) of the fit: the directional albedo at N.L = mu with the model's accurate normalization.
 template <class T>
 T fitted_albedo(const albedo_fit<T>& fit, T mu) {
   const detail::albedo_fit_entry& e = *fit.entry;
-  const T muc = saturate(mu);  // NaN reads as 0
-  const T g = T(0.5) * pi_v<T> - lobe_acos(muc);
-  const T gc = g > T(0) ? g : T(0);
-  const T y = detail::asinh_nonnegative(gc / fit.width) * fit.y_scale;
+  const T y = detail::albedo_fit_y_of(mu, fit.width, fit.y_scale);
   const detail::hermite_stencil<T> sy = detail::hermite_weights(e.y, e.y_count, y);
   T sum = T(0);
   for (int a = 0; a < 4; ++a) {
@@ -173,10 +184,7 @@ albedo_column<T> make_albedo_column(const albedo_fit<T>& fit) {
 // 0, i.e. grazing, as in fitted_albedo).
 template <class T>
 T column_albedo(const albedo_column<T>& c, T mu) {
-  const T muc = saturate(mu);
-  const T g = T(0.5) * pi_v<T> - lobe_acos(muc);
-  const T gc = g > T(0) ? g : T(0);
-  const T y = detail::asinh_nonnegative(gc / c.width) * c.y_scale;
+  const T y = detail::albedo_fit_y_of(mu, c.width, c.y_scale);
   const detail::hermite_stencil<T> sy = detail::hermite_weights(c.y, c.count, y);
   return nonnegative(detail::stencil_sum(sy, c.e, c.count, 1));
 }
@@ -190,17 +198,26 @@ inline constexpr T fitted_average_rel_tol =
 // albedos: once per material, not per direction). The compensation's furnace albedo is exact to the
 // fit only when E_avg is the fit's own integral: averages tabulated per node and interpolated in n
 // were off by up to 3e-4 of the furnace where 1 - E_avg is small (narrow lobes in the Neumann form).
+namespace detail {
+
+// E_avg = 2 integral_0^1 E(mu) mu dmu of an albedo e_of(mu), by quadrature.
+template <class T, class E>
+T hemispherical_average(E&& e_of) {
+  auto e_mu = [&](T mu) { return T(2) * mu * e_of(mu); };
+  return integrate(e_mu, T(0), T(1), T(0), fitted_average_rel_tol<T>, 400, quadrature_mode::adaptive).value;
+}
+
+}  // namespace detail
+
 template <class T>
 T fitted_average(const albedo_fit<T>& fit) {
-  auto e_mu = [&](T mu) { return T(2) * mu * fitted_albedo(fit, mu); };
-  return integrate(e_mu, T(0), T(1), T(0), fitted_average_rel_tol<T>, 400, quadrature_mode::adaptive).value;
+  return detail::hemispherical_average<T>([&](T mu) { return fitted_albedo(fit, mu); });
 }
 
 // The same of the column (what a material built on it uses).
 template <class T>
 T column_average(const albedo_column<T>& c) {
-  auto e_mu = [&](T mu) { return T(2) * mu * column_albedo(c, mu); };
-  return integrate(e_mu, T(0), T(1), T(0), fitted_average_rel_tol<T>, 400, quadrature_mode::adaptive).value;
+  return detail::hemispherical_average<T>([&](T mu) { return column_albedo(c, mu); });
 }
 
 // The conserving normalization of a model in a form: <model>_norm(n) times the largest scale

@@ -627,9 +627,12 @@ std::vector<float> brdf_inputs(const suite_size& z, bool with_model) {
   return out;
 }
 
-// brdf_inputs with the energy form appended after the coefficient (before the model id when
-// with_model): plain and neumann alternating, and every eighth row a form outside the list (read
-// as plain by both twins).
+// The energy form of input row i: plain and neumann alternating, and every eighth row a form
+// outside the list (read as plain by both twins).
+float form_of_row(std::size_t i) { return float(i % 8 == 7 ? energy_form_count : int(i % 2)); }
+
+// brdf_inputs with the energy form of the row (form_of_row) appended after the coefficient (before
+// the model id when with_model).
 std::vector<float> brdf_form_inputs(const suite_size& z, bool with_model) {
   const std::vector<float> plain = brdf_inputs(z, with_model);
   const std::size_t arity = with_model ? 6 : 5;
@@ -638,7 +641,7 @@ std::vector<float> brdf_form_inputs(const suite_size& z, bool with_model) {
   for (std::size_t i = 0; i * arity < plain.size(); ++i) {
     const float* row = plain.data() + i * arity;
     out.insert(out.end(), row, row + 5);
-    out.push_back(float(i % 8 == 7 ? energy_form_count : int(i % 2)));
+    out.push_back(form_of_row(i));
     if (with_model) out.push_back(row[5]);
   }
   return out;
@@ -772,7 +775,7 @@ std::vector<float> vec_form_inputs(const suite_size& z) {
   out.reserve(plain.size() / 12 * 13);
   for (std::size_t i = 0; i * 12 < plain.size(); ++i) {
     out.insert(out.end(), plain.data() + i * 12, plain.data() + i * 12 + 12);
-    out.push_back(float(i % 8 == 7 ? energy_form_count : int(i % 2)));
+    out.push_back(form_of_row(i));
   }
   return out;
 }
