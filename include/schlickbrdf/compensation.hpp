@@ -23,8 +23,8 @@
 // xi1 picks the branch and is rescaled to [0, 1) for it, so a sample still takes two numbers.
 // The pdf is the mixture's, P pdf_lobe + (1 - P) N.L / pi, and the weight f (N.L) / pdf with f
 // the whole BRDF (base plus f_ms), so the estimator is unbiased whichever branch drew L.
-// Host code only (albedo_fit.hpp's tables). GLSL twin of the BRDF part: shaders/schlickbrdf/compensation.glsl,
-// on the material gpu_material() packs (below); the mixture sampler has no twin yet.
+// Host code only (albedo_fit.hpp's tables). GLSL twin of the BRDF, the pdf and the sampler:
+// shaders/schlickbrdf/compensation.glsl, on the material gpu_material() packs (below).
 
 #include <cmath>
 #include <cstdint>
@@ -174,13 +174,26 @@ T base_albedo(const energy_material<T>& mat, T mu) {
   return mat.albedo_scale * column_albedo(mat.column, mu);
 }
 
+namespace detail {
+
+// The Kulla-Conty lobe given the base's albedo at V, e_v = base_albedo(mat, NoV): the sampler
+// looks E(N.V) up once for its branch, its density and its weight (each lookup is a binary
+// search over the column), and gets the same bits as compensation_brdf.
+template <class T>
+T compensation_brdf_given(const energy_material<T>& mat, T NoL, T NoV, T e_v) {
+  if (!(mat.compensation_scale > T(0)) || !above_horizon(NoL, NoV)) return T(0);
+  const T li = nonnegative(T(1) - base_albedo(mat, NoL));
+  const T lo = nonnegative(T(1) - e_v);
+  return li * lo * mat.compensation_scale;
+}
+
+}  // namespace detail
+
 // The Kulla-Conty lobe alone (0 without compensation and below the horizon).
 template <class T>
 T compensation_brdf(const energy_material<T>& mat, T NoL, T NoV) {
   if (!(mat.compensation_scale > T(0)) || !above_horizon(NoL, NoV)) return T(0);
-  const T li = nonnegative(T(1) - base_albedo(mat, NoL));
-  const T lo = nonnegative(T(1) - base_albedo(mat, NoV));
-  return li * lo * mat.compensation_scale;
+  return detail::compensation_brdf_given(mat, NoL, NoV, base_albedo(mat, NoV));
 }
 
 // The material's BRDF from the three cosines: the form's BRDF plus the compensation lobe.
@@ -234,12 +247,44 @@ glm::vec<3, T, Q> cosine_direction(const glm::vec<3, T, Q>& N, T xi1, T xi2) {
   return (r * std::cos(phi)) * b1 + (r * std::sin(phi)) * b2 + z * N;
 }
 
+// The mixture's density at L for the lobe probability p.
+template <class T, glm::qualifier Q>
+T mixture_pdf_given(const energy_material<T>& mat, const glm::vec<3, T, Q>& N, const glm::vec<3, T, Q>& V,
+                    const glm::vec<3, T, Q>& L, T p) {
+  const T cosine = nonnegative(dot3(N, L)) / pi_v<T>;
+  return p * pdf(mat.m, N, V, L, mat.n) + (T(1) - p) * cosine;
+}
+
 template <class T, glm::qualifier Q>
 T mixture_pdf(const energy_material<T>& mat, const glm::vec<3, T, Q>& N, const glm::vec<3, T, Q>& V,
               const glm::vec<3, T, Q>& L) {
-  const T p = lobe_probability(mat, dot3(N, V));
-  const T cosine = nonnegative(dot3(N, L)) / pi_v<T>;
-  return p * pdf(mat.m, N, V, L, mat.n) + (T(1) - p) * cosine;
+  return mixture_pdf_given(mat, N, V, L, lobe_probability(mat, dot3(N, V)));
+}
+
+// The compensated sampler's direction: xi1 < p draws from the lobe with xi1 / p, otherwise a
+// cosine-weighted direction with (xi1 - p) / (1 - p), so each branch gets a uniform number.
+template <class T, glm::qualifier Q>
+glm::vec<3, T, Q> mixture_direction(const energy_material<T>& mat, const glm::vec<3, T, Q>& N,
+                                    const glm::vec<3, T, Q>& V, T p, T xi1, T xi2) {
+  const T x = saturate(xi1);
+  if (x < p) return sample(mat.m, N, V, mat.n, mat.coef, x / p, xi2).L;
+  const T rest = T(1) - p;
+  return cosine_direction(N, rest > T(0) ? (x - p) / rest : T(0), xi2);
+}
+
+// The compensated sample at the drawn direction L: the mixture's density, the weight f (N.L) / pdf
+// with f the whole BRDF, validity. e_v = base_albedo(mat, N.V), p = saturate(e_v).
+template <class T, glm::qualifier Q>
+sample_result<T, Q> mixture_result(const energy_material<T>& mat, const glm::vec<3, T, Q>& N, const glm::vec<3, T, Q>& V,
+                                   const glm::vec<3, T, Q>& L, T e_v, T p) {
+  const T density = mixture_pdf_given(mat, N, V, L, p);
+  const T NoL = dot3(N, L);
+  const T NoV = dot3(N, V);
+  const bool valid = NoL > T(0) && NoV > T(0) && density > T(0);
+  const T f = brdf(mat.m, mat.options.form, NoL, NoV, dot3(L, V), mat.n, mat.coef) +
+              compensation_brdf_given(mat, NoL, NoV, e_v);
+  const T weight = valid ? f * NoL / density : T(0);
+  return finish_sample(N, L, density, weight, valid);
 }
 
 }  // namespace detail
@@ -264,20 +309,10 @@ sample_result<T, Q> sample(const energy_material<T>& mat, const glm::vec<3, T, Q
     s.weight *= form_scale(mat.options.form, detail::dot3(N, s.L), NoV);
     return s;
   }
-  const T p = detail::lobe_probability(mat, NoV);
-  const T x = saturate(xi1);
-  glm::vec<3, T, Q> L = N;
-  if (x < p) {
-    L = sample(mat.m, N, V, mat.n, mat.coef, x / p, xi2).L;
-  } else {
-    const T rest = T(1) - p;
-    L = detail::cosine_direction(N, rest > T(0) ? (x - p) / rest : T(0), xi2);
-  }
-  const T density = detail::mixture_pdf(mat, N, V, L);
-  const T NoL = detail::dot3(N, L);
-  const bool valid = NoL > T(0) && NoV > T(0) && density > T(0);
-  const T weight = valid ? brdf(mat, N, L, V) * NoL / density : T(0);
-  return detail::finish_sample(N, L, density, weight, valid);
+  // E(N.V) once: the branch's probability, the density and the compensation lobe all read it.
+  const T e_v = base_albedo(mat, NoV);
+  const T p = saturate(e_v);
+  return detail::mixture_result(mat, N, V, detail::mixture_direction(mat, N, V, p, xi1, xi2), e_v, p);
 }
 
 }  // namespace schlickbrdf

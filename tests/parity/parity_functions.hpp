@@ -210,11 +210,60 @@ T parity_eval_vec(int fn, const float* a) {
   return T(std::numeric_limits<double>::quiet_NaN());
 }
 
-// Twin of parity_materials.comp.
+// Component c of a sample_result as parity_io.glsl's store_result writes it.
 template <class T>
-T parity_eval_materials(int fn, const float* a) {
+T sample_component(const sample_result<T>& s, int c) {
+  if (c < 3) return s.L[c];
+  if (c == 3) return s.pdf;
+  if (c == 4) return s.weight;
+  return s.valid ? T(1) : T(0);
+}
+
+// Decision paths one merged step of material_sample() may explore (kMaxPaths in parity_suite.cpp
+// bounds a whole evaluation): the lobe's sampler on an interval xi (x / P, with P = E(N.V) itself
+// an interval) and the Gaussian pdf at an interval L take more than 1024 on some inputs (84 of
+// the 93,750 results at 1024, none at 16384).
+constexpr int kMaxStepPaths = 16384;
+
+// sample(material, ...). On the interval types, a compensated material's sample is composed as
+// the library's sample() and detail::mixture_result() compose it (E(N.V), the direction, then at
+// it the density, the base BRDF and the compensation lobe), each step merged over its own
+// decision paths (merged_paths): their binary searches and branches would otherwise multiply
+// past any path budget (870 of 93,750 results capped at 1024 paths with the plain composition,
+// 738 with only E(N.V) and the direction merged). The union of a step forgets only how its
+// result correlates with the other steps, so the interval is wider, never wrong.
+template <class T, glm::qualifier Q>
+sample_result<T, Q> material_sample(const energy_material<T>& mat, const glm::vec<3, T, Q>& N, const glm::vec<3, T, Q>& V,
+                                    T xi1, T xi2) {
+  if constexpr (is_interval<T>::value) {
+    if (mat.options.compensated) {
+      auto merged = [](auto&& step) { return merged_paths<T>(step, kMaxStepPaths); };
+      const T NoV = detail::dot3(N, V);
+      const T e_v = merged([&] { return base_albedo(mat, NoV); });
+      const T p = saturate(e_v);
+      glm::vec<3, T, Q> L = N;
+      for (int c = 0; c < 3; ++c) L[c] = merged([&] { return detail::mixture_direction(mat, N, V, p, xi1, xi2)[c]; });
+      const T density = merged([&] { return detail::mixture_pdf_given(mat, N, V, L, p); });
+      const T NoL = detail::dot3(N, L);
+      const T base = merged([&] { return brdf(mat.m, mat.options.form, NoL, NoV, detail::dot3(L, V), mat.n, mat.coef); });
+      const T comp = merged([&] { return detail::compensation_brdf_given(mat, NoL, NoV, e_v); });
+      const bool valid = NoL > T(0) && NoV > T(0) && density > T(0);
+      const T weight = valid ? (base + comp) * NoL / density : T(0);
+      return detail::finish_sample(N, L, density, weight, valid);
+    }
+  }
+  return sample(mat, N, V, xi1, xi2);
+}
+
+// Twin of parity_materials.comp: component c of the result of id fn.
+template <class T>
+T parity_eval_materials(int fn, int c, const float* a) {
   const T NoL = as_input<T>(a[0]), NoV = as_input<T>(a[1]), LoV = as_input<T>(a[2]);
   switch (fn) {
+    case SBRDF_PARITY_MATERIAL_SAMPLE:
+      return sample_component(material_sample(parity_material<T>(a + 8), as_vec3<T>(a), as_vec3<T>(a + 3),
+                                              as_input<T>(a[6]), as_input<T>(a[7])),
+                              c);
     case SBRDF_PARITY_MATERIAL_PDF: return pdf(parity_material<T>(a + 9), as_vec3<T>(a), as_vec3<T>(a + 3), as_vec3<T>(a + 6));
     case SBRDF_PARITY_COLUMN_ALBEDO: return column_albedo(parity_column<T>(a + 1), NoL);
     case SBRDF_PARITY_COMPENSATION_BRDF: return compensation_brdf(parity_material<T>(a + 3), NoL, NoV);
@@ -254,12 +303,7 @@ T parity_eval_sampling(int fn, int c, const float* a) {
   auto lobe_component = [c](const lobe_sample<T>& s) {
     return c == 0 ? s.cos_theta : c == 1 ? s.sin_theta : c == 2 ? s.density : s.ratio;
   };
-  auto result_component = [c](const sample_result<T>& s) {
-    if (c < 3) return s.L[c];
-    if (c == 3) return s.pdf;
-    if (c == 4) return s.weight;
-    return s.valid ? T(1) : T(0);
-  };
+  auto result_component = [c](const sample_result<T>& s) { return sample_component(s, c); };
   // N and V of the ids with inputs (model, N, V, ...), read only by those.
   auto N = [a] { return as_vec3<T>(a + 1); };
   auto V = [a] { return as_vec3<T>(a + 4); };

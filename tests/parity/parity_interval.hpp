@@ -47,7 +47,10 @@
 // applied to its operands: `x > 0` taken as true restricts x to (0, hi] for the rest of that path,
 // so `saturate` followed by `pow` never sees the negative half of a straddling interval. Every
 // value carries an id (copies share it) and the restrictions are kept per id. More than max_paths
-// paths: the input is reported as capped (the union is then incomplete).
+// paths: the input is reported as capped (the union is then incomplete). Inside such a
+// computation, merged_paths() enumerates one step's own paths and returns their union as one
+// value, so a chain of branchy steps (a sampler's direction, then the pdf and the BRDF at it)
+// costs the sum of the steps' paths, not their product; the price is a wider interval.
 //
 // The core calls std::sqrt, std::exp, ... qualified, so argument-dependent lookup cannot find
 // overloads in this namespace: they are declared in namespace std. Formally [namespace.std] does
@@ -175,6 +178,7 @@ struct branch_state {
   int path_size;  // decisions recorded for the current run
   int pos;        // next decision to consume
   bool overflow;  // a fixed-size table overflowed: the result is marked unbounded
+  bool merged_capped;  // a merged_paths() inside the current evaluation ran out of paths
   restriction restrictions[kMaxRestrictions];
   branch_step path[kMaxDecisions];
 };
@@ -404,17 +408,21 @@ struct path_union {
   bool subnormal_log_argument = false;  // on some path a log/log2/pow argument was subnormal
 };
 
+namespace interval_detail {
+
+// The path enumeration of evaluate_all_paths() and merged_paths(): every run starts with the
+// first base_restrictions restrictions and ids from first_id on.
 template <class V, class F>
-path_union<V> evaluate_all_paths(F&& f, int max_paths) {
-  interval_detail::branch_state& s = interval_detail::tls_state;
+path_union<V> enumerate_paths(F&& f, int max_paths, int base_restrictions, std::uint64_t first_id) {
+  branch_state& s = tls_state;
   path_union<V> u;
   s.path_size = 0;
   s.overflow = false;
   s.subnormal_log_argument = false;
   for (;;) {
     s.pos = 0;
-    s.restriction_count = 0;
-    s.next_id = 1;
+    s.restriction_count = base_restrictions;
+    s.next_id = first_id;
     const V r = static_cast<V>(f()).refined();
     if (u.paths == 0) {
       u.value = r;
@@ -431,15 +439,49 @@ path_union<V> evaluate_all_paths(F&& f, int max_paths) {
       u.capped = true;
       break;
     }
-    interval_detail::branch_step& last = s.path[s.path_size - 1];
+    branch_step& last = s.path[s.path_size - 1];
     last = {!last.decision, true};
   }
   if (s.overflow) u.value = V::unbounded();
   u.subnormal_log_argument = s.subnormal_log_argument;
+  return u;
+}
+
+}  // namespace interval_detail
+
+template <class V, class F>
+path_union<V> evaluate_all_paths(F&& f, int max_paths) {
+  interval_detail::branch_state& s = interval_detail::tls_state;
+  s.merged_capped = false;
+  path_union<V> u = interval_detail::enumerate_paths<V>(f, max_paths, 0, 1);
+  u.capped = u.capped || s.merged_capped;
   s.path_size = 0;
   s.restriction_count = 0;
   u.value.id = 0;
   return u;
+}
+
+// Inside an evaluate_all_paths() computation: the union of f() over its own decision paths as
+// ONE value (a fresh id), so the paths of a step are not multiplied with those of the steps
+// around it. Sound: interval arithmetic on the union contains every result of every path; it
+// only forgets how the step's result correlates with values of other steps (wider, never
+// narrower). f may read values from before (with their restrictions on the current path); the
+// decisions and restrictions made inside it are dropped afterwards. Running out of max_paths here
+// marks the enclosing evaluation capped.
+template <class V, class F>
+V merged_paths(F&& f, int max_paths) {
+  interval_detail::branch_state& s = interval_detail::tls_state;
+  if (s.quiet) return static_cast<V>(f());
+  const interval_detail::branch_state outer = s;
+  const path_union<V> u = interval_detail::enumerate_paths<V>(f, max_paths, outer.restriction_count, outer.next_id);
+  const bool overflow = s.overflow;
+  const std::uint64_t next_id = s.next_id;
+  s = outer;
+  s.next_id = next_id > outer.next_id ? next_id : outer.next_id;
+  s.overflow = outer.overflow || overflow;
+  s.subnormal_log_argument = outer.subnormal_log_argument || u.subnormal_log_argument;
+  s.merged_capped = outer.merged_capped || u.capped;
+  return V::make_exact(u.value.lo, u.value.hi);
 }
 
 namespace interval_detail {

@@ -137,7 +137,7 @@ T eval_component(group g, int fn, int c, const float* a) {
     case group::sampling:
       return parity_eval_sampling<T>(fn, c, a);
     case group::materials:
-      return parity_eval_materials<T>(fn, a);
+      return parity_eval_materials<T>(fn, c, a);
     case group::constants:
     case group::probe: break;  // checked by check_constants and check_driver_model
   }
@@ -792,6 +792,26 @@ std::vector<float> vec_material_inputs(const suite_size& z) {
   return out;
 }
 
+std::vector<float> sampling_vec_inputs(const suite_size& z, bool pdf_vec, std::uint32_t seed);  // the sampling group's
+
+// (N, V, xi1, xi2, material) rows: sampling_vec_inputs' directions and numbers (V below the
+// horizon, grazing and equal to N among them) with the materials cycling; every eighth row
+// draws at xi1 = 0 and at the largest float below 1, the two ends of the branch on xi1 < P.
+std::vector<float> sample_material_inputs(const suite_size& z) {
+  const std::vector<gpu_energy_material>& mats = parity_materials();
+  const std::vector<float> draws = sampling_vec_inputs(z, false, kSeed + 72);
+  const std::size_t rows = std::min(material_rows(z), draws.size() / 11);
+  std::vector<float> out;
+  for (std::size_t i = 0; i < rows; ++i) {
+    const float* d = draws.data() + i * 11;
+    out.insert(out.end(), d + 1, d + 7);
+    const float xi1 = i % 8 == 6 ? 0.0f : i % 8 == 7 ? std::nextafter(1.0f, 0.0f) : d[9];
+    out.insert(out.end(), {xi1, d[10]});
+    append_material(out, mats[i % mats.size()]);
+  }
+  return out;
+}
+
 // (p[0..D], n, C, k, s0) for rational_moment<D>: the core's two configurations of that degree
 // alternating on the 1-D n list (so the switch points are dense), and on 1/8 of the inputs
 // random polynomials, C in [0.5, 3], k in {1, 2}, s0 in [0, 0.95] or 1/sqrt2.
@@ -1011,6 +1031,8 @@ std::vector<function_case> material_cases(const suite_size& z) {
                 share(vec_material_inputs(z)), kAll, kMaterialStride, kMaterialEdges),
       make_case(SBRDF_PARITY_MATERIAL_PDF, "pdf(material, N, V, L)", group::materials, 9 + kMaterialArity,
                 share(vec_material_inputs(z)), kSampling, kMaterialStride, kMaterialEdges),
+      make_case(SBRDF_PARITY_MATERIAL_SAMPLE, "sample(material, N, V, xi1, xi2)", group::materials, 8 + kMaterialArity,
+                share(sample_material_inputs(z)), kSampling, kMaterialStride, kMaterialEdges, 6),
 
   };
 }

@@ -58,6 +58,7 @@
 #define SBRDF_PARITY_MATERIAL_BRDF 87
 #define SBRDF_PARITY_MATERIAL_BRDF_VEC 88  // brdf(material, N, L, V): N, L, V, then the material
 #define SBRDF_PARITY_MATERIAL_PDF 93       // pdf(material, N, V, L): N, V, L, then the material
+#define SBRDF_PARITY_MATERIAL_SAMPLE 94    // sample(material, N, V, xi1, xi2): N, V, xi1, xi2, then the material
 
 // Vector wrappers (vector.hpp / models.glsl): parity_vec.comp
 #define SBRDF_PARITY_BRDF_VEC 90

@@ -141,6 +141,19 @@ bool parity_begin(out uint i) {
 
 void parity_store(uint i, uint c, float v) { parity_results[parity_job.out_offset + i * parity_job.out_arity + c] = v; }
 
+#ifdef SBRDF_SAMPLING_GLSL
+// A sample's members in declaration order (L.x, L.y, L.z, pdf, weight, valid as 0/1), for the
+// shaders that include sampling.glsl.
+void store_result(uint i, sbrdf_sample_result s) {
+  parity_store(i, 0u, s.L.x);
+  parity_store(i, 1u, s.L.y);
+  parity_store(i, 2u, s.L.z);
+  parity_store(i, 3u, s.pdf);
+  parity_store(i, 4u, s.weight);
+  parity_store(i, 5u, s.valid ? 1.0 : 0.0);
+}
+#endif
+
 // A quiet NaN for an unknown id: uintBitsToFloat keeps it out of constant folding.
 float parity_unknown() { return uintBitsToFloat(0x7fc00000u); }
 

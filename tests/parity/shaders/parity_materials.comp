@@ -1,8 +1,9 @@
 #version 450
 // GLSL parity suite, group "materials": the albedo column of a material (sbrdf_column_albedo) and
 // the energy-correct material's BRDF (sbrdf_compensation_brdf, sbrdf_brdf(material, ...),
-// sbrdf_brdf_vec(material, ...)) and its sampling density (sbrdf_pdf_vec(material, ...)). A row: mu and an albedo column, or NoL, NoV, LoV (N, L, V for the
-// vector form) and a material (parity_io.glsl's parity_column, parity_material). Its own shader:
+// sbrdf_brdf_vec(material, ...)), its sampler and its density (sbrdf_sample(material, ...),
+// sbrdf_pdf_vec(material, ...)). A row: mu and an albedo column, or NoL, NoV, LoV (N, L, V for the
+// vector form; N, V, xi1, xi2 for the sampler) and a material (parity_io.glsl's parity_column, parity_material). Its own shader:
 // the material locals (680 bytes) made lavapipe 4x slower on every case of the brdf group's.
 // C++ twin: parity_eval_materials() in tests/parity/parity_functions.hpp.
 #extension GL_GOOGLE_include_directive : require
@@ -25,5 +26,9 @@ float parity_eval(uint fn, uint i) {
 void main() {
   uint i;
   if (!parity_begin(i)) return;
+  if (int(parity_job.fn) == SBRDF_PARITY_MATERIAL_SAMPLE) {
+    store_result(i, sbrdf_sample(parity_material(i, 8u), varg(i, 0u), varg(i, 3u), arg(i, 6u), arg(i, 7u)));
+    return;
+  }
   parity_store(i, 0u, parity_eval(parity_job.fn, i));
 }

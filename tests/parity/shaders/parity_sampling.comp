@@ -15,15 +15,6 @@ void store_lobe(uint i, sbrdf_lobe_sample s) {
   parity_store(i, 3u, s.ratio);
 }
 
-void store_result(uint i, sbrdf_sample_result s) {
-  parity_store(i, 0u, s.L.x);
-  parity_store(i, 1u, s.L.y);
-  parity_store(i, 2u, s.L.z);
-  parity_store(i, 3u, s.pdf);
-  parity_store(i, 4u, s.weight);
-  parity_store(i, 5u, s.valid ? 1.0 : 0.0);
-}
-
 void main() {
   uint i;
   if (!parity_begin(i)) return;
