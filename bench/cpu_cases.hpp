@@ -3,9 +3,12 @@
 
 namespace schlickbrdf::bench {
 
-void register_cpu_vector();  // cpu_vector.cpp: batch API, vector API loop (vectorizer on)
+void register_cpu_vector();  // cpu_vector.cpp: batch API, vector API loop (vectorizer on), threads
 void register_cpu_scalar();  // cpu_scalar.cpp: one call at a time (vectorizer off), normalizations
 void register_energy();      // cpu_energy.cpp: directional albedo to 1e-10
 void register_compensation();  // cpu_compensation.cpp: the fitted albedo and the compensated BRDF
+void register_competitors();   // cpu_competitors.cpp: Phong and Blinn-Phong with SLEEF's vector pow
+bool competitors_available();  // false when the build has no SLEEF or no AVX2 / AVX-512
+void register_limits();        // cpu_limits.cpp: the divide and square-root unit alone
 
 }  // namespace schlickbrdf::bench

@@ -38,6 +38,32 @@ void batch_lobe(const T* __restrict u, material<T> m, T* __restrict out, std::si
   }
 }
 
+// brdf_batch on `threads` threads, each over its own part of every chunk (the threads section:
+// throughput of the batch API on both cores against one, timed by the wall clock).
+template <int ID, class T>
+void bm_batch_threads(benchmark::State& st) {
+  const input_set<T>& in = inputs<T>();
+  const material<T> m = bench_material<ID, T>();
+  const std::size_t parts = std::size_t(st.threads()), part = std::size_t(st.thread_index());
+  run_chunks<T>(st, [&](std::size_t off, std::size_t count, T* out) {
+    const std::size_t n = count / parts, first = n * part;
+    batch_brdf<ID, T>(in.NoL.data() + off + first, in.NoV.data() + off + first, in.LoV.data() + off + first, m,
+                      out + first, n);
+  });
+}
+
+template <int ID, class T>
+void register_threads_of(const char* t) {
+  for (int threads : {1, 2}) {
+    case_info c = cpu_case("threads", "brdf_batch", t, ID, std::to_string(threads));
+    c.clock = clock_kind::wall;
+    // Google Benchmark counts the iterations of all threads and averages their wall times, and an
+    // iteration of one thread evaluates its part of a chunk.
+    c.evals_per_iter = double(chunk_size / std::size_t(threads));
+    add_case(c, [](benchmark::State& st) { bm_batch_threads<ID, T>(st); })->Threads(threads)->UseRealTime();
+  }
+}
+
 template <class T>
 void register_type() {
   const char* t = type_name<T>();
@@ -58,6 +84,7 @@ void register_type() {
     if constexpr (has_hand_version<ID>)
       add_case(cpu_case("abstraction", "lobe_batch", t, ID, "hand"),
                [](benchmark::State& st) { bm_lobe<ID, T>(st, hand_lobe_loop<ID, T>); });
+    register_threads_of<ID, T>(t);
   });
 }
 

@@ -2,8 +2,8 @@
 // shown as a ratio to the pow-based Phong BRDF measured in the same run. docs/performance.md
 // explains the cases and records one full run.
 //
-//   schlickbrdf_bench [--quick] [--json] [--json-out FILE] [--n N] [--no-vulkan] [--vk-device NAME]
-//                     [--benchmark_...]
+//   schlickbrdf_bench [--quick] [--json] [--json-out FILE] [--n N] [--no-vulkan] [--no-modes]
+//                     [--vk-device NAME] [--benchmark_...]
 //
 // --quick: a run of a few seconds (short minimum time, one repetition, a smaller dispatch).
 // --json: one JSON document on stdout instead of the tables; --json-out FILE: the tables on
@@ -18,6 +18,7 @@
 #include <benchmark/benchmark.h>
 
 #include "cpu_cases.hpp"
+#include "modes.hpp"
 #include "registry.hpp"
 #include "report.hpp"
 #include "vulkan.hpp"
@@ -25,13 +26,14 @@
 namespace {
 
 constexpr const char* usage =
-    "usage: schlickbrdf_bench [--quick] [--json] [--json-out FILE] [--n N] [--no-vulkan] [--vk-device NAME]\n"
-    "                         [--benchmark_...]\n"
+    "usage: schlickbrdf_bench [--quick] [--json] [--json-out FILE] [--n N] [--no-vulkan] [--no-modes]\n"
+    "                         [--vk-device NAME] [--benchmark_...]\n"
     "  --quick            a run of a few seconds (fewer repetitions, shorter minimum time)\n"
     "  --json             print one JSON document instead of the tables\n"
     "  --json-out FILE    also write the run's JSON document to FILE\n"
     "  --n N              specularity of the evaluation benchmarks (default 50)\n"
     "  --no-vulkan        skip the Vulkan section\n"
+    "  --no-modes         do not run the -fno-math-errno and -ffast-math builds beside this one\n"
     "  --vk-device NAME   use the first Vulkan device whose name contains NAME (any case)\n"
     "  Google Benchmark flags (e.g. --benchmark_filter=REGEX) are passed through.\n";
 
@@ -66,6 +68,8 @@ int main(int argc, char** argv) {
       cfg.json_out = value("--json-out");
     } else if (a == "--no-vulkan") {
       cfg.vulkan = false;
+    } else if (a == "--no-modes") {
+      cfg.modes = false;
     } else if (a == "--vk-device") {
       cfg.vk_device = value("--vk-device");
     } else if (a == "--n") {
@@ -98,6 +102,8 @@ int main(int argc, char** argv) {
   register_cpu_scalar();
   register_energy();
   register_compensation();
+  register_competitors();
+  register_limits();
   vulkan_status vk = register_vulkan(cfg);
   // No device: one line, and the run goes on without the Vulkan section (the bench is not a
   // test). The tables print it themselves; with --json, stdout is the document, so stderr.
@@ -109,8 +115,10 @@ int main(int argc, char** argv) {
   benchmark::RunSpecifiedBenchmarks(&reporter);
   end_run(run);
   benchmark::Shutdown();
+  // After this run, not during it: the other builds would compete for the cores.
+  const std::vector<mode_run> modes = cfg.modes ? run_other_modes(cfg) : std::vector<mode_run>{};
 
-  if (!print_report(std::cout, cfg, reporter, vk, run)) {
+  if (!print_report(std::cout, cfg, reporter, vk, run, modes)) {
     std::cerr << "schlickbrdf_bench: cannot write " << cfg.json_out << "\n";
     return 1;
   }

@@ -55,7 +55,7 @@ benchmark::internal::Benchmark* add_case(const case_info& info, std::function<vo
   case_storage().push_back(info);
   auto* b = benchmark::RegisterBenchmark(name.c_str(), [f = std::move(fn)](benchmark::State& st) { f(st); });
   b->Unit(benchmark::kNanosecond);
-  if (info.clock == clock_kind::cpu) {
+  if (info.clock != clock_kind::manual) {
     b->MinTime(cfg.min_time_s);
     b->Repetitions(cfg.repetitions);
   }
@@ -79,7 +79,7 @@ void collector::ReportRuns(const std::vector<Run>& runs) {
       res.error = r.error_message;
       continue;
     }
-    // Time per iteration in ns (the Unit set in add_case); manual time arrives as real time.
+    // Time per iteration in ns (the Unit set in add_case); manual and wall time arrive as real time.
     const double to_ns = 1e9 / benchmark::GetTimeUnitMultiplier(r.time_unit);
     const double t = res.info.clock == clock_kind::cpu ? r.GetAdjustedCPUTime() : r.GetAdjustedRealTime();
     res.ns_per_iter.push_back(t * to_ns);

@@ -18,6 +18,7 @@ struct config {
   bool quick = false;
   bool json = false;
   bool vulkan = true;          // --no-vulkan turns the Vulkan section off
+  bool modes = true;           // --no-modes: do not run the other build modes (modes.hpp)
   double n = 50;               // specularity of every evaluation benchmark
   double min_time_s = 0.1;     // Google Benchmark's minimum time per repetition
   int repetitions = 3;         // the tables show the fastest repetition
@@ -40,10 +41,12 @@ T opaque(T v) {
 enum class clock_kind {
   cpu,     // the benchmark thread's CPU time (robust to other processes on a shared machine)
   manual,  // SetIterationTime (Vulkan: host time around the fence of one dispatch)
+  wall,    // real time of the whole iteration (UseRealTime: the threads section, where the CPU
+           // time of one thread would not show what two threads together deliver)
 };
 
 struct case_info {
-  std::string section;  // cpu, abstraction, norm, energy, vulkan
+  std::string section;  // cpu, abstraction, norm, energy, compensation, competitors, threads, vulkan
   std::string column;   // what is measured, e.g. lobe_batch
   std::string type;     // float, double
   std::string model;    // bench model name (library model or ggx)

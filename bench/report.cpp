@@ -21,6 +21,7 @@
 #include <schlickbrdf/version.hpp>
 
 #include "bench_models.hpp"
+#include "cpu_cases.hpp"
 #include "inputs.hpp"
 
 #ifndef SBRDF_BENCH_COMPILER
@@ -176,6 +177,44 @@ struct compensation_row {
 };
 constexpr double energy_rel_tol = 1e-10;
 
+// One row of the competitors table: brdf_batch of a model a renderer might pick instead, float
+// and double, and how many times faster modified_schlick's brdf_batch is in the same run.
+struct competitor_row {
+  std::string model, what;
+  double ns[2], modified_schlick_speedup[2];  // float, double
+};
+
+// Divisions and square roots per element of a rational model's BRDF, counted from its formulas:
+// the lobe's one division (2 u / (c d^2), u / d), and for the half-vector models N.H =
+// (N.L + N.V) / sqrt(2 + 2 L.V), one more of each. The limits section turns them into a lower
+// bound of ns per evaluation (cpu_limits.cpp).
+struct op_mix {
+  model m;
+  int divisions, square_roots;
+};
+constexpr op_mix rational_op_mix[] = {{model::modified_schlick, 1, 0},
+                                      {model::modified_schlick_half, 2, 1},
+                                      {model::schlick, 1, 0},
+                                      {model::schlick_half, 2, 1}};
+constexpr double target_limit_ratio = 1.5;  // modified_schlick float brdf_batch within 1.5x of its limit
+
+// One rational model: its limit from the measured unit times and brdf_batch against it.
+struct limit_row {
+  std::string model;
+  int divisions, square_roots;
+  double limit_ns[2], measured_ns[2], ratio[2];  // float, double; ratio = measured / limit
+};
+struct limits_info {
+  double divide_ns[2], sqrt_ns[2];  // the unit's time per element, float and double
+  std::vector<limit_row> rows;
+};
+
+// brdf_batch of one bench model on one thread and on two (each over half of every chunk), wall time.
+struct threads_row {
+  std::string model;
+  double one_ns[2], two_ns[2], speedup[2];  // float, double; speedup = one / two
+};
+
 struct vulkan_cell {
   double evaluations_per_s, ns_per_eval, ms_per_dispatch, ms_per_dispatch_median, speedup_vs_phong;
   // Net of inputs_only (the loop without a BRDF) of the same variant; not for inputs_only itself.
@@ -215,6 +254,11 @@ struct bench_results {
   std::vector<norm_row> normalization;
   std::vector<energy_row> energy;
   std::vector<compensation_row> compensation;
+  bool competitors_built = false;  // SLEEF and AVX2 / AVX-512 in this build (cpu_competitors.cpp)
+  std::vector<competitor_row> competitors;
+  std::vector<threads_row> threads;
+  limits_info limits;
+  std::vector<mode_run> modes;  // this build (default) first, then the others; empty with --no-modes
   vulkan_status vk;
   std::vector<vulkan_row> vulkan;  // empty when !vk.available
   std::vector<target> targets;
@@ -355,7 +399,6 @@ std::vector<energy_row> gather_energy(const lookup& L) {
 
 std::vector<compensation_row> gather_compensation(const lookup& L) {
   std::vector<compensation_row> rows;
-  const char* types[2] = {"float", "double"};
   for (const model_info& mi : model_table)
     for (int f = 0; f < energy_form_count; ++f) {
       const auto form = static_cast<energy_form>(f);
@@ -370,6 +413,96 @@ std::vector<compensation_row> gather_compensation(const lookup& L) {
       rows.push_back(r);
     }
   return rows;
+}
+
+// The competitors' rows: the library's pow-based models (glibc's pow, scalar at the bench's
+// flags), their SLEEF vector-pow twins, the divide-free and three-quadratic lobes, and GGX.
+std::vector<competitor_row> gather_competitors(const lookup& L) {
+  struct source {
+    const char* section;
+    std::string model;
+    const char* what;
+  };
+  const source sources[] = {
+      {"cpu", phong, "pow-based Phong, glibc powf"},
+      {"competitors", "phong_simd_pow", "Phong, SLEEF vector pow"},
+      {"cpu", bench_model_name(int(model::blinn_phong)), "pow-based Blinn-Phong, glibc powf"},
+      {"competitors", "blinn_phong_simd_pow", "Blinn-Phong, SLEEF vector pow and sqrt"},
+      {"cpu", bench_model_name(int(model::lyon)), "Lyon 1993, divide-free"},
+      {"cpu", bench_model_name(int(model::lyon_half)), "Lyon 1993, half-vector"},
+      {"cpu", bench_model_name(int(model::kuijk_blake)), "three quadratics (Kuijk and Blake 1989)"},
+      {"cpu", bench_model_name(int(model::kuijk_blake_half)), "three quadratics, half-vector"},
+      {"cpu", ggx, "GGX (Filament's D and V)"},
+  };
+  std::vector<competitor_row> rows;
+  for (const source& src : sources) {
+    competitor_row r{src.model, src.what, {}, {}};
+    for (int t = 0; t < 2; ++t) {
+      r.ns[t] = figure(L.ns(src.section, "brdf_batch", types[t], src.model));
+      r.modified_schlick_speedup[t] = figure(r.ns[t] / L.ns("cpu", "brdf_batch", types[t], modified_schlick));
+    }
+    rows.push_back(r);
+  }
+  return rows;
+}
+
+std::vector<threads_row> gather_threads(const lookup& L) {
+  std::vector<threads_row> rows;
+  for (const std::string& m : bench_model_names()) {
+    threads_row r{m, {}, {}, {}};
+    for (int t = 0; t < 2; ++t) {
+      r.one_ns[t] = figure(L.ns("threads", "brdf_batch", types[t], m, "1"));
+      r.two_ns[t] = figure(L.ns("threads", "brdf_batch", types[t], m, "2"));
+      r.speedup[t] = figure(r.one_ns[t] / r.two_ns[t]);
+    }
+    rows.push_back(r);
+  }
+  return rows;
+}
+
+// The names of the modes table's rows: every bench model, then the competitors.
+std::vector<std::string> mode_row_names() {
+  std::vector<std::string> v = bench_model_names();
+  v.push_back("phong_simd_pow");
+  v.push_back("blinn_phong_simd_pow");
+  return v;
+}
+
+// This build's brdf_batch figures, as the other modes report theirs.
+mode_run this_mode(const lookup& L) {
+  mode_run r;
+  r.mode = "default";
+  r.flags = SBRDF_BENCH_FLAGS;
+  for (const std::string& m : mode_row_names())
+    for (int t = 0; t < 2; ++t) {
+      const bool competitor = m.find("_simd_pow") != std::string::npos;
+      const double ns = L.ns(competitor ? "competitors" : "cpu", "brdf_batch", types[t], m);
+      if (std::isfinite(ns)) r.brdf_batch_ns[t][m] = ns;
+    }
+  return r;
+}
+
+double mode_ns(const mode_run& r, int t, const std::string& m) {
+  auto it = r.brdf_batch_ns[t].find(m);
+  return it == r.brdf_batch_ns[t].end() ? nan_v : it->second;
+}
+
+limits_info gather_limits(const lookup& L) {
+  limits_info li{};
+  for (int t = 0; t < 2; ++t) {
+    li.divide_ns[t] = figure(L.ns("limits", "divide", types[t], "unit"));
+    li.sqrt_ns[t] = figure(L.ns("limits", "sqrt", types[t], "unit"));
+  }
+  for (const op_mix& op : rational_op_mix) {
+    limit_row r{bench_model_name(int(op.m)), op.divisions, op.square_roots, {}, {}, {}};
+    for (int t = 0; t < 2; ++t) {
+      r.limit_ns[t] = figure(op.divisions * li.divide_ns[t] + op.square_roots * li.sqrt_ns[t]);
+      r.measured_ns[t] = figure(L.ns("cpu", "brdf_batch", types[t], r.model));
+      r.ratio[t] = figure(r.measured_ns[t] / r.limit_ns[t]);
+    }
+    li.rows.push_back(r);
+  }
+  return li;
 }
 
 std::optional<vulkan_cell> gather_vulkan_cell(const lookup& L, const std::string& variant, const std::string& m) {
@@ -433,6 +566,18 @@ std::vector<target> batch_targets(const bench_results& b) {
   return {vs_phong, vs_schlick, lobe};
 }
 
+target limit_target(const bench_results& b) {
+  target t{"batch_float_vs_limit",
+           "brdf_batch<modified_schlick, float> within 1.5x of the divider's limit (time ratio, limits section)"};
+  const limit_row* ms = nullptr;
+  for (const limit_row& r : b.limits.rows)
+    if (r.model == modified_schlick) ms = &r;
+  t.measured = ms ? ms->ratio[0] : nan_v;
+  t.required = "<= 1.5";
+  t.met = t.measured <= target_limit_ratio;
+  return t;
+}
+
 // The worst API/hand ratio over the rows `use` accepts, and where ("" when none is finite).
 template <class Accept, class Where>
 std::pair<double, std::string> worst_abstraction(const bench_results& b, Accept use, Where where) {
@@ -486,12 +631,14 @@ target vulkan_target(const bench_results& b) {
 
 std::vector<target> gather_targets(const bench_results& b) {
   std::vector<target> t = batch_targets(b);
+  t.push_back(limit_target(b));
   for (const target& a : abstraction_targets(b)) t.push_back(a);
   if (b.vk.available) t.push_back(vulkan_target(b));
   return t;
 }
 
-bench_results gather(const config& cfg, const collector& col, const vulkan_status& vk, const run_context& run) {
+bench_results gather(const config& cfg, const collector& col, const vulkan_status& vk, const run_context& run,
+                     const std::vector<mode_run>& modes) {
   const lookup L(col);
   bench_results b;
   b.version = std::to_string(SCHLICKBRDF_VERSION_MAJOR) + "." + std::to_string(SCHLICKBRDF_VERSION_MINOR) + "." +
@@ -506,6 +653,14 @@ bench_results gather(const config& cfg, const collector& col, const vulkan_statu
   b.normalization = gather_norms(L);
   b.energy = gather_energy(L);
   b.compensation = gather_compensation(L);
+  b.competitors_built = competitors_available();
+  b.competitors = gather_competitors(L);
+  b.threads = gather_threads(L);
+  b.limits = gather_limits(L);
+  if (cfg.modes) {
+    b.modes.push_back(this_mode(L));
+    for (const mode_run& m : modes) b.modes.push_back(m);
+  }
   b.vk = vk;
   if (vk.available) b.vulkan = gather_vulkan(L);
   b.targets = gather_targets(b);
@@ -619,6 +774,54 @@ json compensation_json(const bench_results& b) {
   return rows;
 }
 
+// A {"float": x, "double": y} pair.
+json by_type(const double (&v)[2]) { return {{"float", num(v[0])}, {"double", num(v[1])}}; }
+
+json competitors_json(const bench_results& b) {
+  json rows = json::array();
+  for (const competitor_row& r : b.competitors)
+    rows.push_back({{"model", r.model},
+                    {"what", r.what},
+                    {"brdf_batch_ns", by_type(r.ns)},
+                    {"modified_schlick_speedup", by_type(r.modified_schlick_speedup)}});
+  return {{"simd_pow_built", b.competitors_built}, {"rows", rows}};
+}
+
+json threads_json(const bench_results& b) {
+  json rows = json::array();
+  for (const threads_row& r : b.threads)
+    rows.push_back({{"model", r.model},
+                    {"one_thread_ns", by_type(r.one_ns)},
+                    {"two_threads_ns", by_type(r.two_ns)},
+                    {"speedup", by_type(r.speedup)}});
+  return rows;
+}
+
+json limits_json(const bench_results& b) {
+  json rows = json::array();
+  for (const limit_row& r : b.limits.rows)
+    rows.push_back({{"model", r.model},
+                    {"divisions", r.divisions},
+                    {"square_roots", r.square_roots},
+                    {"limit_ns", by_type(r.limit_ns)},
+                    {"brdf_batch_ns", by_type(r.measured_ns)},
+                    {"measured_over_limit", by_type(r.ratio)}});
+  return {{"divide_ns", by_type(b.limits.divide_ns)}, {"sqrt_ns", by_type(b.limits.sqrt_ns)}, {"rows", rows}};
+}
+
+json modes_json(const bench_results& b) {
+  json modes = json::array();
+  for (const mode_run& r : b.modes) {
+    json rows = json::array();
+    for (const std::string& m : mode_row_names()) {
+      const double ns[2] = {mode_ns(r, 0, m), mode_ns(r, 1, m)};
+      rows.push_back({{"model", m}, {"brdf_batch_ns", by_type(ns)}});
+    }
+    modes.push_back({{"mode", r.mode}, {"flags", r.flags}, {"error", r.error}, {"rows", rows}});
+  }
+  return modes;
+}
+
 json vulkan_cell_json(const char* variant, const std::string& model, const vulkan_cell& c) {
   json e = {{"variant", variant},
             {"model", model},
@@ -682,6 +885,10 @@ json to_json(const bench_results& b) {
   doc["normalization"] = normalization_json(b);
   doc["energy"] = energy_json(b);
   doc["compensation"] = compensation_json(b);
+  doc["competitors"] = competitors_json(b);
+  doc["threads"] = threads_json(b);
+  doc["limits"] = limits_json(b);
+  doc["modes"] = modes_json(b);
   doc["vulkan"] = vulkan_json(b);
   json targets = json::array();
   for (const target& t : b.targets) targets.push_back(target_json(t));
@@ -816,6 +1023,64 @@ void print_compensation(std::ostream& os, const bench_results& b) {
   os << "\n";
 }
 
+void print_competitors(std::ostream& os, const bench_results& b) {
+  os << "Competitors: brdf_batch, ns per evaluation (x = how many times faster modified_schlick's brdf_batch is)\n";
+  if (!b.competitors_built) os << "  (no SLEEF rows: this build has no SLEEF, or neither AVX2 nor AVX-512)\n";
+  os << pad("model", 22, true) << pad("float", 9) << pad("(x)", 9) << pad("double", 9) << pad("(x)", 9) << "  what\n";
+  for (const competitor_row& r : b.competitors)
+    os << pad(r.model, 22, true) << pad(fmt_ns(r.ns[0]), 9) << pad(fmt_ratio(r.modified_schlick_speedup[0]), 9)
+       << pad(fmt_ns(r.ns[1]), 9) << pad(fmt_ratio(r.modified_schlick_speedup[1]), 9) << "  " << r.what << "\n";
+  os << "\n";
+}
+
+void print_threads(std::ostream& os, const bench_results& b) {
+  os << "Threads: brdf_batch on one thread and on two (each over half of every chunk), wall-clock ns per evaluation\n";
+  os << pad("model", 22, true) << pad("float 1", 9) << pad("float 2", 9) << pad("speedup", 9) << pad("double 1", 10)
+     << pad("double 2", 10) << pad("speedup", 9) << "\n";
+  for (const threads_row& r : b.threads)
+    os << pad(r.model, 22, true) << pad(fmt_ns(r.one_ns[0]), 9) << pad(fmt_ns(r.two_ns[0]), 9)
+       << pad(fmt_ratio(r.speedup[0]), 9) << pad(fmt_ns(r.one_ns[1]), 10) << pad(fmt_ns(r.two_ns[1]), 10)
+       << pad(fmt_ratio(r.speedup[1]), 9) << "\n";
+  os << "\n";
+}
+
+void print_limits(std::ostream& os, const bench_results& b) {
+  const limits_info& li = b.limits;
+  os << "Limits: the divide / square-root unit, ns per element measured alone (cpu_limits.cpp): divide "
+     << fmt_ns(li.divide_ns[0]) << " float, " << fmt_ns(li.divide_ns[1]) << " double; sqrt " << fmt_ns(li.sqrt_ns[0])
+     << " float, " << fmt_ns(li.sqrt_ns[1]) << " double\n";
+  os << pad("model", 22, true) << pad("div", 5) << pad("sqrt", 5) << pad("float limit", 13) << pad("brdf_batch", 12)
+     << pad("ratio", 8) << pad("double limit", 14) << pad("brdf_batch", 12) << pad("ratio", 8) << "\n";
+  for (const limit_row& r : li.rows)
+    os << pad(r.model, 22, true) << pad(std::to_string(r.divisions), 5) << pad(std::to_string(r.square_roots), 5)
+       << pad(fmt_ns(r.limit_ns[0]), 13) << pad(fmt_ns(r.measured_ns[0]), 12) << pad(fmt("%.2f", r.ratio[0]), 8)
+       << pad(fmt_ns(r.limit_ns[1]), 14) << pad(fmt_ns(r.measured_ns[1]), 12) << pad(fmt("%.2f", r.ratio[1]), 8)
+       << "\n";
+  os << "  limit = divisions x divide + square roots x sqrt; ratio = brdf_batch / limit (1 = bound by the divider)\n\n";
+}
+
+void print_modes(std::ostream& os, const bench_results& b) {
+  if (b.modes.empty()) return;
+  os << "Build modes: brdf_batch, ns per evaluation (x = how many times faster modified_schlick is in the same mode)\n";
+  for (const mode_run& r : b.modes)
+    os << "  " << pad(r.mode, 14, true) << (r.error.empty() ? r.flags : r.error) << "\n";
+  os << "  (-ffast-math: the library's edge contract holds there too, ctest edges_fast_math and fuzz_fast_math)\n";
+  for (int t = 0; t < 2; ++t) {
+    os << pad(std::string(types[t]), 22, true);
+    for (const mode_run& r : b.modes) os << pad(r.mode, 18);
+    os << "\n";
+    for (const std::string& m : mode_row_names()) {
+      os << pad(m, 22, true);
+      for (const mode_run& r : b.modes) {
+        const double ns = mode_ns(r, t, m);
+        os << pad(fmt_ns(ns) + " (" + fmt_ratio(ns / mode_ns(r, t, modified_schlick)) + ")", 18);
+      }
+      os << "\n";
+    }
+  }
+  os << "\n";
+}
+
 // "rate (ratio)" and "net (ratio)" of one variant's cell, "-" where there is none.
 std::string vulkan_rate(const std::optional<vulkan_cell>& c) {
   return c ? fmt("%.0f", c->evaluations_per_s / 1e6) + " (" + fmt_ratio(c->speedup_vs_phong) + ")" : "-";
@@ -877,6 +1142,10 @@ void print_text(std::ostream& os, const bench_results& b) {
   print_norms(os, b);
   print_energy(os, b);
   print_compensation(os, b);
+  print_competitors(os, b);
+  print_threads(os, b);
+  print_limits(os, b);
+  print_modes(os, b);
   print_vulkan(os, b);
   os << "Targets" << (b.cfg.quick ? " (a --quick run is one short repetition: judge the targets on a full run)" : "")
      << "\n";
@@ -900,8 +1169,8 @@ void end_run(run_context& run) {
 }
 
 bool print_report(std::ostream& os, const config& cfg, const collector& results, const vulkan_status& vk,
-                  const run_context& run) {
-  const bench_results b = gather(cfg, results, vk, run);
+                  const run_context& run, const std::vector<mode_run>& modes) {
+  const bench_results b = gather(cfg, results, vk, run, modes);
   if (cfg.json) {
     os << to_json(b).dump(2) << "\n";
   } else {

@@ -6,6 +6,7 @@
 #include <string>
 #include <vector>
 
+#include "modes.hpp"
 #include "registry.hpp"
 #include "vulkan.hpp"
 
@@ -23,7 +24,8 @@ void end_run(run_context& run);
 
 // The tables (or, with cfg.json, the JSON document) on os; with cfg.json_out also the JSON
 // document into that file. False when the file cannot be written.
+// modes: the other build modes' figures (empty when they were not run).
 bool print_report(std::ostream& os, const config& cfg, const collector& results, const vulkan_status& vk,
-                  const run_context& run);
+                  const run_context& run, const std::vector<mode_run>& modes);
 
 }  // namespace schlickbrdf::bench

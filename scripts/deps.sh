@@ -7,7 +7,7 @@ SCHLICKBRDF_PACKAGES=(
   gnuplot-nox                                # report plots
   glslang-tools libvulkan-dev mesa-vulkan-drivers vulkan-validationlayers  # GLSL twins on lavapipe
   libegl-dev libgles-dev libegl-mesa0 libgl1-mesa-dri   # GLSL ES twins on llvmpipe (EGL surfaceless)
-  libbenchmark-dev                           # schlickbrdf_bench
+  libbenchmark-dev libsleef-dev              # schlickbrdf_bench (SLEEF: the competitors' vector pow)
   libstb-dev libglfw3-dev xvfb xauth         # examples: PNG output, the viewer under xvfb-run
   chromium                                   # the WebGL2 page, headless (software WebGL)
   clang libclang-rt-14-dev                   # sanitizer build and libFuzzer

@@ -33,7 +33,8 @@ if(n_expected LESS 1)
 endif()
 list(APPEND expected ggx)
 
-# Models that have a finite figure in the array at <section>, optionally only where key == value.
+# Models that have a finite figure in the array at <section>; figure is a key or a list of keys
+# (e.g. "brdf_batch_ns;float").
 function(models_with_figure doc out_var figure)
   set(found "")
   string(JSON len LENGTH "${doc}" ${ARGN})
@@ -55,6 +56,57 @@ foreach(m IN LISTS expected)
   if(NOT m IN_LIST cpu_models)
     message(FATAL_ERROR "model ${m} has no CPU figure in the bench output")
   endif()
+endforeach()
+
+# The threads section: a one-thread and a two-thread figure for every model.
+models_with_figure("${out}" one_thread "one_thread_ns;float" threads)
+models_with_figure("${out}" two_threads "two_threads_ns;float" threads)
+foreach(m IN LISTS expected)
+  if(NOT m IN_LIST one_thread OR NOT m IN_LIST two_threads)
+    message(FATAL_ERROR "model ${m} has no threads figure in the bench output")
+  endif()
+endforeach()
+
+# The competitors: the SLEEF rows ran (a wrong answer makes them an error, not a figure), when built.
+string(JSON simd_built GET "${out}" competitors simd_pow_built)
+if(simd_built)
+  models_with_figure("${out}" simd_rows "brdf_batch_ns;float" competitors rows)
+  foreach(m phong_simd_pow blinn_phong_simd_pow)
+    if(NOT m IN_LIST simd_rows)
+      message(FATAL_ERROR "competitor ${m} has no figure: it failed its check against the library's BRDF")
+    endif()
+  endforeach()
+endif()
+
+# The limits: a measured divider time and a limit for each rational model.
+string(JSON div_kind TYPE "${out}" limits divide_ns float)
+if(NOT div_kind STREQUAL "NUMBER")
+  message(FATAL_ERROR "the limits section has no divide time")
+endif()
+models_with_figure("${out}" limit_rows "limit_ns;float" limits rows)
+foreach(m modified_schlick modified_schlick_half schlick schlick_half)
+  if(NOT m IN_LIST limit_rows)
+    message(FATAL_ERROR "model ${m} has no limit in the bench output")
+  endif()
+endforeach()
+
+# The build modes: the -fno-math-errno and -ffast-math builds ran, with a figure for every model.
+string(JSON n_modes LENGTH "${out}" modes)
+if(NOT n_modes EQUAL 3)
+  message(FATAL_ERROR "expected 3 build modes in the bench output, got ${n_modes}")
+endif()
+foreach(i 1 2)
+  string(JSON mode GET "${out}" modes ${i} mode)
+  string(JSON mode_error GET "${out}" modes ${i} error)
+  if(NOT mode_error STREQUAL "")
+    message(FATAL_ERROR "build mode ${mode}: ${mode_error}")
+  endif()
+  models_with_figure("${out}" mode_models "brdf_batch_ns;float" modes ${i} rows)
+  foreach(m IN LISTS expected)
+    if(NOT m IN_LIST mode_models)
+      message(FATAL_ERROR "build mode ${mode}: model ${m} has no brdf_batch figure")
+    endif()
+  endforeach()
 endforeach()
 
 string(JSON vk_available GET "${out}" vulkan available)
