@@ -306,6 +306,11 @@ class lookup {
     const case_result* r = find(section, column, type, model, param);
     return r ? r->min_ns_per_eval() : nan_v;
   }
+  double median_ns(const std::string& section, const std::string& column, const std::string& type,
+                   const std::string& model, const std::string& param = "") const {
+    const case_result* r = find(section, column, type, model, param);
+    return r ? r->median_ns_per_eval() : nan_v;
+  }
 
  private:
   const collector& c_;
@@ -451,8 +456,11 @@ std::vector<threads_row> gather_threads(const lookup& L) {
   for (const std::string& m : bench_model_names()) {
     threads_row r{m, {}, {}, {}};
     for (int t = 0; t < 2; ++t) {
-      r.one_ns[t] = figure(L.ns("threads", "brdf_batch", types[t], m, "1"));
-      r.two_ns[t] = figure(L.ns("threads", "brdf_batch", types[t], m, "2"));
+      // Medians: on this VM the fastest of the two-thread repetitions is sometimes more than twice
+      // as fast as one thread (the two virtual CPUs do not always run at the same speed), which
+      // the fastest repetition would report as the speedup.
+      r.one_ns[t] = figure(L.median_ns("threads", "brdf_batch", types[t], m, "1"));
+      r.two_ns[t] = figure(L.median_ns("threads", "brdf_batch", types[t], m, "2"));
       r.speedup[t] = figure(r.one_ns[t] / r.two_ns[t]);
     }
     rows.push_back(r);
@@ -1034,7 +1042,8 @@ void print_competitors(std::ostream& os, const bench_results& b) {
 }
 
 void print_threads(std::ostream& os, const bench_results& b) {
-  os << "Threads: brdf_batch on one thread and on two (each over half of every chunk), wall-clock ns per evaluation\n";
+  os << "Threads: brdf_batch on one thread and on two (each over half of every chunk), wall-clock ns per evaluation,\n"
+     << "median of the repetitions\n";
   os << pad("model", 22, true) << pad("float 1", 9) << pad("float 2", 9) << pad("speedup", 9) << pad("double 1", 10)
      << pad("double 2", 10) << pad("speedup", 9) << "\n";
   for (const threads_row& r : b.threads)
