@@ -86,14 +86,14 @@ typename simd<T>::v splat(T x) {
   return r + x;  // GCC's vector extensions: a scalar operand is broadcast
 }
 
-// The competitor of model ID (phong or blinn_phong): the library's formula, lanes at a time; the
+// The competitor of model ID (a cosine-power model): the library's formula, lanes at a time; the
 // tail (count not a multiple of the lanes) goes through the library itself.
 template <int ID, class T>
 void simd_pow_brdf(const T* __restrict NoL, const T* __restrict NoV, const T* __restrict LoV, material<T> m,
                    T* __restrict out, std::size_t count) {
   using S = simd<T>;
   using V = typename S::v;
-  constexpr bool half = ID == static_cast<int>(model::blinn_phong);
+  constexpr bool half = info(static_cast<model>(ID)).param == parametrization::half;
   const V zero = splat(T(0)), one = splat(T(1)), two = splat(T(2));
   const V tiny = splat(std::numeric_limits<T>::min());  // half_cosine's floor of |L + V|^2
   const V n = splat(lobe_specularity(m.shape)), coef = splat(m.coef);
@@ -140,7 +140,7 @@ std::string check_competitor(const input_set<T>& in, const material<T>& m) {
 }
 
 template <int ID, class T>
-void register_competitor(const char* name) {
+void register_competitor(const std::string& name) {
   case_info c = cpu_case("competitors", "brdf_batch", type_name<T>(), ID);
   c.model = name;
   add_case(c, [](benchmark::State& st) {
@@ -154,10 +154,15 @@ void register_competitor(const char* name) {
   });
 }
 
+// Every model whose lobe is the cosine power (phong, blinn_phong), as <name>_simd_pow.
 template <class T>
 void register_type() {
-  register_competitor<static_cast<int>(model::phong), T>("phong_simd_pow");
-  register_competitor<static_cast<int>(model::blinn_phong), T>("blinn_phong_simd_pow");
+  for_each_model([](auto tag) {
+    constexpr model M = decltype(tag)::value;
+    if constexpr (info(M).lobe == lobe_kind::cosine_power) {
+      register_competitor<static_cast<int>(M), T>(std::string(info(M).name) + "_simd_pow");
+    }
+  });
 }
 
 #endif  // SBRDF_BENCH_COMPETITORS

@@ -184,18 +184,23 @@ struct competitor_row {
   double ns[2], modified_schlick_speedup[2];  // float, double
 };
 
-// Divisions and square roots per element of a rational model's BRDF, counted from its formulas:
-// the lobe's one division (2 u / (c d^2), u / d), and for the half-vector models N.H =
-// (N.L + N.V) / sqrt(2 + 2 L.V), one more of each. The limits section turns them into a lower
-// bound of ns per evaluation (cpu_limits.cpp).
+// Divisions and square roots per element of a rational model's BRDF (its lobe is modified
+// Schlick's or Schlick's), counted from the formulas: the lobe's one division (2 u / (c d^2),
+// u / d), and for the half-vector models N.H = (N.L + N.V) / sqrt(2 + 2 L.V), one more of each.
+// The limits section turns them into a lower bound of ns per evaluation (cpu_limits.cpp).
 struct op_mix {
   model m;
   int divisions, square_roots;
 };
-constexpr op_mix rational_op_mix[] = {{model::modified_schlick, 1, 0},
-                                      {model::modified_schlick_half, 2, 1},
-                                      {model::schlick, 1, 0},
-                                      {model::schlick_half, 2, 1}};
+std::vector<op_mix> rational_op_mix() {
+  std::vector<op_mix> v;
+  for (const model_info& mi : model_table) {
+    if (mi.lobe != lobe_kind::modified_schlick && mi.lobe != lobe_kind::schlick) continue;
+    const int half = mi.param == parametrization::half ? 1 : 0;
+    v.push_back({mi.id, 1 + half, half});
+  }
+  return v;
+}
 constexpr double target_limit_ratio = 1.5;  // modified_schlick float brdf_batch within 1.5x of its limit
 
 // One rational model: its limit from the measured unit times and brdf_batch against it.
@@ -420,34 +425,27 @@ std::vector<compensation_row> gather_compensation(const lookup& L) {
   return rows;
 }
 
-// The competitors' rows: the library's pow-based models (glibc's pow, scalar at the bench's
-// flags), their SLEEF vector-pow twins, the divide-free and three-quadratic lobes, and GGX.
-std::vector<competitor_row> gather_competitors(const lookup& L) {
-  struct source {
-    const char* section;
-    std::string model;
-    const char* what;
-  };
-  const source sources[] = {
-      {"cpu", phong, "pow-based Phong, glibc powf"},
-      {"competitors", "phong_simd_pow", "Phong, SLEEF vector pow"},
-      {"cpu", bench_model_name(int(model::blinn_phong)), "pow-based Blinn-Phong, glibc powf"},
-      {"competitors", "blinn_phong_simd_pow", "Blinn-Phong, SLEEF vector pow and sqrt"},
-      {"cpu", bench_model_name(int(model::lyon)), "Lyon 1993, divide-free"},
-      {"cpu", bench_model_name(int(model::lyon_half)), "Lyon 1993, half-vector"},
-      {"cpu", bench_model_name(int(model::kuijk_blake)), "three quadratics (Kuijk and Blake 1989)"},
-      {"cpu", bench_model_name(int(model::kuijk_blake_half)), "three quadratics, half-vector"},
-      {"cpu", ggx, "GGX (Filament's D and V)"},
-  };
-  std::vector<competitor_row> rows;
-  for (const source& src : sources) {
-    competitor_row r{src.model, src.what, {}, {}};
-    for (int t = 0; t < 2; ++t) {
-      r.ns[t] = figure(L.ns(src.section, "brdf_batch", types[t], src.model));
-      r.modified_schlick_speedup[t] = figure(r.ns[t] / L.ns("cpu", "brdf_batch", types[t], modified_schlick));
-    }
-    rows.push_back(r);
+// The competitors' rows: every other model of the table (its citation says what it is), each
+// pow-based one followed by its SLEEF vector-pow twin (cpu_competitors.cpp), then GGX.
+competitor_row competitor(const lookup& L, const char* section, const std::string& m, const std::string& what) {
+  competitor_row r{m, what, {}, {}};
+  for (int t = 0; t < 2; ++t) {
+    r.ns[t] = figure(L.ns(section, "brdf_batch", types[t], m));
+    r.modified_schlick_speedup[t] = figure(r.ns[t] / L.ns("cpu", "brdf_batch", types[t], modified_schlick));
   }
+  return r;
+}
+
+std::vector<competitor_row> gather_competitors(const lookup& L) {
+  std::vector<competitor_row> rows;
+  for (const model_info& mi : model_table) {
+    if (mi.name == modified_schlick) continue;
+    rows.push_back(competitor(L, "cpu", mi.name, mi.citation));
+    const std::string simd = std::string(mi.name) + "_simd_pow";
+    if (mi.lobe == lobe_kind::cosine_power)
+      rows.push_back(competitor(L, "competitors", simd, std::string(mi.citation) + ", with SLEEF's vector pow"));
+  }
+  rows.push_back(competitor(L, "cpu", ggx, "GGX (Walter et al. 2007), Filament's D and V"));
   return rows;
 }
 
@@ -468,11 +466,11 @@ std::vector<threads_row> gather_threads(const lookup& L) {
   return rows;
 }
 
-// The names of the modes table's rows: every bench model, then the competitors.
+// The names of the modes table's rows: every bench model, then the SLEEF competitors.
 std::vector<std::string> mode_row_names() {
   std::vector<std::string> v = bench_model_names();
-  v.push_back("phong_simd_pow");
-  v.push_back("blinn_phong_simd_pow");
+  for (const model_info& mi : model_table)
+    if (mi.lobe == lobe_kind::cosine_power) v.push_back(std::string(mi.name) + "_simd_pow");
   return v;
 }
 
@@ -501,7 +499,7 @@ limits_info gather_limits(const lookup& L) {
     li.divide_ns[t] = figure(L.ns("limits", "divide", types[t], "unit"));
     li.sqrt_ns[t] = figure(L.ns("limits", "sqrt", types[t], "unit"));
   }
-  for (const op_mix& op : rational_op_mix) {
+  for (const op_mix& op : rational_op_mix()) {
     limit_row r{bench_model_name(int(op.m)), op.divisions, op.square_roots, {}, {}, {}};
     for (int t = 0; t < 2; ++t) {
       r.limit_ns[t] = figure(op.divisions * li.divide_ns[t] + op.square_roots * li.sqrt_ns[t]);
@@ -1034,9 +1032,9 @@ void print_compensation(std::ostream& os, const bench_results& b) {
 void print_competitors(std::ostream& os, const bench_results& b) {
   os << "Competitors: brdf_batch, ns per evaluation (x = how many times faster modified_schlick's brdf_batch is)\n";
   if (!b.competitors_built) os << "  (no SLEEF rows: this build has no SLEEF, or neither AVX2 nor AVX-512)\n";
-  os << pad("model", 22, true) << pad("float", 9) << pad("(x)", 9) << pad("double", 9) << pad("(x)", 9) << "  what\n";
+  os << pad("model", 26, true) << pad("float", 9) << pad("(x)", 9) << pad("double", 9) << pad("(x)", 9) << "  what\n";
   for (const competitor_row& r : b.competitors)
-    os << pad(r.model, 22, true) << pad(fmt_ns(r.ns[0]), 9) << pad(fmt_ratio(r.modified_schlick_speedup[0]), 9)
+    os << pad(r.model, 26, true) << pad(fmt_ns(r.ns[0]), 9) << pad(fmt_ratio(r.modified_schlick_speedup[0]), 9)
        << pad(fmt_ns(r.ns[1]), 9) << pad(fmt_ratio(r.modified_schlick_speedup[1]), 9) << "  " << r.what << "\n";
   os << "\n";
 }

@@ -34,6 +34,13 @@
 
 namespace schlickbrdf {
 
+namespace detail {
+
+// log2 of a power of two g >= 1: the number of squarings that raise x to the power g.
+SBRDF_FUNC constexpr int log2_of(int g) { return g > 1 ? 1 + log2_of(g / 2) : 0; }
+
+}  // namespace detail
+
 // g of the lyon and lyon_half models (lyon_lobe's default).
 inline constexpr int lyon_g = 8;
 
@@ -51,7 +58,10 @@ SBRDF_FUNC T lyon_lobe(T u, T n) {
   // The support's edge: beyond 1 - u = G / n the chord term exceeds 1 and the lobe is 0 (x^G of a
   // negative x would be positive again).
   x = x > T(0) ? x : T(0);
-  for (int k = G; k > 1; k /= 2) x = x * x;
+  // A counted loop (a linear induction variable and a constant trip count): GCC 12 unrolls it
+  // completely and the batch loop around it vectorizes; written as `k = G; k > 1; k /= 2` it was
+  // left as an inner loop, so brdf_batch<lyon> ran at scalar speed (3.9 ns, docs/performance.md).
+  for (int s = 0; s < detail::log2_of(G); ++s) x = x * x;
   // uc <= 0 (u <= 0 or NaN, which saturate maps to 0) gives 0: x may still be > 0 there. uc, not
   // u: under -ffast-math a compiler may take u > 0 as true for NaN u; uc is 0 by the bit guards.
   return uc > T(0) ? x : T(0);
