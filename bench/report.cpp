@@ -1071,7 +1071,8 @@ void print_modes(std::ostream& os, const bench_results& b) {
   os << "Build modes: brdf_batch, ns per evaluation (x = how many times faster modified_schlick is in the same mode)\n";
   for (const mode_run& r : b.modes)
     os << "  " << pad(r.mode, 14, true) << (r.error.empty() ? r.flags : r.error) << "\n";
-  os << "  (-ffast-math: the library's edge contract holds there too, ctest edges_fast_math and fuzz_fast_math)\n";
+  os << "  (-ffast-math: the edge tests pass in this build's flags; the contract fuzzer finds violations in\n"
+     << "  schlick's and schlick_half's float samplers with -march=native, docs/edges.md)\n";
   for (int t = 0; t < 2; ++t) {
     os << pad(std::string(types[t]), 22, true);
     for (const mode_run& r : b.modes) os << pad(r.mode, 18);

@@ -85,8 +85,19 @@ SBRDF_FUNC T lobe_specularity(T n) {
   check_floating<T>();
   const T max = detail::max_v<T>;
   T m = detail::greater_than(n, T(0)) ? n : T(0);
-  m = m < max ? m : max;
-  return detail::guarded_inf(m) ? max : m;
+  if constexpr (detail::bit_guards && detail::ieee_binary32_or_64<T>) {
+    // Under the guards m is in [0, inf] here, and non-negative floats order like their bit
+    // patterns: an integer min with max's bits maps inf to max as a value, not a select. GCC 12
+    // distributed the select `guarded_inf(m) ? max : m` into the lobe's arithmetic and then could
+    // not vectorize the half-vector models' batch loops (a select on a loop-invariant condition;
+    // docs/performance.md).
+    using U = decltype(detail::ieee_infinity_bits<T>());
+    const U b = detail::bits_of<U>(m), bmax = detail::bits_of<U>(max);
+    return detail::bits_of<T>(b < bmax ? b : bmax);
+  } else {
+    m = m < max ? m : max;
+    return detail::guarded_inf(m) ? max : m;
+  }
 }
 
 // Domain of the specularity n in which every normalization is accurate and finite in float
