@@ -1,7 +1,16 @@
 #pragma once
 // Registration entry points of the case files (called by main before the run).
 
+#include <string>
+
+#include <schlickbrdf/models.hpp>
+
 namespace schlickbrdf::bench {
+
+// The SLEEF competitors (cpu_competitors.cpp): one per cosine-power model, registered in section
+// "competitors" as <model>_simd_pow; the report finds them by the same two functions.
+inline bool has_simd_pow(const model_info& mi) { return mi.lobe == lobe_kind::cosine_power; }
+inline std::string simd_pow_name(const model_info& mi) { return std::string(mi.name) + "_simd_pow"; }
 
 void register_cpu_vector();  // cpu_vector.cpp: batch API, vector API loop (vectorizer on), threads
 void register_cpu_scalar();  // cpu_scalar.cpp: one call at a time (vectorizer off), normalizations

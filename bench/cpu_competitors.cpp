@@ -159,9 +159,7 @@ template <class T>
 void register_type() {
   for_each_model([](auto tag) {
     constexpr model M = decltype(tag)::value;
-    if constexpr (info(M).lobe == lobe_kind::cosine_power) {
-      register_competitor<static_cast<int>(M), T>(std::string(info(M).name) + "_simd_pow");
-    }
+    if constexpr (info(M).lobe == lobe_kind::cosine_power) register_competitor<static_cast<int>(M), T>(simd_pow_name(info(M)));
   });
 }
 

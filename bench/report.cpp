@@ -441,9 +441,8 @@ std::vector<competitor_row> gather_competitors(const lookup& L) {
   for (const model_info& mi : model_table) {
     if (mi.name == modified_schlick) continue;
     rows.push_back(competitor(L, "cpu", mi.name, mi.citation));
-    const std::string simd = std::string(mi.name) + "_simd_pow";
-    if (mi.lobe == lobe_kind::cosine_power)
-      rows.push_back(competitor(L, "competitors", simd, std::string(mi.citation) + ", with SLEEF's vector pow"));
+    if (has_simd_pow(mi))
+      rows.push_back(competitor(L, "competitors", simd_pow_name(mi), std::string(mi.citation) + ", with SLEEF's vector pow"));
   }
   rows.push_back(competitor(L, "cpu", ggx, "GGX (Walter et al. 2007), Filament's D and V"));
   return rows;
@@ -466,11 +465,16 @@ std::vector<threads_row> gather_threads(const lookup& L) {
   return rows;
 }
 
-// The names of the modes table's rows: every bench model, then the SLEEF competitors.
-std::vector<std::string> mode_row_names() {
-  std::vector<std::string> v = bench_model_names();
+// The modes table's rows: every bench model (section cpu), then the SLEEF competitors.
+struct mode_row {
+  const char* section;
+  std::string model;
+};
+std::vector<mode_row> mode_rows() {
+  std::vector<mode_row> v;
+  for (const std::string& m : bench_model_names()) v.push_back({"cpu", m});
   for (const model_info& mi : model_table)
-    if (mi.lobe == lobe_kind::cosine_power) v.push_back(std::string(mi.name) + "_simd_pow");
+    if (has_simd_pow(mi)) v.push_back({"competitors", simd_pow_name(mi)});
   return v;
 }
 
@@ -479,11 +483,10 @@ mode_run this_mode(const lookup& L) {
   mode_run r;
   r.mode = "default";
   r.flags = SBRDF_BENCH_FLAGS;
-  for (const std::string& m : mode_row_names())
+  for (const mode_row& row : mode_rows())
     for (int t = 0; t < 2; ++t) {
-      const bool competitor = m.find("_simd_pow") != std::string::npos;
-      const double ns = L.ns(competitor ? "competitors" : "cpu", "brdf_batch", types[t], m);
-      if (std::isfinite(ns)) r.brdf_batch_ns[t][m] = ns;
+      const double ns = L.ns(row.section, "brdf_batch", types[t], row.model);
+      if (std::isfinite(ns)) r.brdf_batch_ns[t][row.model] = ns;
     }
   return r;
 }
@@ -819,9 +822,9 @@ json modes_json(const bench_results& b) {
   json modes = json::array();
   for (const mode_run& r : b.modes) {
     json rows = json::array();
-    for (const std::string& m : mode_row_names()) {
-      const double ns[2] = {mode_ns(r, 0, m), mode_ns(r, 1, m)};
-      rows.push_back({{"model", m}, {"brdf_batch_ns", by_type(ns)}});
+    for (const mode_row& row : mode_rows()) {
+      const double ns[2] = {mode_ns(r, 0, row.model), mode_ns(r, 1, row.model)};
+      rows.push_back({{"model", row.model}, {"brdf_batch_ns", by_type(ns)}});
     }
     modes.push_back({{"mode", r.mode}, {"flags", r.flags}, {"error", r.error}, {"rows", rows}});
   }
@@ -1077,10 +1080,10 @@ void print_modes(std::ostream& os, const bench_results& b) {
     os << pad(std::string(types[t]), 22, true);
     for (const mode_run& r : b.modes) os << pad(r.mode, 18);
     os << "\n";
-    for (const std::string& m : mode_row_names()) {
-      os << pad(m, 22, true);
+    for (const mode_row& row : mode_rows()) {
+      os << pad(row.model, 22, true);
       for (const mode_run& r : b.modes) {
-        const double ns = mode_ns(r, t, m);
+        const double ns = mode_ns(r, t, row.model);
         os << pad(fmt_ns(ns) + " (" + fmt_ratio(ns / mode_ns(r, t, modified_schlick)) + ")", 18);
       }
       os << "\n";
