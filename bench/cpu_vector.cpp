@@ -10,6 +10,10 @@ template void schlickbrdf::brdf_batch<schlickbrdf::model::modified_schlick, floa
     std::size_t);
 template void schlickbrdf::lobe_batch<schlickbrdf::model::modified_schlick, float>(const float* __restrict, float,
                                                                                      float* __restrict, std::size_t);
+// The half-vector variant's loop (chunked around the packed square roots, batch.hpp).
+template void schlickbrdf::brdf_batch<schlickbrdf::model::modified_schlick_half, float>(
+    const float* __restrict, const float* __restrict, const float* __restrict, float, float, float* __restrict,
+    std::size_t);
 // The original Schlick lobe's loop, for the comparison in docs/performance.md.
 template void schlickbrdf::brdf_batch<schlickbrdf::model::schlick, float>(
     const float* __restrict, const float* __restrict, const float* __restrict, float, float, float* __restrict,
@@ -18,14 +22,14 @@ template void schlickbrdf::brdf_batch<schlickbrdf::model::schlick, float>(
 namespace schlickbrdf::bench {
 namespace {
 
-// The batch API for library models; GGX (bench-only) gets the identical loop.
+// The batch API: brdf_batch for the library's models, ggx_brdf_batch for GGX (batch.hpp).
 template <int ID, class T>
 void batch_brdf(const T* __restrict NoL, const T* __restrict NoV, const T* __restrict LoV, material<T> m,
                 T* __restrict out, std::size_t count) {
   if constexpr (ID < model_count) {
     brdf_batch<static_cast<model>(ID)>(NoL, NoV, LoV, m.shape, m.coef, out, count);
   } else {
-    api_brdf_cos<ID>(NoL, NoV, LoV, m, out, count);
+    ggx_brdf_batch(NoL, NoV, LoV, m.shape, out, count);
   }
 }
 

@@ -45,6 +45,9 @@ constexpr double target_batch_vs_schlick = 1.5;    // ... and within 1.5x of the
 // spread of these sub-nanosecond loops on a shared machine.
 constexpr double target_abstraction_margin = 0.05;
 constexpr double target_vulkan_ratio = 2;          // explained in docs/performance.md when below
+// Issue 16: brdf_batch of each half-vector model within 1.5x of the reflect model of its lobe
+// (its square root and second division are the only extra work).
+constexpr double target_half_vs_reflect = 1.5;
 
 // The models the report names: phong is the reference of every ratio; modified_schlick is also
 // compared with schlick and ggx.
@@ -575,6 +578,41 @@ std::vector<target> batch_targets(const bench_results& b) {
   return {vs_phong, vs_schlick, lobe};
 }
 
+// The reflect model with the lobe of `half` (model_table), or none.
+std::optional<int> reflect_variant(const model_info& half) {
+  for (const model_info& m : model_table)
+    if (m.lobe == half.lobe && m.param == parametrization::reflect) return static_cast<int>(m.id);
+  return std::nullopt;
+}
+
+// The worst brdf_batch time ratio of a half-vector model to its reflect variant, float and
+// double, over the models whose batch loop vectorizes (the reflect variant below 1 ns: the pow,
+// exp and acos lobes call libm per element in either parametrization, so their ratio says
+// nothing about the half vector's cost).
+target half_target(const bench_results& b) {
+  target t{"batch_half_vs_reflect",
+           "brdf_batch of every vectorized half-vector model within 1.5x of its reflect variant, float and double "
+           "(worst time ratio)"};
+  double worst = 0;
+  std::string at;
+  for (const model_info& m : model_table) {
+    const std::optional<int> r = m.param == parametrization::half ? reflect_variant(m) : std::nullopt;
+    for (int type = 0; r && type < 2; ++type) {
+      const double reflect_ns = cpu_ns(b, type, bench_model_name(*r), "brdf_batch");
+      const double ratio = cpu_ns(b, type, m.name, "brdf_batch") / reflect_ns;
+      if (reflect_ns < 1 && std::isfinite(ratio) && ratio > worst) {
+        worst = ratio;
+        at = std::string(m.name) + " " + types[type];
+      }
+    }
+  }
+  t.measured = worst > 0 ? worst : nan_v;
+  t.where = at;
+  t.required = "<= 1.5";
+  t.met = worst > 0 && worst <= target_half_vs_reflect;
+  return t;
+}
+
 target limit_target(const bench_results& b) {
   target t{"batch_float_vs_limit",
            "brdf_batch<modified_schlick, float> within 1.5x of the divider's limit (time ratio, limits section)"};
@@ -640,6 +678,7 @@ target vulkan_target(const bench_results& b) {
 
 std::vector<target> gather_targets(const bench_results& b) {
   std::vector<target> t = batch_targets(b);
+  t.push_back(half_target(b));
   t.push_back(limit_target(b));
   for (const target& a : abstraction_targets(b)) t.push_back(a);
   if (b.vk.available) t.push_back(vulkan_target(b));

@@ -199,18 +199,34 @@ SBRDF_FUNC T reflect_cosine(T NoL, T NoV, T LoV) {
 // `len2 < min ? min : len2`, not floor_denominator, so that a NaN L.V stays NaN and the lobe
 // reads it as 0 like every other NaN cosine (floor_denominator maps NaN to the floor, which made
 // u huge and the half models return their peak for L.V = NaN; found by the edge experiments).
+// half_cosine is written as its two halves, half_length2 and half_cosine_given, so that the batch
+// API can take the square roots of a whole chunk between them (batch.hpp); the composition is the
+// same operations, so the same bits.
+namespace detail {
 template <class T>
-SBRDF_FUNC T half_cosine(T NoL, T NoV, T LoV) {
+SBRDF_FUNC T half_length2(T LoV) {
   check_floating<T>();
-  const T lo = detail::min_v<T>;
+  const T lo = min_v<T>;
   T len2 = T(2) + T(2) * LoV;
-  len2 = len2 < lo ? lo : len2;
-  T u = (NoL + NoV) / std::sqrt(len2);
+  return len2 < lo ? lo : len2;
+}
+
+// u = N.H from N.L, N.V, L.V and len = sqrt(half_length2(L.V)).
+template <class T>
+SBRDF_FUNC T half_cosine_given(T NoL, T NoV, T LoV, T len) {
+  check_floating<T>();
+  T u = (NoL + NoV) / len;
   // Under the bit guards (-ffast-math) NaN is mapped to 0 explicitly: there GCC 12 rewrites the
   // floor's test 2 + 2 LoV < min into LoV < (min - 2) / 2 = -1, which skips the floor at L = -V
   // (0/0 = NaN), and its unordered compare takes the floor for NaN LoV (u huge, the peak).
   u = detail::guarded_nan(LoV) ? T(0) : u;
   return detail::guarded_nan(u) ? T(0) : u;
+}
+}  // namespace detail
+
+template <class T>
+SBRDF_FUNC T half_cosine(T NoL, T NoV, T LoV) {
+  return detail::half_cosine_given(NoL, NoV, LoV, std::sqrt(detail::half_length2(LoV)));
 }
 
 // True when both directions are strictly above the horizon; a BRDF is 0 otherwise.

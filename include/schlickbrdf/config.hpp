@@ -10,6 +10,11 @@
 // SBRDF_BIT_GUARDS: how the evaluation guards detect NaN and infinity, 0 (IEEE comparisons) or
 // 1 (bit-pattern tests that survive -ffast-math); the default follows the compiler's
 // __FAST_MATH__ / __FINITE_MATH_ONLY__ (detail/float_bits.hpp says why and what it costs).
+// SBRDF_PACKED_SQRT: 1 where the batch API takes the square roots of its half-vector loops with
+// the packed SSE/AVX instructions, so that those loops vectorize without -fno-math-errno
+// (detail/packed_sqrt.hpp; the same results). Default 1 for x86 with SSE2 (GCC, Clang, MSVC)
+// outside CUDA, unless __NO_MATH_ERRNO__ (-fno-math-errno, -ffast-math) says the plain loop
+// vectorizes anyway; 0 elsewhere. Define it to 0 to keep the one plain loop.
 // GLSL: the twins have their own macros (SBRDF_PRECISE in common.glsl).
 
 #ifndef SBRDF_FUNC
@@ -21,5 +26,14 @@
 #define SBRDF_BIT_GUARDS 1
 #else
 #define SBRDF_BIT_GUARDS 0
+#endif
+#endif
+
+#ifndef SBRDF_PACKED_SQRT
+#if !defined(__CUDACC__) && !defined(__NO_MATH_ERRNO__) && \
+    (defined(__SSE2__) || defined(_M_X64) || (defined(_M_IX86_FP) && _M_IX86_FP >= 2))
+#define SBRDF_PACKED_SQRT 1
+#else
+#define SBRDF_PACKED_SQRT 0
 #endif
 #endif

@@ -57,23 +57,47 @@ SBRDF_FUNC T ggx_distribution(T NoH, T alpha) {
   return k * k * (T(1) / pi_v<T>);
 }
 
+// The visibility and the BRDF in pieces, so that the batch API can take the square roots of a
+// whole chunk between them (batch.hpp, ggx_brdf_batch); composed below in the same operations.
+namespace detail {
+// The argument of each square root of the visibility, (N.X)^2 (1 - alpha^2) + alpha^2.
+template <class T>
+SBRDF_FUNC T ggx_root_argument(T cosine, T a2) {
+  return cosine * cosine * (T(1) - a2) + a2;
+}
+
+// V from the roots sqrt(ggx_root_argument(N.V)) and sqrt(ggx_root_argument(N.L)).
+template <class T>
+SBRDF_FUNC T ggx_visibility_given(T NoL, T NoV, T root_v, T root_l) {
+  T ggxv = NoL * root_v;
+  T ggxl = NoV * root_l;
+  return T(0.5) / floor_denominator(ggxv + ggxl);
+}
+
+// D V above the horizon, 0 below.
+template <class T>
+SBRDF_FUNC T ggx_brdf_given(T NoL, T NoV, T distribution, T visibility) {
+  T f = distribution * visibility;
+  return above_horizon(NoL, NoV) ? f : T(0);
+}
+}  // namespace detail
+
 // Filament's V_SmithGGXCorrelated (the visibility V = G / (4 N.L N.V)).
 template <class T>
 SBRDF_FUNC T ggx_visibility(T NoL, T NoV, T alpha) {
   check_floating<T>();
   T r = ggx_clamp_alpha(alpha);
   T a2 = r * r;
-  T ggxv = NoL * std::sqrt(NoV * NoV * (T(1) - a2) + a2);
-  T ggxl = NoV * std::sqrt(NoL * NoL * (T(1) - a2) + a2);
-  return T(0.5) / floor_denominator(ggxv + ggxl);
+  return detail::ggx_visibility_given(NoL, NoV, std::sqrt(detail::ggx_root_argument(NoV, a2)),
+                                      std::sqrt(detail::ggx_root_argument(NoL, a2)));
 }
 
 // D V from the three cosines; 0 below the horizon.
 template <class T>
 SBRDF_FUNC T ggx_brdf(T NoL, T NoV, T LoV, T alpha) {
   check_floating<T>();
-  T f = ggx_distribution(half_cosine(NoL, NoV, LoV), alpha) * ggx_visibility(NoL, NoV, alpha);
-  return above_horizon(NoL, NoV) ? f : T(0);
+  return detail::ggx_brdf_given(NoL, NoV, ggx_distribution(half_cosine(NoL, NoV, LoV), alpha),
+                                ggx_visibility(NoL, NoV, alpha));
 }
 
 }  // namespace schlickbrdf

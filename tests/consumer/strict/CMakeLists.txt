@@ -3,7 +3,10 @@
 # plain -I here (not -isystem), so every warning the headers cause is seen. Built:
 #   header_<name>_cxx{17,20}  one translation unit per public header, including it alone;
 #   instantiate_cxx{17,20}    every public function template for float, double and long double;
-#   override_macros           SBRDF_FUNC and SBRDF_BIT_GUARDS defined by the user first.
+#   override_macros           SBRDF_FUNC and SBRDF_BIT_GUARDS defined by the user first;
+#   instantiate_{avx2,avx512} instantiate.cpp optimized for AVX2 and for AVX-512 (compiled, not
+#                             run): the batch API's packed square roots use those instructions,
+#                             and GCC 12 warns inside some AVX-512 intrinsics only when optimizing.
 cmake_minimum_required(VERSION 3.20)
 project(schlickbrdf_strict_consumer LANGUAGES CXX)
 set(SCHLICKBRDF_SOURCE_DIR "" CACHE PATH "schlickbrdf source tree")
@@ -40,3 +43,11 @@ endforeach()
 add_library(override_macros OBJECT override_macros.cpp)
 target_link_libraries(override_macros PRIVATE schlickbrdf::schlickbrdf)
 target_compile_options(override_macros PRIVATE ${strict_flags})
+
+foreach(isa avx2 avx512)
+  set(isa_flags_avx2 -mavx2 -mfma)
+  set(isa_flags_avx512 -mavx512f -mavx2 -mfma)
+  add_library(instantiate_${isa} OBJECT instantiate.cpp)
+  target_link_libraries(instantiate_${isa} PRIVATE schlickbrdf::schlickbrdf)
+  target_compile_options(instantiate_${isa} PRIVATE ${strict_flags} -O2 ${isa_flags_${isa}})
+endforeach()
