@@ -7,6 +7,23 @@ target_include_directories(schlickbrdf_fuzz PRIVATE "${PROJECT_SOURCE_DIR}/tests
 add_test(NAME fuzz_contract_short COMMAND schlickbrdf_fuzz --seconds 5 --seed 20261213)
 set_tests_properties(fuzz_contract_short PROPERTIES LABELS fuzz)
 
+# The same fuzzer built for this machine's widest vectors, as renderers build (-O3 -march=native:
+# AVX2 or AVX-512, FMA), with -ffp-contract=off: the bit-for-bit checks (reciprocity, the vector
+# form against the cosine form) hold only where a * b + c is not fused, which GCC and Clang do by
+# default on FMA targets (docs/edges.md, "FMA contraction"); with contraction on, this fuzzer found
+# Schlick's float sampler leaving its ranges at n ~ 1e10 (sampling_math.hpp, inverse_linear_draw;
+# tests/test_sampling.cpp now checks the cancellation behind it in every build).
+include(CheckCXXCompilerFlag)
+check_cxx_compiler_flag(-march=native SCHLICKBRDF_HAS_MARCH_NATIVE)
+if(SCHLICKBRDF_HAS_MARCH_NATIVE AND CMAKE_CXX_COMPILER_ID MATCHES "GNU|Clang")
+  add_executable(schlickbrdf_fuzz_native fuzz_contract.cpp)
+  target_link_libraries(schlickbrdf_fuzz_native PRIVATE schlickbrdf::schlickbrdf schlickbrdf_warnings)
+  target_include_directories(schlickbrdf_fuzz_native PRIVATE "${PROJECT_SOURCE_DIR}/tests")
+  target_compile_options(schlickbrdf_fuzz_native PRIVATE -O3 -march=native -ffp-contract=off)
+  add_test(NAME fuzz_contract_native COMMAND schlickbrdf_fuzz_native --seconds 5 --seed 20261224)
+  set_tests_properties(fuzz_contract_native PROPERTIES LABELS fuzz)
+endif()
+
 option(SCHLICKBRDF_LIBFUZZER "Build the libFuzzer target on the CLI (Clang)" ON)
 if(SCHLICKBRDF_LIBFUZZER AND CMAKE_CXX_COMPILER_ID MATCHES "Clang")
   find_package(CLI11 REQUIRED)

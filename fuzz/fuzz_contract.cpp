@@ -44,7 +44,9 @@ namespace {
 
 // Bit-for-bit identities between differently compiled call sites: batch = scalar, the vector API
 // = the BRDF of its dot products, reciprocity through vectors, mirror() within 16 eps. An IEEE
-// build promises them; a -ffast-math build (tests/fast_math compiles this file with it) does not:
+// build without FMA contraction promises them (ctest fuzz_contract_native: -march=native with
+// -ffp-contract=off; docs/edges.md, "FMA contraction"); a -ffast-math build (tests/fast_math
+// compiles this file with it) does not:
 // the compiler may contract, reorder or vectorize each site differently, and GLM's own vector
 // operators are compiled with the user's flags (docs/edges.md, "Builds with -ffast-math").
 // Reciprocity from the cosines holds in both (the product N.L N.V is formed once).

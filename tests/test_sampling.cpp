@@ -577,6 +577,33 @@ TEST_CASE("sampling: sample_lobe cosines stay in the unit interval", "[sampling]
   sweep(0.0);
 }
 
+// The float draw of a lobe against the double draw at the same xi: their density and sin(theta)
+// agree to a few float roundings, amplified by the warps (worst measured 8.8e-6, kuijk_blake at xi
+// near 1). Schlick's float draw at n ~ 1e10 was 291x off in density and 20x in sin(theta): its
+// 1 - u came from 1 + v l exprel(v l) with exp(v l) ~ 1e-10, a total cancellation (and a negative
+// 1 - u where the compiler fused it into an FMA; the contract fuzzer at -march=native).
+TEST_CASE("sampling: float lobe draws agree with the double draw up to huge n", "[sampling][known_values]") {
+  constexpr double float_draw_tolerance = 1e-4;
+  sb::for_each_model([&](auto tag) {
+    constexpr sb::model M = decltype(tag)::value;
+    if (!first_model_of_its_lobe(M)) return;
+    for (float n : {1e4f, 1e6f, 4.4e8f, 1.5e9f, 1e10f})
+      for (int i = 1; i < 256; ++i) {
+        const float xi = static_cast<float>(i) / 256.0f;
+        const sb::lobe_sample<float> f = sb::sample_lobe<M>(xi, n);
+        const sb::lobe_sample<double> d = sb::sample_lobe<M>(static_cast<double>(xi), static_cast<double>(n));
+        const double density_error = std::fabs(f.density - d.density) / d.density;
+        const double sin_error = std::fabs(f.sin_theta - d.sin_theta) / d.sin_theta;
+        if (density_error <= float_draw_tolerance && sin_error <= float_draw_tolerance) continue;
+        INFO("lobe of " << sb::info(M).name << " xi " << xi << " n " << n << ": density " << f.density << " vs "
+                        << d.density << ", sin " << f.sin_theta << " vs " << d.sin_theta);
+        CHECK(density_error <= float_draw_tolerance);
+        CHECK(sin_error <= float_draw_tolerance);
+      }
+  });
+  SUCCEED();
+}
+
 TEST_CASE("sampling: batch forms equal the single calls", "[sampling][batch]") {
   constexpr std::size_t count = 257;
   std::vector<glm::dvec3> N(count), V(count);

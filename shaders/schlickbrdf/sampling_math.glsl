@@ -129,14 +129,18 @@ sbrdf_proposal_draw sbrdf_inverse_square_draw(SBRDF_HIGHP float v, SBRDF_HIGHP f
   return sbrdf_make_proposal_draw(u, omu, w, k);
 }
 
-// q(u) = k / w, k = (C - n) / l, l = ln(C / n).
+// q(u) = k / w, k = (C - n) / l, l = ln(C / n). exp(v l) from exp() where v l < -1/2, where
+// 1 + v l exprel(v l) cancels (sampling.hpp).
 sbrdf_proposal_draw sbrdf_inverse_linear_draw(SBRDF_HIGHP float v, SBRDF_HIGHP float omv, SBRDF_HIGHP float n, SBRDF_HIGHP float C, SBRDF_HIGHP float l) {
   SBRDF_HIGHP float e1 = sbrdf_exprel(l);
   SBRDF_PRECISE SBRDF_HIGHP float vl = v * l;
   SBRDF_HIGHP float ev = sbrdf_exprel(vl);
   SBRDF_PRECISE SBRDF_HIGHP float oml = omv * l;
   SBRDF_HIGHP float eo = sbrdf_exprel(oml);
-  SBRDF_PRECISE SBRDF_HIGHP float omu = omv * (1.0 + vl * ev) * eo / e1;
+  SBRDF_HIGHP float evl_direct = exp(vl);
+  SBRDF_PRECISE SBRDF_HIGHP float evl_sum = 1.0 + vl * ev;
+  SBRDF_HIGHP float evl = vl < -sbrdf_sampling_series_limit ? evl_direct : evl_sum;
+  SBRDF_PRECISE SBRDF_HIGHP float omu = omv * evl * eo / e1;
   SBRDF_PRECISE SBRDF_HIGHP float u_near_one = 1.0 - omu;  // <= 1 exactly (the quotient left [0, 1] there)
   SBRDF_PRECISE SBRDF_HIGHP float u_quotient = v * ev / e1;
   SBRDF_HIGHP float u = omu < 0.5 ? u_near_one : u_quotient;

@@ -145,13 +145,18 @@ SBRDF_FUNC proposal_draw<T> inverse_square_draw(T v, T omv, T n, T C) {
 // 1 - u = (1 - v) exp(v l) exprel((1 - v) l) / exprel(l), exp(v l) = 1 + v l exprel(v l).
 // Where 1 - u < 1/2, u is taken as 1 - (1 - u) (as accurate, and <= 1 exactly): the quotient
 // came out one rounding above 1 (u = 1 + 2^-23 for schlick in float at n ~ 1e9, the fuzzer).
+// exp(v l) is std::exp where v l < -1/2: there 1 + v l exprel(v l) cancels (l = ln(1/n) is -23 at
+// n = 1e10, exp(v l) down to 1e-10 against the 1), which lost every digit of 1 - u, and where the
+// compiler fused v l exprel(v l) + 1 into an FMA (-march=native) it came out negative: u > 1 and a
+// negative density (the contract fuzzer at -O3 -march=native, schlick in float at n ~ 1e9 to 1e12).
 template <class T>
 SBRDF_FUNC proposal_draw<T> inverse_linear_draw(T v, T omv, T n, T C, T l) {
   T e1 = exprel(l);
   T vl = v * l;
   T ev = exprel(vl);
   T eo = exprel(omv * l);
-  T omu = omv * (T(1) + vl * ev) * eo / e1;
+  T evl = vl < -sampling_series_limit<T> ? std::exp(vl) : T(1) + vl * ev;
+  T omu = omv * evl * eo / e1;
   T u = omu < T(0.5) ? T(1) - omu : v * ev / e1;
   T w = n * omu + C * u;
   T k = (C - n) / l;
