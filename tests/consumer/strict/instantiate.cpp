@@ -95,6 +95,9 @@ T helpers() {
   acc += sb::gauss_kronrod15(square, T(0), T(1)).value;
   acc += sb::ggx_brdf(u, u, u, T(0.3)) + sb::ggx_distribution(u, T(0.3)) + sb::ggx_visibility(u, u, T(0.3));
   acc += sb::ggx_clamp_alpha(u);
+  T g[3] = {T(0.1), T(0.2), T(0.3)}, go[3] = {};
+  sb::ggx_brdf_batch(g, g, g, T(0.3), go, 3);
+  acc += go[0];
   acc += sb::phong_exponent_equivalent(sb::model::schlick, n).value + sb::ggx_alpha_equivalent(sb::model::schlick, n).value;
   acc += sb::specularity_from_phong_exponent(sb::model::schlick, n).value;
   acc += sb::specularity_from_ggx_alpha(sb::model::schlick, T(0.3)).value;
