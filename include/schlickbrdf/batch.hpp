@@ -20,9 +20,9 @@ namespace schlickbrdf {
 
 namespace detail {
 
-// Elements per chunk of the half-vector loops: one array of it on the stack (1 KiB in float,
-// 2 KiB in double), small enough for L1 next to the inputs, large enough that the loop overhead
-// per chunk does not show (256 is 16 AVX-512 vectors of floats).
+// Elements per chunk of the half-vector and GGX loops: one array of it on the stack (1 KiB in
+// float, 2 KiB in double; GGX three), small enough for L1 next to the inputs, large enough that
+// the loop overhead per chunk does not show (256 is 16 AVX-512 vectors of floats).
 inline constexpr std::size_t half_batch_chunk = 256;
 
 // brdf_batch of a half-vector model, a chunk at a time in two vectorized loops around the packed
