@@ -41,7 +41,7 @@ void half_brdf_batch(const T* __restrict NoL, const T* __restrict NoV, const T* 
     packed_sqrt(len, size);
     for (std::size_t i = 0; i < size; ++i) {
       const T u = half_cosine_given(l[i], v[i], lv[i], len[i]);
-      out[start + i] = brdf_from_lobe(l[i], v[i], model_traits<M>::lobe(u, n), coef);
+      out[start + i] = product_above_horizon(l[i], v[i], coef, model_traits<M>::lobe(u, n));
     }
   }
 }
@@ -69,7 +69,7 @@ void ggx_chunked_batch(const T* __restrict NoL, const T* __restrict NoV, const T
     packed_sqrt(root_l, size);
     for (std::size_t i = 0; i < size; ++i) {
       const T d = ggx_distribution(half_cosine_given(l[i], v[i], lv[i], len[i]), alpha);
-      out[start + i] = ggx_brdf_given(l[i], v[i], d, ggx_visibility_given(l[i], v[i], root_v[i], root_l[i]));
+      out[start + i] = product_above_horizon(l[i], v[i], d, ggx_visibility_given(l[i], v[i], root_v[i], root_l[i]));
     }
   }
 }

@@ -236,6 +236,17 @@ SBRDF_FUNC bool above_horizon(T NoL, T NoV) {
   return detail::greater_than(NoL, T(0)) && detail::greater_than(NoV, T(0));
 }
 
+namespace detail {
+// a * b above the horizon, 0 below: the last step of every BRDF (<model>_brdf: coef * lobe,
+// ggx_brdf: D * V), and of the batch API's chunked loops, which compute the factors first
+// (batch.hpp).
+template <class T>
+SBRDF_FUNC T product_above_horizon(T NoL, T NoV, T a, T b) {
+  T f = a * b;
+  return above_horizon(NoL, NoV) ? f : T(0);
+}
+}  // namespace detail
+
 }  // namespace schlickbrdf
 
 #include "detail/fp_pop.hpp"

@@ -57,7 +57,7 @@ SBRDF_FUNC T ggx_distribution(T NoH, T alpha) {
   return k * k * (T(1) / pi_v<T>);
 }
 
-// The visibility and the BRDF in pieces, so that the batch API can take the square roots of a
+// The visibility in pieces, so that the batch API can take the square roots of a
 // whole chunk between them (batch.hpp, ggx_brdf_batch); composed below in the same operations.
 namespace detail {
 // The argument of each square root of the visibility, (N.X)^2 (1 - alpha^2) + alpha^2.
@@ -72,13 +72,6 @@ SBRDF_FUNC T ggx_visibility_given(T NoL, T NoV, T root_v, T root_l) {
   T ggxv = NoL * root_v;
   T ggxl = NoV * root_l;
   return T(0.5) / floor_denominator(ggxv + ggxl);
-}
-
-// D V above the horizon, 0 below.
-template <class T>
-SBRDF_FUNC T ggx_brdf_given(T NoL, T NoV, T distribution, T visibility) {
-  T f = distribution * visibility;
-  return above_horizon(NoL, NoV) ? f : T(0);
 }
 }  // namespace detail
 
@@ -96,8 +89,8 @@ SBRDF_FUNC T ggx_visibility(T NoL, T NoV, T alpha) {
 template <class T>
 SBRDF_FUNC T ggx_brdf(T NoL, T NoV, T LoV, T alpha) {
   check_floating<T>();
-  return detail::ggx_brdf_given(NoL, NoV, ggx_distribution(half_cosine(NoL, NoV, LoV), alpha),
-                                ggx_visibility(NoL, NoV, alpha));
+  return detail::product_above_horizon(NoL, NoV, ggx_distribution(half_cosine(NoL, NoV, LoV), alpha),
+                                       ggx_visibility(NoL, NoV, alpha));
 }
 
 }  // namespace schlickbrdf

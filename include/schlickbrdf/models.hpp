@@ -179,21 +179,11 @@ SBRDF_FUNC T lobe_cosine(parametrization p, T NoL, T NoV, T LoV) {
 // L.V of unit vectors pointing away from the surface), coef * <lobe>_lobe(<param>_cosine(...), n),
 // and exactly 0 when L or V is not strictly above the horizon (the lobe's header documents the
 // lobe, its normalizations and its edges). Written once here for every row.
-namespace detail {
-// The BRDF from the lobe's value at the lobe cosine: the last step of every <model>_brdf, and of
-// the batch API's half-vector loops, which compute the cosines of a chunk first (batch.hpp).
-template <class T>
-SBRDF_FUNC T brdf_from_lobe(T NoL, T NoV, T lobe_value, T coef) {
-  T f = coef * lobe_value;
-  return above_horizon(NoL, NoV) ? f : T(0);
-}
-}  // namespace detail
-
-#define SBRDF_X(name, id, lobe, param, ...)                                                 \
-  template <class T>                                                                        \
-  SBRDF_FUNC T name##_brdf(T NoL, T NoV, T LoV, T n, T coef) {                              \
-    check_floating<T>();                                                                    \
-    return detail::brdf_from_lobe(NoL, NoV, lobe##_lobe(param##_cosine(NoL, NoV, LoV), n), coef); \
+#define SBRDF_X(name, id, lobe, param, ...)                                                              \
+  template <class T>                                                                                     \
+  SBRDF_FUNC T name##_brdf(T NoL, T NoV, T LoV, T n, T coef) {                                           \
+    check_floating<T>();                                                                                 \
+    return detail::product_above_horizon(NoL, NoV, coef, lobe##_lobe(param##_cosine(NoL, NoV, LoV), n)); \
   }
 SBRDF_MODEL_LIST(SBRDF_X)
 #undef SBRDF_X
